@@ -1,0 +1,351 @@
+//! The force-closure tests: the paper's Proposition 3 and its generalisation.
+//!
+//! Both work on the dual points of the `2d` cone edges about a reference origin `o` that
+//! lies on no edge line. Split them by sign of moment into `P` (counter-clockwise) and `N`
+//! (clockwise). Then (notes, section 5)
+//!
+//! > force closure  <=>  `P` and `N` are non-empty, the dual points are not all collinear,
+//! > and the relative interiors of `conv P` and `conv N` intersect.
+//!
+//! When no double-sided cone contains `o` (Lemma 2), each cone's two edges share a sign, so
+//! `P` and `N` are unions of whole dual segments; with three fingers one side holds two
+//! segments and the other one, and the statement is Proposition 3 read strictly (notes,
+//! section 4): the signs differ (condition (a)), and the quadrilateral spanned by the two
+//! same-sign segments meets the third segment in their relative interiors (condition (b);
+//! Section IV-C: a convex polygon of at most four vertices against a segment).
+//!
+//! # Deciding the relative-interior intersection with orientations only
+//!
+//! `relint A` and `relint B` are disjoint iff `0` is not in `relint(A - B)`. When `A u B`
+//! is not collinear, the Minkowski difference `A - B` is a polygon or a segment whose edges
+//! are parallel to edges of `conv A` or `conv B` (a segment counting as an edge with both
+//! normals), so the intersection is empty iff the line through some two points of one set
+//! has that whole set on one closed side and the whole other set on the other closed side
+//! (and not every point on the line). That needs nothing but the orientation of triples of
+//! dual points, which is `sign(det[w_i; w_j; w_k]) * sign(tau_i tau_j tau_k)` (notes,
+//! section 3): the degree-7 predicate [`predicates::wrench_orientation`] and three signs of
+//! moment.
+
+use crate::contact::{FrictionCone, Point, Side};
+use crate::predicates::{self, ConeEdge, Dyadic, Sign};
+
+/// The cone edges of a grasp with their signs of moment about a reference origin, and a
+/// cache of the wrench orientations already decided.
+pub(crate) struct DualConfiguration<'a> {
+    edges: Vec<ConeEdge<'a>>,
+    moments: Vec<Sign>,
+    dets: Vec<Option<Sign>>,
+}
+
+impl<'a> DualConfiguration<'a> {
+    /// Edge `2 i` is `e+` of contact `i`, edge `2 i + 1` its `e-`.
+    pub(crate) fn new(cones: &'a [FrictionCone], origin: Point) -> Self {
+        let edges: Vec<ConeEdge<'a>> = cones
+            .iter()
+            .flat_map(|cone| Side::BOTH.map(|side| ConeEdge { cone, side }))
+            .collect();
+        let moments = edges
+            .iter()
+            .map(|&e| predicates::moment_sign(e, origin))
+            .collect();
+        let n = edges.len();
+        DualConfiguration {
+            edges,
+            moments,
+            dets: vec![None; n * n * n],
+        }
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.edges.len()
+    }
+
+    pub(crate) fn edge(&self, i: usize) -> ConeEdge<'a> {
+        self.edges[i]
+    }
+
+    pub(crate) fn moment(&self, i: usize) -> Sign {
+        self.moments[i]
+    }
+
+    /// `sign(det[w_i; w_j; w_k])`, each unordered triple decided once.
+    pub(crate) fn det(&mut self, i: usize, j: usize, k: usize) -> Sign {
+        if i == j || j == k || i == k {
+            return Sign::Zero;
+        }
+        // Sort the indices, tracking the parity of the permutation.
+        let (mut a, mut b, mut c, mut odd) = (i, j, k, false);
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+            odd = !odd;
+        }
+        if b > c {
+            std::mem::swap(&mut b, &mut c);
+            odd = !odd;
+        }
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+            odd = !odd;
+        }
+        let n = self.edges.len();
+        let slot = (a * n + b) * n + c;
+        let s = match self.dets[slot] {
+            Some(s) => s,
+            None => {
+                let s = predicates::wrench_orientation(self.edges[a], self.edges[b], self.edges[c]);
+                self.dets[slot] = Some(s);
+                s
+            }
+        };
+        if odd {
+            s.flip()
+        } else {
+            s
+        }
+    }
+
+    /// Orientation of the dual points `i, j, k` (positive: counter-clockwise).
+    pub(crate) fn orient(&mut self, i: usize, j: usize, k: usize) -> Sign {
+        self.det(i, j, k)
+            .times(self.moments[i])
+            .times(self.moments[j])
+            .times(self.moments[k])
+    }
+
+    /// Whether every dual point lies on one line: the wrenches have rank below 3.
+    pub(crate) fn collinear(&mut self) -> bool {
+        let n = self.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    if self.det(i, j, k) != Sign::Zero {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
+}
+
+/// The outcome of the dual-plane decision, in the terms of Proposition 3.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Decision {
+    /// Conditions (a) and (b) hold: force closure.
+    ForceClosure,
+    /// Condition (a) fails: every dual point has this sign of moment.
+    AllSameSign(Sign),
+    /// Every dual point on one line.
+    Collinear,
+    /// Condition (b) fails: the line through dual points `p`, `q` has the positive ones on
+    /// its closed left side (`positive_left`) or right side, and the negative ones opposite.
+    Separated {
+        p: usize,
+        q: usize,
+        positive_left: bool,
+    },
+}
+
+/// Whether the line through dual points `p`, `q` (both in `own`) has `own` on its closed
+/// left side, `other` on its closed right side, and not every point on it.
+fn line_separates(
+    cfg: &mut DualConfiguration<'_>,
+    p: usize,
+    q: usize,
+    own: &[usize],
+    other: &[usize],
+) -> bool {
+    let mut strict = false;
+    for &x in own {
+        if x == p || x == q {
+            continue;
+        }
+        match cfg.orient(p, q, x) {
+            Sign::Negative => return false,
+            Sign::Positive => strict = true,
+            Sign::Zero => {}
+        }
+    }
+    for &y in other {
+        match cfg.orient(p, q, y) {
+            Sign::Positive => return false,
+            Sign::Negative => strict = true,
+            Sign::Zero => {}
+        }
+    }
+    strict
+}
+
+/// A line through two points of one set that weakly and properly separates the two sets,
+/// if there is one: exactly when `relint conv A` and `relint conv B` are disjoint, given
+/// that `A u B` is not collinear (see the module docs). Returns `(p, q, p_and_q_in_a)`.
+pub(crate) fn separating_line(
+    cfg: &mut DualConfiguration<'_>,
+    a: &[usize],
+    b: &[usize],
+) -> Option<(usize, usize, bool)> {
+    // The smaller set first: for Proposition 3 that is the lone segment, whose line is the
+    // most frequent separator.
+    let order: [(&[usize], &[usize], bool); 2] = if a.len() <= b.len() {
+        [(a, b, true), (b, a, false)]
+    } else {
+        [(b, a, false), (a, b, true)]
+    };
+    for (own, other, own_is_a) in order {
+        for &p in own {
+            for &q in own {
+                if p != q && line_separates(cfg, p, q, own, other) {
+                    return Some((p, q, own_is_a));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// The decision on a configuration whose origin lies on no edge line.
+pub(crate) fn decide(cfg: &mut DualConfiguration<'_>) -> Decision {
+    let n = cfg.len();
+    let positive: Vec<usize> = (0..n)
+        .filter(|&i| cfg.moment(i) == Sign::Positive)
+        .collect();
+    let negative: Vec<usize> = (0..n)
+        .filter(|&i| cfg.moment(i) == Sign::Negative)
+        .collect();
+    debug_assert_eq!(positive.len() + negative.len(), n, "origin on an edge line");
+    if positive.is_empty() {
+        return Decision::AllSameSign(Sign::Negative);
+    }
+    if negative.is_empty() {
+        return Decision::AllSameSign(Sign::Positive);
+    }
+    if let Some((p, q, in_positive)) = separating_line(cfg, &positive, &negative) {
+        return Decision::Separated {
+            p,
+            q,
+            positive_left: in_positive,
+        };
+    }
+    if cfg.collinear() {
+        return Decision::Collinear;
+    }
+    Decision::ForceClosure
+}
+
+/// The external wrench the grasp cannot resist, exactly: a nonzero `c` with `c . w >= 0`
+/// for every primitive wrench `w` (about the coordinate origin), read off a decision that
+/// is not force closure.
+pub(crate) fn unresisted_wrench(
+    cfg: &mut DualConfiguration<'_>,
+    decision: Decision,
+    origin: Point,
+) -> Option<[Dyadic; 3]> {
+    let w = |cfg: &DualConfiguration<'_>, i: usize| predicates::exact_wrench(cfg.edge(i));
+    match decision {
+        Decision::ForceClosure => None,
+        Decision::AllSameSign(s) => {
+            // Every moment about o has sign s: c = s (oy, -ox, 1), since
+            // c . w = s ((c - o) x f) in the original frame.
+            let d = |x: f64| Dyadic::from_f64(x).unwrap_or(Dyadic::ZERO);
+            let c = [d(origin.y), d(-origin.x), d(1.0)];
+            Some(if s == Sign::Negative {
+                c.map(|v| v.neg())
+            } else {
+                c
+            })
+        }
+        Decision::Separated {
+            p,
+            q,
+            positive_left,
+        } => {
+            // c = sigma (w_p x w_q), c . w_k = sigma det[w_p; w_q; w_k] (notes, section 3:
+            // the cross product is frame independent because the origin map is unimodular).
+            let sigma = cfg.moment(p).times(cfg.moment(q));
+            let sigma = if positive_left { sigma } else { sigma.flip() };
+            let c = predicates::exact_cross3(&w(cfg, p), &w(cfg, q));
+            Some(if sigma == Sign::Negative {
+                c.map(|v| v.neg())
+            } else {
+                c
+            })
+        }
+        Decision::Collinear => {
+            // Every wrench lies in one plane through 0: its normal has c . w = 0 for all.
+            let n = cfg.len();
+            let ws: Vec<[Dyadic; 3]> = (0..n).map(|i| w(cfg, i)).collect();
+            for i in 0..n {
+                for j in i + 1..n {
+                    let c = predicates::exact_cross3(&ws[i], &ws[j]);
+                    if c.iter().any(|v| v.sign() != Sign::Zero) {
+                        return Some(c);
+                    }
+                }
+            }
+            // All wrenches parallel: any vector orthogonal to the first.
+            let unit = |k: usize| {
+                let mut e = [Dyadic::ZERO, Dyadic::ZERO, Dyadic::ZERO];
+                e[k] = Dyadic::from_f64(1.0).unwrap_or(Dyadic::ZERO);
+                e
+            };
+            (0..3)
+                .map(|k| predicates::exact_cross3(&ws[0], &unit(k)))
+                .find(|c| c.iter().any(|v| v.sign() != Sign::Zero))
+        }
+    }
+}
+
+/// Strictly positive weights `lambda` with `sum lambda_k w_k = 0`, exactly, for a
+/// configuration that is force closure.
+///
+/// For each edge `j`, `-w_j` lies in the cone of the other wrenches (force closure), hence
+/// (Caratheodory) in the cone of three linearly independent ones; Cramer's rule, scaled by
+/// `|det|`, gives nonnegative dyadic weights with weight `|det| > 0` on `w_j`. The sum over
+/// all `j` is strictly positive everywhere. The triples are found with the cached signs;
+/// only the chosen ones are evaluated exactly.
+pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec<Dyadic>> {
+    let n = cfg.len();
+    let ws: Vec<[Dyadic; 3]> = (0..n)
+        .map(|i| predicates::exact_wrench(cfg.edge(i)))
+        .collect();
+    let mut lambda = vec![Dyadic::ZERO; n];
+    for j in 0..n {
+        let others: Vec<usize> = (0..n).filter(|&i| i != j).collect();
+        let mut found = None;
+        'search: for (x, &a) in others.iter().enumerate() {
+            for (y, &b) in others.iter().enumerate().skip(x + 1) {
+                for &c in others.iter().skip(y + 1) {
+                    let d = cfg.det(a, b, c);
+                    if d == Sign::Zero {
+                        continue;
+                    }
+                    // Cramer: -w_j = alpha w_a + beta w_b + gamma w_c with
+                    // alpha = -det[w_j; w_b; w_c] / D, and so on.
+                    let ok = [cfg.det(j, b, c), cfg.det(a, j, c), cfg.det(a, b, j)]
+                        .iter()
+                        .all(|s| s.times(d) != Sign::Positive);
+                    if ok {
+                        found = Some((a, b, c, d));
+                        break 'search;
+                    }
+                }
+            }
+        }
+        let (a, b, c, d) = found?;
+        let flip = |v: Dyadic| if d == Sign::Negative { v } else { v.neg() };
+        let det_abc = predicates::exact_det3(&ws[a], &ws[b], &ws[c]);
+        let abs_d = if d == Sign::Negative {
+            det_abc.neg()
+        } else {
+            det_abc
+        };
+        let alpha = flip(predicates::exact_det3(&ws[j], &ws[b], &ws[c]));
+        let beta = flip(predicates::exact_det3(&ws[a], &ws[j], &ws[c]));
+        let gamma = flip(predicates::exact_det3(&ws[a], &ws[b], &ws[j]));
+        lambda[j] = &lambda[j] + &abs_d;
+        lambda[a] = &lambda[a] + &alpha;
+        lambda[b] = &lambda[b] + &beta;
+        lambda[c] = &lambda[c] + &gamma;
+    }
+    Some(lambda)
+}

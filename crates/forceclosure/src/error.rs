@@ -1,0 +1,192 @@
+//! Errors for input that does not describe a grasp.
+
+use std::fmt;
+
+/// Which number of a contact (or of the grasp) an error is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Field {
+    /// The x coordinate of the contact point.
+    PointX,
+    /// The y coordinate of the contact point.
+    PointY,
+    /// The x component of the inward normal.
+    NormalX,
+    /// The y component of the inward normal.
+    NormalY,
+    /// The friction coefficient.
+    Mu,
+}
+
+impl Field {
+    /// The column suffix used in CSV files (`p1x` is [`Field::PointX`] of contact 1).
+    pub fn name(self) -> &'static str {
+        match self {
+            Field::PointX => "px",
+            Field::PointY => "py",
+            Field::NormalX => "nx",
+            Field::NormalY => "ny",
+            Field::Mu => "mu",
+        }
+    }
+
+    /// The column name for contact `number` (1-based) in the data-set layout:
+    /// `p2x`, `n3y`, or `mu`.
+    pub fn column(self, number: Option<usize>) -> String {
+        match (self, number) {
+            (Field::Mu, None) => "mu".to_string(),
+            (Field::Mu, Some(i)) => format!("mu{i}"),
+            (f, Some(i)) => {
+                let n = f.name();
+                format!("{}{}{}", &n[..1], i, &n[1..])
+            }
+            (f, None) => f.name().to_string(),
+        }
+    }
+}
+
+impl fmt::Display for Field {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Field::PointX => "point x",
+            Field::PointY => "point y",
+            Field::NormalX => "normal x",
+            Field::NormalY => "normal y",
+            Field::Mu => "friction coefficient mu",
+        })
+    }
+}
+
+/// Where an error was found: a contact (1-based, as in the columns `p1x`, `p2x`, `p3x`)
+/// or the grasp as a whole.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Location {
+    /// The 1-based contact number, or `None` for a grasp-wide value such as a shared `mu`.
+    pub contact: Option<usize>,
+    /// The offending field.
+    pub field: Field,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.contact {
+            Some(i) => write!(
+                f,
+                "contact {i}, {} ({})",
+                self.field,
+                self.field.column(Some(i))
+            ),
+            None => write!(f, "{} ({})", self.field, self.field.column(None)),
+        }
+    }
+}
+
+/// Why a contact, friction coefficient or grasp was rejected.
+///
+/// Every variant names the contact and the field, so the input can be fixed. These are the
+/// only ways the library rejects input: every value that passes validation gets an exact
+/// verdict.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum InputError {
+    /// A number is NaN. Replace it by a finite value.
+    #[error("{at}: is NaN")]
+    NotANumber {
+        /// Where.
+        at: Location,
+    },
+    /// A number is `+inf` or `-inf`. Every finite `f64`, however large, is accepted.
+    #[error("{at}: is infinite ({value})")]
+    Infinite {
+        /// Where.
+        at: Location,
+        /// The infinite value.
+        value: f64,
+    },
+    /// Both components of a normal are zero (of either sign): the contact has no
+    /// direction. A normal of any nonzero length is accepted.
+    #[error("contact {}: the normal is zero (nx = {nx:?}, ny = {ny:?}); give the inward normal direction", .contact.map_or("?".to_string(), |c| c.to_string()))]
+    ZeroNormal {
+        /// The 1-based contact number, if known.
+        contact: Option<usize>,
+        /// The x component as given.
+        nx: f64,
+        /// The y component as given.
+        ny: f64,
+    },
+    /// A friction coefficient is negative. Use `mu >= 0`; `-0.0` is accepted as zero.
+    #[error("{at}: is negative ({value:?}); friction coefficients must be >= 0")]
+    NegativeFriction {
+        /// Where.
+        at: Location,
+        /// The negative value.
+        value: f64,
+    },
+    /// A grasp was given a number of contacts the called function does not take.
+    #[error("expected {expected} contacts, got {got}")]
+    ContactCount {
+        /// What the function takes, in words (`"3"`, `"at least 2"`).
+        expected: &'static str,
+        /// How many were given.
+        got: usize,
+    },
+}
+
+impl InputError {
+    /// The same error, attributed to contact `number` (1-based).
+    pub(crate) fn at_contact(self, number: usize) -> InputError {
+        let relocate = |at: Location| Location {
+            contact: Some(number),
+            ..at
+        };
+        match self {
+            InputError::NotANumber { at } => InputError::NotANumber { at: relocate(at) },
+            InputError::Infinite { at, value } => InputError::Infinite {
+                at: relocate(at),
+                value,
+            },
+            InputError::ZeroNormal { nx, ny, .. } => InputError::ZeroNormal {
+                contact: Some(number),
+                nx,
+                ny,
+            },
+            InputError::NegativeFriction { at, value } => InputError::NegativeFriction {
+                at: relocate(at),
+                value,
+            },
+            other => other,
+        }
+    }
+
+    /// The location of the error, when it is about one field.
+    pub fn location(&self) -> Option<Location> {
+        match self {
+            InputError::NotANumber { at }
+            | InputError::Infinite { at, .. }
+            | InputError::NegativeFriction { at, .. } => Some(*at),
+            _ => None,
+        }
+    }
+}
+
+/// Checks that `value` is finite, naming `at` if it is not.
+///
+/// This is the check every constructor applies; it is public so that readers of other
+/// formats can validate in the same words.
+///
+/// ```
+/// use forceclosure::{validate_finite, Field, Location};
+/// let at = Location { contact: Some(2), field: Field::NormalY };
+/// assert!(validate_finite(1.5, at).is_ok());
+/// let e = validate_finite(f64::NAN, at).unwrap_err();
+/// assert_eq!(e.to_string(), "contact 2, normal y (n2y): is NaN");
+/// ```
+pub fn validate_finite(value: f64, at: Location) -> Result<f64, InputError> {
+    if value.is_nan() {
+        Err(InputError::NotANumber { at })
+    } else if value.is_infinite() {
+        Err(InputError::Infinite { at, value })
+    } else {
+        Ok(value)
+    }
+}

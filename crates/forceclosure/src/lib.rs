@@ -1,0 +1,72 @@
+//! # forceclosure
+//!
+//! Exact planar force-closure tests for frictional fingertip grasps, built on the
+//! dual-plane method of *Geometric Reformulation of 3-Fingered Force-Closure Condition*.
+//!
+//! A grasp is **force closure** when its contacts can resist every external wrench: the
+//! conic hull of the primitive wrenches `(ex, ey, c x e)` of the friction-cone edges
+//! `e = n +- mu perp(n)` is all of `R^3`.
+//!
+//! ```
+//! use forceclosure::{analyze, is_force_closure, Grasp};
+//! // mu, then x, y, nx, ny per contact: three fingers on a triangle's edges.
+//! let g = Grasp::from_values(0.3, [[0.0, -1.0, 0.0, 1.0], [1.0, 1.0, -1.0, -1.0], [-1.0, 1.0, 1.0, -1.0]])?;
+//! assert!(is_force_closure(&g));
+//! println!("{:?}", analyze(&g).condition); // Holds
+//! # Ok::<(), forceclosure::InputError>(())
+//! ```
+//!
+//! ## The exactness contract
+//!
+//! Inputs are `f64` values; the verdict is the one exact real arithmetic gives on those
+//! exact values. No epsilon or tolerance enters any decision. Every sign is that of a
+//! polynomial in the inputs (degree at most 7, see [`predicates`]), evaluated in floating
+//! point with a proven error bound and, when the bound cannot certify it, in exact dyadic
+//! arithmetic. Subnormal, huge and exactly degenerate inputs all get exact verdicts.
+//! NaN, infinities, zero normals and negative `mu` are rejected by the constructors with an
+//! [`InputError`] naming the contact and the field; nothing panics.
+//!
+//! Force closure is the *strict* (non-marginal) case: a grasp whose only equilibria use
+//! forces on cone edges, or whose force lines meet only at a segment endpoint, is not
+//! force closure.
+//!
+//! ## The paper, part by part
+//!
+//! | paper | here |
+//! |---|---|
+//! | Definition 4, dual point of a line | [`dual::DualPoint`] |
+//! | Lemma 2, a cone as a dual segment | [`dual::DualSegment::of_cone`] |
+//! | Lemma 3, concurrent positively spanning forces | [`analysis::Equilibrium`] (the witness is such a triple) |
+//! | Proposition 3, the test | [`analyze`], [`analysis::Method::Proposition3`] |
+//! | Section IV-C, polygon against segment | `closure::separating_line` (orientation tests only) |
+//! | Section V, moving the origin | [`origin::section_v`], [`origin::SectionV`] |
+//!
+//! Past the paper: cones containing the origin, wide cones (`atan(mu) >= pi/6`), edge
+//! lines through the origin, `mu = 0` and every degenerate placement are decided by the
+//! sign-split generalisation of the design notes (section 5), which is also what the fast
+//! [`is_force_closure`] runs. [`reference::salisbury_roth`] is an independent exact
+//! brute-force check.
+//!
+//! ## References
+//!
+//! * The paper in `shared/paper/`: Definition 4, Lemmas 2 and 3, Proposition 3, Section V.
+//! * J. K. Salisbury and B. Roth, *Kinematic and force analysis of articulated hands*, 1983.
+//! * J. R. Shewchuk, *Adaptive Precision Floating-Point Arithmetic and Fast Robust
+//!   Geometric Predicates*, 1997; N. J. Higham, *Accuracy and Stability of Numerical
+//!   Algorithms*, 2002 (the filter's error bound).
+//! * V.-D. Nguyen, *Constructing force-closure grasps*, 1988; J. Ponce and B. Faverjon,
+//!   1995; J.-W. Li, H. Liu and H.-G. Cai, 2003.
+#![deny(missing_docs)]
+
+pub mod analysis;
+mod closure;
+pub mod contact;
+pub mod dual;
+pub mod error;
+pub mod origin;
+pub mod predicates;
+pub mod reference;
+
+pub use analysis::{analyze, analyze_cones, is_force_closure, is_force_closure_cones, Analysis};
+pub use contact::{Contact, Friction, FrictionCone, Grasp, Point, Side};
+pub use error::{validate_finite, Field, InputError, Location};

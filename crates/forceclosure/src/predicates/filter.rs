@@ -1,0 +1,156 @@
+//! The floating-point filter: an `f64` evaluation that knows its own error bound.
+//!
+//! # The bound
+//!
+//! A polynomial is evaluated as an expression tree of `+`, `-` and `*` on the raw inputs.
+//! Alongside the value `v` the filter evaluates the *magnitude* `m`: the same tree on the
+//! absolute values of the leaves with every `-` replaced by `+`. If no operation
+//! underflows or overflows, each operation rounds with a relative error of at most
+//! `u = 2^-53`, and expanding the tree into monomials shows that each monomial picks up at
+//! most `k` rounding factors, `k` being the depth of the tree. Hence (Higham, *Accuracy and
+//! Stability of Numerical Algorithms*, 2nd ed., Lemma 3.1 and section 3.1; the same argument
+//! as Shewchuk's static filters in *Adaptive Precision Floating-Point Arithmetic and Fast
+//! Robust Geometric Predicates*, 1997):
+//!
+//! ```text
+//! |v_computed - v_exact| <= gamma_k * m_exact,   gamma_k = k u / (1 - k u),
+//! m_exact <= m_computed / (1 - u)^k.
+//! ```
+//!
+//! So `|v| > (k + 1) u m` (the product rounded too) certifies the sign for `k <= 16`, and
+//! `v = m = 0` certifies an exact zero (every monomial is zero). Anything else is left to
+//! exact arithmetic.
+//!
+//! # Underflow and overflow
+//!
+//! The rounding model fails when a product underflows. The filter therefore accepts only
+//! leaves that are zero or have magnitude in `[2^-64, 2^64]`: a nonzero float of magnitude
+//! at least `2^-j` is a multiple of `2^-(j+52)`, so tracing the deepest predicate here (a
+//! 3x3 determinant of wrenches, degree 7) shows every nonzero intermediate stays above
+//! `2^-900`, and every magnitude below `2^450`. A leaf outside that range marks the whole
+//! evaluation as uncertain and the exact path decides.
+
+use super::Ring;
+
+/// Largest exponent magnitude of a leaf the filter accepts.
+const LEAF_EXPONENT_LIMIT: i32 = 64;
+/// Depth marking an evaluation the filter must not decide.
+const POISONED: u32 = 1 << 20;
+/// Deepest tree whose bound `(k + 1) u` is proven above.
+const MAX_CERTIFIED_DEPTH: u32 = 16;
+/// Unit roundoff of `f64`.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// An `f64` value with its magnitude and the depth of the tree that produced it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounded {
+    value: f64,
+    magnitude: f64,
+    depth: u32,
+}
+
+impl Bounded {
+    /// The sign of the exact value, if the error bound certifies it.
+    #[inline]
+    pub(crate) fn certified_sign(self) -> Option<super::Sign> {
+        use super::Sign;
+        if self.depth > MAX_CERTIFIED_DEPTH || !self.magnitude.is_finite() {
+            return None;
+        }
+        if self.magnitude == 0.0 {
+            return Some(Sign::Zero);
+        }
+        let bound = (self.depth as f64 + 1.0) * U * self.magnitude;
+        if self.value > bound {
+            Some(Sign::Positive)
+        } else if self.value < -bound {
+            Some(Sign::Negative)
+        } else {
+            None
+        }
+    }
+
+    /// The computed value (rounded; meaningful only with its bound).
+    #[inline]
+    pub(crate) fn value(self) -> f64 {
+        self.value
+    }
+}
+
+#[inline]
+fn leaf_in_range(x: f64) -> bool {
+    let a = x.abs();
+    a == 0.0
+        || (a >= f64::powi(2.0, -LEAF_EXPONENT_LIMIT) && a <= f64::powi(2.0, LEAF_EXPONENT_LIMIT))
+}
+
+impl Ring for Bounded {
+    #[inline]
+    fn leaf(x: f64) -> Self {
+        Bounded {
+            value: x,
+            magnitude: x.abs(),
+            depth: if leaf_in_range(x) { 0 } else { POISONED },
+        }
+    }
+
+    #[inline]
+    fn add(&self, o: &Self) -> Self {
+        Bounded {
+            value: self.value + o.value,
+            magnitude: self.magnitude + o.magnitude,
+            depth: self.depth.max(o.depth) + 1,
+        }
+    }
+
+    #[inline]
+    fn sub(&self, o: &Self) -> Self {
+        Bounded {
+            value: self.value - o.value,
+            magnitude: self.magnitude + o.magnitude,
+            depth: self.depth.max(o.depth) + 1,
+        }
+    }
+
+    #[inline]
+    fn mul(&self, o: &Self) -> Self {
+        Bounded {
+            value: self.value * o.value,
+            magnitude: self.magnitude * o.magnitude,
+            depth: self.depth.max(o.depth) + 1,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::Sign;
+    use super::*;
+
+    #[test]
+    fn certifies_clear_signs_and_exact_zeros() {
+        let a = Bounded::leaf(3.0)
+            .mul(&Bounded::leaf(2.0))
+            .sub(&Bounded::leaf(5.0));
+        assert_eq!(a.certified_sign(), Some(Sign::Positive));
+        let z = Bounded::leaf(0.0).mul(&Bounded::leaf(7.0));
+        assert_eq!(z.certified_sign(), Some(Sign::Zero));
+    }
+
+    #[test]
+    fn refuses_cancellation_it_cannot_bound() {
+        // 0.1 * 0.1 - 0.01 is about 1.7e-19 exactly but computes as ~1.7e-18 or 0.
+        let c = Bounded::leaf(0.1)
+            .mul(&Bounded::leaf(0.1))
+            .sub(&Bounded::leaf(0.01));
+        assert_eq!(c.certified_sign(), None);
+    }
+
+    #[test]
+    fn refuses_leaves_out_of_range() {
+        let t = Bounded::leaf(5e-324).mul(&Bounded::leaf(5e-324));
+        assert_eq!(t.certified_sign(), None);
+        let h = Bounded::leaf(1e300).mul(&Bounded::leaf(1.0));
+        assert_eq!(h.certified_sign(), None);
+    }
+}

@@ -1,0 +1,308 @@
+//! Exact predicates: every sign the method needs, as a polynomial in the raw inputs.
+//!
+//! This module is the only place that knows about floating-point error. Everything else
+//! asks it for signs and reads like the paper.
+//!
+//! Each predicate is the sign of one polynomial in the input numbers `x, y, nx, ny, mu`
+//! (and the coordinates of a reference origin or direction where one is involved):
+//!
+//! | predicate | polynomial | degree |
+//! |---|---|---|
+//! | [`moment_sign`] | `tau = (c - o) x e`, `e = n +- mu perp(n)` | 3 |
+//! | [`edge_cross_sign`] | `e_a x e_b` | 4 |
+//! | [`direction_side`] | `e x v` for a given direction `v` | 3 |
+//! | [`wrench_orientation`] | `det[w_a; w_b; w_c]`, `w = (ex, ey, c x e)` | 7 |
+//!
+//! The polynomials are written once, generically over a [`Ring`], and evaluated twice at
+//! most: first with [`filter::Bounded`], an `f64` evaluation carrying a proven error bound
+//! (see the `filter` module docs), and, only when that bound cannot certify the sign, in
+//! exact dyadic arithmetic ([`Dyadic`]) on the exact input values. Rounding the wrenches
+//! first and calling an exact orientation predicate on them would *not* be exact on the
+//! inputs; evaluating the whole polynomial is.
+//!
+//! Orientation conventions, fixed here once: `a x b = ax*by - ay*bx`; a positive
+//! [`wrench_orientation`] means `det[w_a; w_b; w_c] > 0` with the wrenches as rows.
+
+mod exact;
+pub(crate) mod filter;
+
+pub use exact::Dyadic;
+
+use crate::contact::{FrictionCone, Point, Side};
+use filter::Bounded;
+use std::cell::Cell;
+
+/// The sign of an exact real number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Sign {
+    /// Strictly below zero.
+    Negative,
+    /// Exactly zero.
+    Zero,
+    /// Strictly above zero.
+    Positive,
+}
+
+impl Sign {
+    /// `-1`, `0` or `1`.
+    pub fn as_i8(self) -> i8 {
+        match self {
+            Sign::Negative => -1,
+            Sign::Zero => 0,
+            Sign::Positive => 1,
+        }
+    }
+
+    /// The sign of the product.
+    #[must_use]
+    pub fn times(self, other: Sign) -> Sign {
+        match self.as_i8() * other.as_i8() {
+            1 => Sign::Positive,
+            -1 => Sign::Negative,
+            _ => Sign::Zero,
+        }
+    }
+
+    /// The opposite sign.
+    #[must_use]
+    pub fn flip(self) -> Sign {
+        self.times(Sign::Negative)
+    }
+}
+
+/// One edge of one friction cone: the argument of most predicates.
+#[derive(Clone, Copy, Debug)]
+pub struct ConeEdge<'a> {
+    /// The cone.
+    pub cone: &'a FrictionCone,
+    /// Which of its two edges.
+    pub side: Side,
+}
+
+/// Arithmetic the predicate polynomials are written in: `f64` with an error bound, or
+/// exact dyadic rationals.
+pub(crate) trait Ring: Sized {
+    fn leaf(x: f64) -> Self;
+    fn add(&self, o: &Self) -> Self;
+    fn sub(&self, o: &Self) -> Self;
+    fn mul(&self, o: &Self) -> Self;
+}
+
+thread_local! {
+    static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+/// How many predicate evaluations on this thread the filter could not decide and exact
+/// arithmetic did, since the thread started. Read it before and after a call to see
+/// whether that call needed the exact path.
+///
+/// ```
+/// use forceclosure::{predicates, Grasp};
+/// let g = Grasp::from_values(0.5, [[1.0, 0.0, -1.0, 0.0], [-1.0, 1.0, 1.0, -1.0], [-1.0, -1.0, 1.0, 1.0]])?;
+/// let before = predicates::exact_evaluations();
+/// forceclosure::is_force_closure(&g);
+/// assert_eq!(predicates::exact_evaluations(), before); // small integers: the filter decides
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn exact_evaluations() -> u64 {
+    EXACT_EVALUATIONS.with(Cell::get)
+}
+
+/// Sign of `poly` evaluated exactly: the filter first, the dyadic path when it cannot tell.
+macro_rules! exact_sign {
+    ($poly:ident ( $($arg:expr),* )) => {{
+        match $poly::<Bounded>($($arg),*).certified_sign() {
+            Some(s) => s,
+            None => {
+                EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
+                $poly::<Dyadic>($($arg),*).sign()
+            }
+        }
+    }};
+}
+
+// ----- The polynomials, written once. -------------------------------------------------
+
+/// Edge `n +- mu perp(n)`: degree 2.
+#[inline]
+fn edge<T: Ring>(e: ConeEdge<'_>) -> [T; 2] {
+    let n = e.cone.contact().normal();
+    let (nx, ny, mu) = (T::leaf(n.x), T::leaf(n.y), T::leaf(e.cone.mu()));
+    let (mny, mnx) = (mu.mul(&ny), mu.mul(&nx));
+    match e.side {
+        Side::Plus => [nx.sub(&mny), ny.add(&mnx)],
+        Side::Minus => [nx.add(&mny), ny.sub(&mnx)],
+    }
+}
+
+/// `a x b` for planar vectors.
+#[inline]
+fn cross2<T: Ring>(a: &[T; 2], b: &[T; 2]) -> T {
+    a[0].mul(&b[1]).sub(&a[1].mul(&b[0]))
+}
+
+/// Primitive wrench `(ex, ey, c x e)` about the coordinate origin: degrees (2, 2, 3).
+#[inline]
+fn wrench<T: Ring>(e: ConeEdge<'_>) -> [T; 3] {
+    let c = e.cone.contact().point();
+    let [ex, ey] = edge::<T>(e);
+    let tau = T::leaf(c.x).mul(&ey).sub(&T::leaf(c.y).mul(&ex));
+    [ex, ey, tau]
+}
+
+/// Moment `(c - o) x e` of an edge about the point `o`: degree 3 in `c, n, mu`.
+#[inline]
+fn moment<T: Ring>(e: ConeEdge<'_>, o: Point) -> T {
+    let c = e.cone.contact().point();
+    let r = [
+        T::leaf(c.x).sub(&T::leaf(o.x)),
+        T::leaf(c.y).sub(&T::leaf(o.y)),
+    ];
+    cross2(&r, &edge::<T>(e))
+}
+
+#[inline]
+fn edge_cross<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>) -> T {
+    cross2(&edge::<T>(a), &edge::<T>(b))
+}
+
+#[inline]
+fn edge_cross_direction<T: Ring>(a: ConeEdge<'_>, v: Point) -> T {
+    cross2(&edge::<T>(a), &[T::leaf(v.x), T::leaf(v.y)])
+}
+
+/// `det[a; b; c]` by cofactors along the first row.
+#[inline]
+fn det3<T: Ring>(a: &[T; 3], b: &[T; 3], c: &[T; 3]) -> T {
+    let m0 = b[1].mul(&c[2]).sub(&b[2].mul(&c[1]));
+    let m1 = b[0].mul(&c[2]).sub(&b[2].mul(&c[0]));
+    let m2 = b[0].mul(&c[1]).sub(&b[1].mul(&c[0]));
+    a[0].mul(&m0).sub(&a[1].mul(&m1)).add(&a[2].mul(&m2))
+}
+
+#[inline]
+fn wrench_det<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
+    det3(&wrench::<T>(a), &wrench::<T>(b), &wrench::<T>(c))
+}
+
+// ----- The predicates. -----------------------------------------------------------------
+
+/// Sign of the moment of an edge about `origin`: `tau = (c - o) x e` (degree 3).
+///
+/// This is the paper's *sign of moment* (Section IV): positive when the force turns
+/// counter-clockwise about `o`. Zero exactly when the edge's line of action passes through
+/// `o`, the case Lemma 2 excludes.
+///
+/// ```
+/// use forceclosure::{predicates::{moment_sign, ConeEdge, Sign}, Contact, Friction, FrictionCone, Point, Side};
+/// let cone = FrictionCone::new(Contact::new([1.0, 0.0], [0.0, 1.0])?, Friction::new(0.5)?);
+/// let e = ConeEdge { cone: &cone, side: Side::Plus };
+/// assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn moment_sign(edge: ConeEdge<'_>, origin: Point) -> Sign {
+    exact_sign!(moment(edge, origin))
+}
+
+/// Sign of `e_a x e_b` for two cone edges (degree 4): the order of their directions.
+pub fn edge_cross_sign(a: ConeEdge<'_>, b: ConeEdge<'_>) -> Sign {
+    exact_sign!(edge_cross(a, b))
+}
+
+/// Sign of `e x v` for a cone edge and a given direction `v` (degree 3).
+pub fn direction_side(edge: ConeEdge<'_>, v: Point) -> Sign {
+    exact_sign!(edge_cross_direction(edge, v))
+}
+
+/// Sign of `det[w_a; w_b; w_c]` for three primitive edge wrenches (degree 7).
+///
+/// The determinant does not depend on the reference origin (moving the origin is a
+/// unimodular map of wrench space, notes section 3), so this predicate takes none. The
+/// orientation of the three *dual points* about an origin `o` is this sign times the three
+/// signs of moment about `o`.
+pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> Sign {
+    exact_sign!(wrench_det(a, b, c))
+}
+
+/// The primitive wrench of an edge about the coordinate origin, exactly.
+pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
+    wrench::<Dyadic>(edge)
+}
+
+/// The exact edge direction `n +- mu perp(n)`.
+pub fn exact_edge(edge: ConeEdge<'_>) -> [Dyadic; 2] {
+    self::edge::<Dyadic>(edge)
+}
+
+/// `det[a; b; c]` of exact 3-vectors.
+pub fn exact_det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
+    det3(a, b, c)
+}
+
+/// The cross product `a x b` of exact 3-vectors.
+pub fn exact_cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
+    [
+        a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
+        a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
+        a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
+    ]
+}
+
+/// The dot product of exact 3-vectors.
+pub fn exact_dot3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> Dyadic {
+    a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]))
+}
+
+/// `f64` approximation of the primitive wrench, for display.
+pub fn approximate_wrench(edge: ConeEdge<'_>) -> [f64; 3] {
+    wrench::<Bounded>(edge).map(Bounded::value)
+}
+
+/// `f64` approximation of the moment about `origin`, for display.
+pub fn approximate_moment(edge: ConeEdge<'_>, origin: Point) -> f64 {
+    moment::<Bounded>(edge, origin).value()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{Contact, Friction};
+
+    fn cone(x: f64, y: f64, nx: f64, ny: f64, mu: f64) -> FrictionCone {
+        FrictionCone::new(
+            Contact::new([x, y], [nx, ny]).unwrap(),
+            Friction::new(mu).unwrap(),
+        )
+    }
+
+    #[test]
+    fn moment_is_exact_where_float_cancels() {
+        // c = (1e-30 + 1, 1), n = (1, 1), mu = 0: tau = cx - cy = 1e-30-ish, but
+        // 1 + 1e-30 rounds to 1 in f64: the f64 input is exactly (1, 1), tau exactly 0.
+        let k = cone(1.0 + 1e-30, 1.0, 1.0, 1.0, 0.0);
+        let e = ConeEdge {
+            cone: &k,
+            side: Side::Plus,
+        };
+        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Zero);
+        // The next float above 1 gives a positive moment of 2^-52, certified.
+        let k = cone(1.0 + f64::EPSILON, 1.0, 1.0, 1.0, 0.0);
+        let e = ConeEdge {
+            cone: &k,
+            side: Side::Plus,
+        };
+        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
+    }
+
+    #[test]
+    fn subnormal_and_huge_inputs_fall_through_to_exact() {
+        let k = cone(5e-324, 0.0, 0.0, 1e300, 0.0);
+        let e = ConeEdge {
+            cone: &k,
+            side: Side::Plus,
+        };
+        let before = exact_evaluations();
+        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
+        assert_eq!(exact_evaluations(), before + 1);
+    }
+}
