@@ -3,8 +3,8 @@
 //! Force closure holds iff the primitive wrenches positively span `R^3` (Salisbury and
 //! Roth, 1983: the origin strictly inside their convex hull). This module decides that
 //! with no dual plane, no filter and no shared arithmetic: every number is an exact
-//! [`num_rational::BigRational`] built from the `f64` inputs, a different big-number crate
-//! from the one the predicates fall back to.
+//! [`Exact`] dyadic over `num_bigint`, a different big-number crate from the one the
+//! predicates fall back to, with its own code.
 //!
 //! If the wrenches have rank 3 their dual cone `D = {c : c . w >= 0 for all w}` is pointed,
 //! so `D != {0}` iff it has an extreme ray, and every extreme ray is parallel to
@@ -14,30 +14,141 @@
 
 use crate::contact::FrictionCone;
 use num_bigint::BigInt;
-use num_rational::BigRational;
 use num_traits::{Signed, Zero};
+use std::cmp::Ordering;
+use std::ops::{Add, Mul, Neg, Sub};
 
-type Q = BigRational;
-type Vec3 = [Q; 3];
+/// An exact number of the reference: `mantissa * 2^exponent` over `num_bigint`, written
+/// separately from the predicates' [`crate::predicates::Dyadic`] so that the two share no
+/// arithmetic code.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Exact {
+    /// The integer mantissa.
+    pub mantissa: BigInt,
+    /// The power-of-two exponent.
+    pub exponent: i64,
+}
 
-fn q(x: f64) -> Q {
-    // Validated inputs are finite, so the conversion is exact and total.
-    BigRational::from_float(x).unwrap_or_else(|| Q::from_integer(BigInt::zero()))
+impl Exact {
+    /// The exact value of a finite `f64` (zero for a non-finite one, which validated input
+    /// never holds).
+    pub fn from_f64(x: f64) -> Exact {
+        if !x.is_finite() || x == 0.0 {
+            return Exact::zero_value();
+        }
+        // frexp by hand: x = m * 2^e with |m| < 2^53.
+        let bits = x.to_bits();
+        let exp_bits = ((bits >> 52) & 0x7ff) as i64;
+        let frac = (bits & ((1u64 << 52) - 1)) as i64;
+        let (m, e) = if exp_bits == 0 {
+            (frac, -1074)
+        } else {
+            (frac | (1i64 << 52), exp_bits - 1075)
+        };
+        let m = if x < 0.0 { -m } else { m };
+        Exact {
+            mantissa: BigInt::from(m),
+            exponent: e,
+        }
+    }
+
+    fn zero_value() -> Exact {
+        Exact {
+            mantissa: BigInt::zero(),
+            exponent: 0,
+        }
+    }
+
+    /// `-1`, `0` or `1`.
+    pub fn signum(&self) -> i32 {
+        if self.mantissa.is_positive() {
+            1
+        } else if self.mantissa.is_negative() {
+            -1
+        } else {
+            0
+        }
+    }
+}
+
+impl Add for &Exact {
+    type Output = Exact;
+    fn add(self, o: &Exact) -> Exact {
+        if self.mantissa.is_zero() {
+            return o.clone();
+        }
+        if o.mantissa.is_zero() {
+            return self.clone();
+        }
+        let (a, b, e) = match self.exponent.cmp(&o.exponent) {
+            Ordering::Greater => (
+                &self.mantissa << (self.exponent - o.exponent) as usize,
+                o.mantissa.clone(),
+                o.exponent,
+            ),
+            Ordering::Less => (
+                self.mantissa.clone(),
+                &o.mantissa << (o.exponent - self.exponent) as usize,
+                self.exponent,
+            ),
+            Ordering::Equal => (self.mantissa.clone(), o.mantissa.clone(), self.exponent),
+        };
+        Exact {
+            mantissa: a + b,
+            exponent: e,
+        }
+    }
+}
+
+impl Neg for &Exact {
+    type Output = Exact;
+    fn neg(self) -> Exact {
+        Exact {
+            mantissa: -&self.mantissa,
+            exponent: self.exponent,
+        }
+    }
+}
+
+impl Sub for &Exact {
+    type Output = Exact;
+    fn sub(self, o: &Exact) -> Exact {
+        self + &(-o)
+    }
+}
+
+impl Mul for &Exact {
+    type Output = Exact;
+    fn mul(self, o: &Exact) -> Exact {
+        Exact {
+            mantissa: &self.mantissa * &o.mantissa,
+            exponent: self.exponent + o.exponent,
+        }
+    }
+}
+
+type Vec3 = [Exact; 3];
+
+fn q(x: f64) -> Exact {
+    Exact::from_f64(x)
 }
 
 /// The primitive wrenches `(ex, ey, c x e)` of every edge, exactly, in the order `e+`, `e-`
 /// per contact.
-pub fn wrenches(cones: &[FrictionCone]) -> Vec<Vec3> {
+pub fn wrenches(cones: &[FrictionCone]) -> Vec<[Exact; 3]> {
     let mut out = Vec::with_capacity(2 * cones.len());
     for k in cones {
         let (c, n, mu) = (k.contact().point(), k.contact().normal(), q(k.mu()));
         let (nx, ny, x, y) = (q(n.x), q(n.y), q(c.x), q(c.y));
         for s in [1i32, -1] {
-            let s = Q::from_integer(BigInt::from(s));
             // e = n + s mu perp(n), perp(n) = (-ny, nx).
-            let ex = &nx - &s * &mu * &ny;
-            let ey = &ny + &s * &mu * &nx;
-            let tau = &x * &ey - &y * &ex;
+            let (mny, mnx) = (&mu * &ny, &mu * &nx);
+            let (ex, ey) = if s > 0 {
+                (&nx - &mny, &ny + &mnx)
+            } else {
+                (&nx + &mny, &ny - &mnx)
+            };
+            let tau = &(&x * &ey) - &(&y * &ex);
             out.push([ex, ey, tau]);
         }
     }
@@ -46,30 +157,36 @@ pub fn wrenches(cones: &[FrictionCone]) -> Vec<Vec3> {
 
 fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
     [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
+        &(&a[1] * &b[2]) - &(&a[2] * &b[1]),
+        &(&a[2] * &b[0]) - &(&a[0] * &b[2]),
+        &(&a[0] * &b[1]) - &(&a[1] * &b[0]),
     ]
 }
 
-fn dot(a: &Vec3, b: &Vec3) -> Q {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
+/// The dot product.
+pub fn dot(a: &Vec3, b: &Vec3) -> Exact {
+    &(&(&a[0] * &b[0]) + &(&a[1] * &b[1])) + &(&a[2] * &b[2])
 }
 
 /// Whether the wrenches `ws` positively span `R^3`, by the brute force above.
-pub fn positively_span(ws: &[Vec3]) -> bool {
+pub fn positively_span(ws: &[[Exact; 3]]) -> bool {
     let mut rank3 = false;
     for i in 0..ws.len() {
         for j in i + 1..ws.len() {
             let c = cross(&ws[i], &ws[j]);
-            if c.iter().all(Zero::is_zero) {
+            if c.iter().all(|v| v.signum() == 0) {
                 continue;
             }
             let (mut pos, mut neg) = (false, false);
             for w in ws {
-                let d = dot(&c, w);
-                pos |= d.is_positive();
-                neg |= d.is_negative();
+                match dot(&c, w).signum() {
+                    1 => pos = true,
+                    -1 => neg = true,
+                    _ => {}
+                }
+                if pos && neg {
+                    break;
+                }
             }
             if !(pos && neg) {
                 return false;

@@ -2,12 +2,13 @@
 //! the reference's rational arithmetic (never the predicates' own).
 #![allow(dead_code)]
 
+pub mod gen;
+
 use forceclosure::analysis::{Analysis, Witness};
 use forceclosure::predicates::Dyadic;
-use forceclosure::{reference, FrictionCone};
+use forceclosure::reference::{self, Exact};
+use forceclosure::FrictionCone;
 use num_bigint::BigInt;
-use num_rational::BigRational;
-use num_traits::{One, Signed, Zero};
 
 pub const DATASET: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -52,21 +53,16 @@ pub fn read_dataset_rows(path: &str) -> Option<Vec<Row>> {
     Some(out)
 }
 
-pub fn rational(d: &Dyadic) -> BigRational {
-    let m: BigInt = d.mantissa().to_string().parse().expect("integer");
-    let two = BigRational::from_integer(BigInt::from(2));
-    let e = d.exponent();
-    let mut scale = BigRational::one();
-    let p = num_traits::pow(two, e.unsigned_abs() as usize);
-    if e >= 0 {
-        scale = p;
-    } else {
-        scale /= p;
+/// The predicates' exact value in the reference's own number type.
+pub fn exact(d: &Dyadic) -> Exact {
+    Exact {
+        mantissa: d.mantissa().to_string().parse::<BigInt>().expect("integer"),
+        exponent: d.exponent(),
     }
-    BigRational::from_integer(m) * scale
 }
 
-/// Checks the witness of an analysis exactly, in rationals, against the reference wrenches.
+/// Checks the witness of an analysis exactly, in the reference's arithmetic, against the
+/// reference's own wrenches.
 pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String> {
     let ws = reference::wrenches(cones);
     match &a.witness {
@@ -74,16 +70,19 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
             if !a.force_closure {
                 return Err("equilibrium witness for a grasp that is not force closure".into());
             }
-            let l: Vec<BigRational> = eq.exact_weights().iter().map(rational).collect();
+            let l: Vec<Exact> = eq.exact_weights().iter().map(exact).collect();
             if l.len() != ws.len() {
                 return Err(format!("{} weights for {} wrenches", l.len(), ws.len()));
             }
-            if let Some(i) = l.iter().position(|x| !x.is_positive()) {
+            if let Some(i) = l.iter().position(|x| x.signum() <= 0) {
                 return Err(format!("weight {i} is not strictly positive"));
             }
             for axis in 0..3 {
-                let s: BigRational = l.iter().zip(&ws).map(|(x, w)| x * &w[axis]).sum();
-                if !s.is_zero() {
+                let s = l
+                    .iter()
+                    .zip(&ws)
+                    .fold(Exact::from_f64(0.0), |acc, (x, w)| &acc + &(x * &w[axis]));
+                if s.signum() != 0 {
                     return Err(format!("weighted wrench sum has nonzero component {axis}"));
                 }
             }
@@ -93,13 +92,12 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
             if a.force_closure {
                 return Err("unresisted wrench for a force-closure grasp".into());
             }
-            let c: Vec<BigRational> = u.exact().iter().map(rational).collect();
-            if c.iter().all(Zero::is_zero) {
+            let c: [Exact; 3] = [0, 1, 2].map(|i| exact(&u.exact()[i]));
+            if c.iter().all(|v| v.signum() == 0) {
                 return Err("zero unresisted wrench".into());
             }
             for (k, w) in ws.iter().enumerate() {
-                let d: BigRational = (0..3).map(|i| &c[i] * &w[i]).sum();
-                if d.is_negative() {
+                if reference::dot(&c, w).signum() < 0 {
                     return Err(format!("c . w_{k} < 0"));
                 }
             }

@@ -1,0 +1,192 @@
+//! Grasp generators that stress the boundary: exact degeneracies on small integer grids
+//! with dyadic friction, exactly concurrent edges, one-ulp perturbations of those, huge and
+//! tiny scales, cones around the origin and wide cones.
+
+use rand::Rng;
+
+/// `mu` then `[x, y, nx, ny]` per contact.
+pub type Raw = (f64, Vec<[f64; 4]>);
+
+pub const FAMILIES: &[&str] = &[
+    "general",
+    "grid",
+    "concurrent",
+    "ulp_nudge",
+    "scaled",
+    "origin_in_cone",
+    "wide",
+];
+
+const DYADIC_MU: [f64; 6] = [0.0, 0.25, 0.5, 1.0, 2.0, 0.125];
+
+fn small_int<R: Rng>(rng: &mut R, r: i32) -> f64 {
+    f64::from(rng.random_range(-r..=r))
+}
+
+fn nonzero_normal<R: Rng>(rng: &mut R, r: i32) -> [f64; 2] {
+    loop {
+        let n = [small_int(rng, r), small_int(rng, r)];
+        if n != [0.0, 0.0] {
+            return n;
+        }
+    }
+}
+
+/// One grasp of `fingers` contacts from the named family.
+pub fn grasp<R: Rng>(rng: &mut R, family: &str, fingers: usize) -> Raw {
+    match family {
+        "general" => {
+            let span = if rng.random_bool(0.5) { 1.0 } else { 10.0 };
+            let mu = (rng.random_range(0.05f64.ln()..2.0f64.ln())).exp();
+            let cs = (0..fingers)
+                .map(|_| {
+                    let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                    let len = rng.random_range(0.1..3.0);
+                    [
+                        rng.random_range(-span..span),
+                        rng.random_range(-span..span),
+                        len * a.cos(),
+                        len * a.sin(),
+                    ]
+                })
+                .collect();
+            (mu, cs)
+        }
+        "grid" => {
+            let mu = DYADIC_MU[rng.random_range(0..DYADIC_MU.len())];
+            let r = rng.random_range(1..=3);
+            let mut cs: Vec<[f64; 4]> = Vec::new();
+            for _ in 0..fingers {
+                let n = nonzero_normal(rng, 2);
+                // Reuse a previous point or normal now and then: coincident contacts,
+                // parallel normals, collinear contacts.
+                let p = if !cs.is_empty() && rng.random_bool(0.2) {
+                    let q = cs[rng.random_range(0..cs.len())];
+                    [q[0], q[1]]
+                } else {
+                    [small_int(rng, r), small_int(rng, r)]
+                };
+                let n = if !cs.is_empty() && rng.random_bool(0.2) {
+                    let q = cs[rng.random_range(0..cs.len())];
+                    let k = if rng.random_bool(0.5) { -1.0 } else { 2.0 };
+                    [k * q[2], k * q[3]]
+                } else {
+                    n
+                };
+                cs.push([p[0], p[1], n[0], n[1]]);
+            }
+            (mu, cs)
+        }
+        "concurrent" => {
+            // Cone edges (or normals) passing exactly through one grid point P: with
+            // n = d - s mu perp(d), the edge n + s mu perp(n) is (1 + mu^2) d.
+            let mu = DYADIC_MU[rng.random_range(1..DYADIC_MU.len())];
+            let p = [small_int(rng, 2), small_int(rng, 2)];
+            let cs = (0..fingers)
+                .map(|_| {
+                    let c = loop {
+                        let c = [small_int(rng, 4), small_int(rng, 4)];
+                        if c != p {
+                            break c;
+                        }
+                    };
+                    let d = [p[0] - c[0], p[1] - c[1]];
+                    let sign = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+                    let d = [sign * d[0], sign * d[1]];
+                    let s = match rng.random_range(0..3) {
+                        0 => 1.0,
+                        1 => -1.0,
+                        _ => 0.0,
+                    };
+                    let perp = [-d[1], d[0]];
+                    [c[0], c[1], d[0] - s * mu * perp[0], d[1] - s * mu * perp[1]]
+                })
+                .collect();
+            (mu, cs)
+        }
+        "ulp_nudge" => {
+            let base = if rng.random_bool(0.5) {
+                "concurrent"
+            } else {
+                "grid"
+            };
+            let (mut mu, mut cs) = grasp(rng, base, fingers);
+            for _ in 0..rng.random_range(1..=2) {
+                let up = rng.random_bool(0.5);
+                let steps = rng.random_range(1..=3);
+                let nudge = |mut v: f64| {
+                    for _ in 0..steps {
+                        v = if up { v.next_up() } else { v.next_down() };
+                    }
+                    v
+                };
+                let k = rng.random_range(0..=4 * fingers);
+                if k == 4 * fingers {
+                    mu = nudge(mu).max(0.0);
+                } else {
+                    let v = &mut cs[k / 4][k % 4];
+                    *v = nudge(*v);
+                }
+            }
+            (mu, cs)
+        }
+        "scaled" => {
+            let base = ["general", "grid", "concurrent"][rng.random_range(0..3)];
+            let (mu, mut cs) = grasp(rng, base, fingers);
+            let pos_scale = match rng.random_range(0..4) {
+                0 => f64::powi(2.0, rng.random_range(-1000..1000)),
+                1 => [1e-150, 1e-20, 1e20, 1e150][rng.random_range(0..4)],
+                2 => f64::powi(10.0, rng.random_range(-300..300)),
+                _ => 1.0,
+            };
+            let normal_scale = match rng.random_range(0..3) {
+                0 => 1.0,
+                1 => pos_scale,
+                _ => 1.0 / pos_scale,
+            };
+            let shift = if rng.random_bool(0.3) {
+                [rng.random_range(-1e8..1e8), rng.random_range(-1e8..1e8)]
+            } else {
+                [0.0, 0.0]
+            };
+            for c in &mut cs {
+                c[0] = c[0] * pos_scale + shift[0];
+                c[1] = c[1] * pos_scale + shift[1];
+                c[2] *= normal_scale;
+                c[3] *= normal_scale;
+                if c[2] == 0.0 && c[3] == 0.0 {
+                    c[2] = f64::MIN_POSITIVE;
+                }
+            }
+            (mu, cs)
+        }
+        "origin_in_cone" => {
+            let mu = rng.random_range(0.1..1.5);
+            let cs = (0..fingers)
+                .map(|_| {
+                    let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                    let r = rng.random_range(0.2..3.0);
+                    let (x, y) = (r * a.cos(), r * a.sin());
+                    // Point the normal roughly at (or away from) the origin.
+                    let tilt: f64 = rng.random_range(-0.6..0.6);
+                    let dir = if rng.random_bool(0.8) { -1.0 } else { 1.0 };
+                    let (c, s) = (tilt.cos(), tilt.sin());
+                    let (ux, uy) = (dir * x / r, dir * y / r);
+                    [x, y, c * ux - s * uy, s * ux + c * uy]
+                })
+                .collect();
+            (mu, cs)
+        }
+        "wide" => {
+            let (_, cs) = grasp(rng, "general", fingers);
+            (rng.random_range(0.577..20.0), cs)
+        }
+        other => panic!("unknown family {other}"),
+    }
+}
+
+/// A grasp from a family chosen uniformly.
+pub fn any_grasp<R: Rng>(rng: &mut R, fingers: usize) -> (&'static str, Raw) {
+    let f = FAMILIES[rng.random_range(0..FAMILIES.len())];
+    (f, grasp(rng, f, fingers))
+}
