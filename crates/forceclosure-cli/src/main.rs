@@ -1,1 +1,2 @@
+//! The `forceclosure` command.
 fn main() {}

@@ -138,6 +138,32 @@ pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
     closure::decide(&mut cfg) == Decision::ForceClosure
 }
 
+/// The generalised test about a chosen reference origin, or `None` when `origin` lies on
+/// an edge line (some moment is exactly zero, so some edge has no dual point).
+///
+/// The verdict never depends on the origin (moving it is a unimodular map of wrench
+/// space); this entry point exists to check that, and to draw the dual plane about a
+/// point of the user's choice.
+///
+/// ```
+/// use forceclosure::{is_force_closure_about, Grasp, Point};
+/// let g = Grasp::from_values(0.3, [[0.0, -1.0, 0.0, 1.0], [1.0, 1.0, -1.0, -1.0], [-1.0, 1.0, 1.0, -1.0]])?;
+/// assert_eq!(is_force_closure_about(g.cones(), Point::new(7.0, -3.0)), Some(true));
+/// // (-0.3, 0) = c1 + e1+ lies on the first contact's e+ edge line.
+/// assert_eq!(is_force_closure_about(g.cones(), Point::new(-0.3, 0.0)), None);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn is_force_closure_about(cones: &[FrictionCone], origin: Point) -> Option<bool> {
+    if !(origin.x.is_finite() && origin.y.is_finite()) {
+        return None;
+    }
+    let mut cfg = DualConfiguration::new(cones, origin);
+    if (0..cfg.len()).any(|i| cfg.moment(i) == Sign::Zero) {
+        return None;
+    }
+    Some(closure::decide(&mut cfg) == Decision::ForceClosure)
+}
+
 /// The verdict with its explanation: the paper's pipeline, step by step.
 ///
 /// 1. Section V: if a closed double-sided cone contains the coordinate origin, move the

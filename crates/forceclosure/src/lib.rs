@@ -67,6 +67,9 @@ pub mod origin;
 pub mod predicates;
 pub mod reference;
 
-pub use analysis::{analyze, analyze_cones, is_force_closure, is_force_closure_cones, Analysis};
+pub use analysis::{
+    analyze, analyze_cones, is_force_closure, is_force_closure_about, is_force_closure_cones,
+    Analysis,
+};
 pub use contact::{Contact, Friction, FrictionCone, Grasp, Point, Side};
 pub use error::{validate_finite, Field, InputError, Location};

@@ -135,7 +135,13 @@ fn free_direction_after(cones: &[FrictionCone], start: ConeEdge<'_>) -> Option<P
             if flipped {
                 w = Point::new(-w.x, -w.y);
             }
-            Point::new(a.x + w.x, a.y + w.y)
+            // The bisector of the arc from a to w: a + w, or perp(a - w) when the arc is
+            // wider than a right angle and a + w would cancel.
+            if a.x * w.x + a.y * w.y >= 0.0 {
+                Point::new(a.x + w.x, a.y + w.y)
+            } else {
+                Point::new(w.y - a.y, a.x - w.x)
+            }
         }
     };
     Some(v)
@@ -149,11 +155,11 @@ fn free_direction_after(cones: &[FrictionCone], start: ConeEdge<'_>) -> Option<P
 ///
 /// ```
 /// use forceclosure::{origin::{section_v, SectionV}, Grasp};
-/// // The first cone's axis passes through the coordinate origin.
+/// // Every cone's axis passes through the coordinate origin.
 /// let g = Grasp::from_values(0.2, [[0.0, -1.0, 0.0, 1.0], [1.0, 1.0, -1.0, -1.0], [-1.0, 1.0, 1.0, -1.0]])?;
 /// match section_v(g.cones()) {
 ///     SectionV::Moved { containing, origin, .. } => {
-///         assert_eq!(containing, vec![0]);
+///         assert_eq!(containing, vec![0, 1, 2]);
 ///         assert!(forceclosure::origin::outside_all_cones(g.cones(), origin));
 ///     }
 ///     other => panic!("{other:?}"),
@@ -165,28 +171,34 @@ pub fn section_v(cones: &[FrictionCone]) -> SectionV {
     if containing.is_empty() {
         return SectionV::NotNeeded;
     }
-    // A free arc, if any, starts just after some e+ edge.
-    let direction = cones
-        .iter()
-        .find_map(|k| free_direction_after(cones, edge(k, Side::Plus)));
-    let Some(direction) = direction else {
-        return SectionV::OrientationsCoverAllDirections { containing };
-    };
-    let finite = direction.x.is_finite() && direction.y.is_finite();
-    if !finite || !is_free_direction(cones, direction) {
-        return SectionV::Unrepresentable { containing };
-    }
-    for apex in 0..cones.len() {
-        if let Some(origin) = point_outside_on_line(cones, apex, direction) {
-            return SectionV::Moved {
-                containing,
-                direction,
-                apex,
-                origin,
-            };
+    // A free arc, if any, starts just after some e+ edge. Try each: a hair-thin arc may not
+    // be representable while a wide one is.
+    let mut free_arc = false;
+    for k in cones {
+        let Some(direction) = free_direction_after(cones, edge(k, Side::Plus)) else {
+            continue;
+        };
+        free_arc = true;
+        let finite = direction.x.is_finite() && direction.y.is_finite();
+        if !finite || !is_free_direction(cones, direction) {
+            continue;
+        }
+        for apex in 0..cones.len() {
+            if let Some(origin) = point_outside_on_line(cones, apex, direction) {
+                return SectionV::Moved {
+                    containing,
+                    direction,
+                    apex,
+                    origin,
+                };
+            }
         }
     }
-    SectionV::Unrepresentable { containing }
+    if free_arc {
+        SectionV::Unrepresentable { containing }
+    } else {
+        SectionV::OrientationsCoverAllDirections { containing }
+    }
 }
 
 /// On the line through the apex of `cones[apex]` with free direction `v`, a point outside

@@ -4,6 +4,7 @@
 mod common;
 
 use common::{check_witness, read_dataset_rows, DATASET};
+use forceclosure::origin::SectionV;
 use forceclosure::{analyze, is_force_closure, predicates, reference, Grasp};
 use std::collections::BTreeMap;
 
@@ -25,6 +26,7 @@ fn public_data_set_agrees_row_by_row() {
     assert_eq!(rows.len(), 20_000, "the public data set has 20,000 rows");
     let mut per_class: BTreeMap<String, ClassCount> = BTreeMap::new();
     let mut mismatches = Vec::new();
+    let mut section_v: BTreeMap<&'static str, usize> = BTreeMap::new();
     for row in &rows {
         let count = per_class.entry(row.class.clone()).or_default();
         count.rows += 1;
@@ -37,6 +39,16 @@ fn public_data_set_agrees_row_by_row() {
                     count.needed_exact += 1;
                 }
                 let a = analyze(&g);
+                let outcome = match a.section_v {
+                    SectionV::NotNeeded => "not needed",
+                    SectionV::Moved { .. } => "moved the origin",
+                    SectionV::OrientationsCoverAllDirections { .. } => {
+                        "limit: orientations cover all directions"
+                    }
+                    SectionV::Unrepresentable { .. } => "free gap thinner than f64",
+                    _ => "other",
+                };
+                *section_v.entry(outcome).or_default() += 1;
                 assert_eq!(
                     a.force_closure, fc,
                     "{}: analyze disagrees with is_force_closure",
@@ -74,6 +86,7 @@ fn public_data_set_agrees_row_by_row() {
             c.needed_exact as f64 / c.rows as f64
         );
     }
+    println!("Section V: {section_v:?}");
     assert!(
         mismatches.is_empty(),
         "{} mismatches:\n{}",

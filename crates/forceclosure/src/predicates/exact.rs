@@ -238,7 +238,7 @@ mod tests {
             1.0,
             0.1,
             -3.75,
-            2.2250738585072009e-308,
+            2.225_073_858_507_201e-308,
         ] {
             let d = Dyadic::from_f64(x).unwrap();
             assert_eq!(d.to_f64(), x, "round trip of {x:e}");

@@ -13,8 +13,8 @@
 //! | [`direction_side`] | `e x v` for a given direction `v` | 3 |
 //! | [`wrench_orientation`] | `det[w_a; w_b; w_c]`, `w = (ex, ey, c x e)` | 7 |
 //!
-//! The polynomials are written once, generically over a [`Ring`], and evaluated twice at
-//! most: first with [`filter::Bounded`], an `f64` evaluation carrying a proven error bound
+//! The polynomials are written once, generically over a `Ring`, and evaluated twice at
+//! most: first with `filter::Bounded`, an `f64` evaluation carrying a proven error bound
 //! (see the `filter` module docs), and, only when that bound cannot certify the sign, in
 //! exact dyadic arithmetic ([`Dyadic`]) on the exact input values. Rounding the wrenches
 //! first and calling an exact orientation predicate on them would *not* be exact on the
