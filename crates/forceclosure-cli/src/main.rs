@@ -1,2 +1,285 @@
-//! The `forceclosure` command.
-fn main() {}
+//! The `forceclosure` command: a thin shell over the `forceclosure` library.
+//!
+//! * `forceclosure check FILE` writes one verdict per grasp (CSV or JSON Lines).
+//! * `forceclosure check --mu M --contact x,y,nx,ny ...` checks one grasp.
+//! * `forceclosure explain ...` says why, in the paper's terms.
+//! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
+
+mod check;
+mod explain;
+mod input;
+mod plot;
+
+use anyhow::{anyhow, bail, Context, Result};
+use clap::{Args, Parser, Subcommand};
+use forceclosure::FrictionCone;
+use input::Format;
+use std::fs::File;
+use std::io::{self, BufWriter, Read, Write};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "forceclosure",
+    version,
+    about = "Exact planar force-closure tests for frictional grasps"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Decide force closure for every grasp of a file, or for one grasp given as flags.
+    Check(CheckArgs),
+    /// Explain one verdict: origin, dual segments and signs, the deciding condition, witness.
+    Explain(ExplainArgs),
+    /// Draw one grasp's primal and dual planes (the paper's Figure 6) as SVG.
+    Plot(PlotArgs),
+}
+
+/// One grasp: from flags, or by id from a file.
+#[derive(Args)]
+struct GraspArgs {
+    /// Friction coefficient shared by the contacts given with --contact.
+    #[arg(long)]
+    mu: Option<f64>,
+    /// A contact as x,y,nx,ny (point and inward normal); repeat for each finger.
+    #[arg(long = "contact", value_name = "X,Y,NX,NY", allow_hyphen_values = true)]
+    contacts: Vec<String>,
+    /// The grasp with this id in FILE.
+    #[arg(long, requires = "file")]
+    id: Option<String>,
+}
+
+#[derive(Args)]
+struct CheckArgs {
+    /// Grasp file (CSV with the data-set header, or JSON Lines); `-` or nothing reads stdin.
+    file: Option<String>,
+    /// Write the verdicts here instead of stdout.
+    #[arg(short, long, value_name = "OUT")]
+    output: Option<String>,
+    /// Output format (and input format when the file name does not tell).
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Input format, overriding the file name.
+    #[arg(long, value_enum)]
+    input_format: Option<Format>,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    threads: Option<usize>,
+    #[command(flatten)]
+    grasp: GraspArgs,
+}
+
+#[derive(Args)]
+struct ExplainArgs {
+    /// Grasp file to take --id from.
+    file: Option<String>,
+    #[command(flatten)]
+    grasp: GraspArgs,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Input format, overriding the file name.
+    #[arg(long, value_enum)]
+    input_format: Option<Format>,
+}
+
+#[derive(Args)]
+struct PlotArgs {
+    /// Grasp file to take --id from.
+    file: Option<String>,
+    #[command(flatten)]
+    grasp: GraspArgs,
+    /// The SVG file to write.
+    #[arg(short, long, value_name = "FIG.svg")]
+    output: String,
+    /// Input format, overriding the file name.
+    #[arg(long, value_enum)]
+    input_format: Option<Format>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            if is_broken_pipe(&e) {
+                // The reader went away (`| head`): stop quietly, as Unix tools do.
+                return ExitCode::SUCCESS;
+            }
+            let _ = writeln!(io::stderr(), "forceclosure: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<io::Error>().is_some_and(|io| io.kind() == io::ErrorKind::BrokenPipe)
+            || c.downcast_ref::<csv::Error>().is_some_and(|ce| {
+                matches!(ce.kind(), csv::ErrorKind::Io(io) if io.kind() == io::ErrorKind::BrokenPipe)
+            })
+            || c.downcast_ref::<serde_json::Error>().is_some_and(|je| je.io_error_kind() == Some(io::ErrorKind::BrokenPipe))
+    })
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Check(a) => check(a),
+        Command::Explain(a) => {
+            let (id, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
+            let analysis = forceclosure::analyze_cones(&cones);
+            let mut out = io::stdout().lock();
+            if a.json {
+                serde_json::to_writer_pretty(
+                    &mut out,
+                    &explain::json(id.as_deref(), &cones, &analysis),
+                )?;
+                writeln!(out)?;
+            } else {
+                write!(out, "{}", explain::text(&cones, &analysis))?;
+            }
+            Ok(())
+        }
+        Command::Plot(a) => {
+            let (_, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
+            let analysis = forceclosure::analyze_cones(&cones);
+            let doc = plot::figure(&cones, &analysis);
+            svg::save(&a.output, &doc).with_context(|| format!("cannot write {}", a.output))?;
+            eprintln!(
+                "forceclosure: wrote {} ({})",
+                a.output,
+                if analysis.force_closure {
+                    "force closure"
+                } else {
+                    "not force closure"
+                }
+            );
+            Ok(())
+        }
+    }
+}
+
+fn open_input(file: Option<&str>) -> Result<(Box<dyn Read + Send>, Option<u64>)> {
+    match file {
+        None | Some("-") => Ok((Box::new(io::stdin()), None)),
+        Some(path) => {
+            let f = File::open(path).with_context(|| format!("cannot open {path}"))?;
+            let meta = f
+                .metadata()
+                .with_context(|| format!("cannot read {path}"))?;
+            if meta.is_dir() {
+                bail!("{path} is a directory, not a grasp file");
+            }
+            Ok((
+                Box::new(io::BufReader::with_capacity(1 << 16, f)),
+                Some(meta.len()),
+            ))
+        }
+    }
+}
+
+fn input_format(file: Option<&str>, explicit: Option<Format>, fallback: Option<Format>) -> Format {
+    explicit
+        .or_else(|| file.and_then(Format::from_path))
+        .or(fallback)
+        .unwrap_or(Format::Csv)
+}
+
+fn check(a: CheckArgs) -> Result<()> {
+    if let Some(n) = a.threads {
+        if n == 0 {
+            bail!("--threads must be at least 1");
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .map_err(|e| anyhow!("cannot start {n} threads: {e}"))?;
+    }
+    if !a.grasp.contacts.is_empty() || a.grasp.mu.is_some() {
+        if a.file.is_some() {
+            bail!("give either a FILE or --mu with --contact flags, not both");
+        }
+        let cones = flag_grasp(&a.grasp)?;
+        let fc = forceclosure::is_force_closure_cones(&cones);
+        let mut out = io::stdout().lock();
+        if fc {
+            writeln!(
+                out,
+                "force closure: the {} contacts can resist every external wrench",
+                cones.len()
+            )?;
+        } else {
+            writeln!(
+                out,
+                "not force closure: some external wrench cannot be resisted (see `forceclosure explain`)"
+            )?;
+        }
+        return Ok(());
+    }
+    let file = a.file.as_deref();
+    let in_format = input_format(file, a.input_format, a.format);
+    let out_format = a.format.unwrap_or(in_format);
+    let (reader, size) = open_input(file)?;
+    let what = file.unwrap_or("stdin");
+    match a.output.as_deref() {
+        None | Some("-") => {
+            let out = BufWriter::with_capacity(1 << 16, io::stdout().lock());
+            check::run(reader, size, in_format, out, out_format)
+                .with_context(|| format!("while checking {what}"))?;
+        }
+        Some(path) => {
+            let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
+            check::run(
+                reader,
+                size,
+                in_format,
+                BufWriter::with_capacity(1 << 16, f),
+                out_format,
+            )
+            .with_context(|| format!("while checking {what}"))?;
+        }
+    }
+    Ok(())
+}
+
+fn flag_grasp(g: &GraspArgs) -> Result<Vec<FrictionCone>> {
+    let mu =
+        g.mu.ok_or_else(|| anyhow!("--mu is required with --contact"))?;
+    if g.contacts.is_empty() {
+        bail!("give the contacts with --contact x,y,nx,ny (once per finger)");
+    }
+    let contacts: Vec<[f64; 4]> = g
+        .contacts
+        .iter()
+        .enumerate()
+        .map(|(i, c)| input::parse_contact_flag(c).map_err(|e| anyhow!("--contact {}: {e}", i + 1)))
+        .collect::<Result<_>>()?;
+    input::validate(&contacts, &[mu]).map_err(|e| anyhow!("{e}"))
+}
+
+/// The grasp named by flags, or by `--id` in a file.
+fn one_grasp(
+    file: Option<&str>,
+    g: &GraspArgs,
+    fmt: Option<Format>,
+) -> Result<(Option<String>, Vec<FrictionCone>)> {
+    if let Some(id) = &g.id {
+        let (reader, _) = open_input(file)?;
+        let mut records = input::Records::new(reader, input_format(file, fmt, None))?;
+        while let Some(r) = records.next_record()? {
+            if &r.id == id {
+                let cones = r.cones.map_err(|e| anyhow!("grasp {id}: {e}"))?;
+                return Ok((Some(id.clone()), cones));
+            }
+        }
+        bail!("no grasp with id {id:?} in {}", file.unwrap_or("stdin"));
+    }
+    if file.is_some() {
+        bail!("give --id to pick a grasp from the file");
+    }
+    Ok((None, flag_grasp(g)?))
+}

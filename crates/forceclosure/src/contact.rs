@@ -235,7 +235,7 @@ impl Grasp {
             normal: Point::ORIGIN,
         }; 3];
         for (i, [x, y, nx, ny]) in contacts.into_iter().enumerate() {
-            out[i] = Contact::new([x, y], [nx, ny]).map_err(|e| e.at_contact(i + 1))?;
+            out[i] = Contact::new([x, y], [nx, ny]).map_err(|e| e.for_contact(i + 1))?;
         }
         Ok(Grasp::new(out, Friction::new(mu)?))
     }

@@ -133,8 +133,17 @@ pub enum InputError {
 }
 
 impl InputError {
-    /// The same error, attributed to contact `number` (1-based).
-    pub(crate) fn at_contact(self, number: usize) -> InputError {
+    /// The same error, attributed to contact `number` (1-based): for readers that validate
+    /// one contact (or one per-contact `mu`) at a time.
+    ///
+    /// ```
+    /// use forceclosure::{Friction, Contact};
+    /// let e = Friction::new(-1.0).unwrap_err().for_contact(2);
+    /// assert_eq!(e.to_string(), "contact 2, friction coefficient mu (mu2): is negative (-1.0); friction coefficients must be >= 0");
+    /// let e = Contact::new([0.0, 0.0], [0.0, 0.0]).unwrap_err().for_contact(3);
+    /// assert!(e.to_string().starts_with("contact 3: the normal is zero"));
+    /// ```
+    pub fn for_contact(self, number: usize) -> InputError {
         let relocate = |at: Location| Location {
             contact: Some(number),
             ..at

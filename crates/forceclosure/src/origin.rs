@@ -242,10 +242,32 @@ fn point_outside_on_line(cones: &[FrictionCone], apex: usize, v: Point) -> Optio
         candidates.push(hi + far);
         candidates.push(lo - far);
     }
+    // Of the verified points, prefer one about the grasp's size away from every contact
+    // and not much farther from the grasp: the dual plane then stays readable (any of them
+    // is correct).
+    let n = cones.len() as f64;
+    let centre = cones.iter().fold(Point::ORIGIN, |acc, k| {
+        let p = k.contact().point();
+        Point::new(acc.x + p.x / n, acc.y + p.y / n)
+    });
+    let distance = |a: Point, b: Point| (a.x - b.x).hypot(a.y - b.y);
+    let size = cones
+        .iter()
+        .map(|k| distance(k.contact().point(), centre))
+        .fold(0.0f64, f64::max);
+    let size = if size > 0.0 { size } else { 1.0 };
+    let score = |o: Point| {
+        let near = cones
+            .iter()
+            .map(|k| distance(k.contact().point(), o))
+            .fold(f64::INFINITY, f64::min);
+        near.min(size) - 0.5 * (distance(o, centre) - size).max(0.0)
+    };
     candidates
         .into_iter()
         .map(|t| Point::new(c0.x + t * v.x, c0.y + t * v.y))
-        .find(|o| o.x.is_finite() && o.y.is_finite() && outside_all_cones(cones, *o))
+        .filter(|o| o.x.is_finite() && o.y.is_finite() && outside_all_cones(cones, *o))
+        .max_by(|a, b| score(*a).total_cmp(&score(*b)))
 }
 
 /// A reference origin on none of the edge lines, for the generalised test (notes,

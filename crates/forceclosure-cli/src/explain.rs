@@ -1,0 +1,281 @@
+//! `forceclosure explain`: why a grasp is, or is not, force closure, in the paper's terms.
+
+use forceclosure::analysis::{Analysis, Condition, Method, Witness};
+use forceclosure::origin::SectionV;
+use forceclosure::predicates::Sign;
+use forceclosure::{FrictionCone, Point, Side};
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+fn sign_word(s: Sign) -> &'static str {
+    match s {
+        Sign::Positive => "+ (counter-clockwise)",
+        Sign::Negative => "- (clockwise)",
+        Sign::Zero => "0 (line through the origin)",
+    }
+}
+
+fn sign_symbol(s: Sign) -> &'static str {
+    match s {
+        Sign::Positive => "+",
+        Sign::Negative => "-",
+        Sign::Zero => "0",
+    }
+}
+
+fn pt(p: Point) -> String {
+    format!("({}, {})", p.x, p.y)
+}
+
+fn label(contact: usize, side: Side) -> String {
+    format!("{}{}", contact + 1, side.symbol())
+}
+
+fn contacts_list(v: &[usize]) -> String {
+    v.iter()
+        .map(|i| (i + 1).to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The explanation as text a grasping researcher follows.
+pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "Grasp with {} contacts:", cones.len());
+    for (i, k) in cones.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "  contact {}: point {}, inward normal {}, mu = {}",
+            i + 1,
+            pt(k.contact().point()),
+            pt(k.contact().normal()),
+            k.mu()
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nVerdict: {}",
+        if a.force_closure {
+            "FORCE CLOSURE: the contacts can resist every external wrench."
+        } else {
+            "NOT force closure: some external wrench cannot be resisted."
+        }
+    );
+    let _ = writeln!(s, "\nSection V (reference origin):");
+    match &a.section_v {
+        SectionV::NotNeeded => {
+            let _ = writeln!(
+                s,
+                "  no double-sided cone contains the origin (0, 0); it stays."
+            );
+        }
+        SectionV::Moved {
+            containing,
+            direction,
+            apex,
+            origin,
+        } => {
+            let _ = writeln!(
+                s,
+                "  the double-sided cone(s) of contact {} contain the origin; the direction {} lies\n  \
+                 outside every cone's orientation interval, so the origin moves along it through\n  \
+                 the apex of contact {} to {}, outside every cone (checked exactly).",
+                contacts_list(containing),
+                pt(*direction),
+                apex + 1,
+                pt(*origin)
+            );
+        }
+        SectionV::OrientationsCoverAllDirections { containing } => {
+            let _ = writeln!(
+                s,
+                "  the double-sided cone(s) of contact {} contain the origin, and the cones'\n  \
+                 orientation intervals cover every direction: the paper's Section V has no line to\n  \
+                 use (its limit, for half-angles of pi/6 or more). The generalised test decides,\n  \
+                 about {}.",
+                contacts_list(containing),
+                pt(a.origin)
+            );
+        }
+        SectionV::Unrepresentable { containing } => {
+            let _ = writeln!(
+                s,
+                "  the cone(s) of contact {} contain the origin; the free orientation gap is thinner\n  \
+                 than f64 resolves, so the generalised test decides, about {}.",
+                contacts_list(containing),
+                pt(a.origin)
+            );
+        }
+        _ => {}
+    }
+    let _ = writeln!(
+        s,
+        "\nDual plane about {} (Definition 4: line ax + by = 1 -> point (a, b)):",
+        pt(a.origin)
+    );
+    for d in &a.dual_points {
+        let coords = d
+            .coordinates
+            .map_or("none (through the origin)".to_string(), pt);
+        let _ = writeln!(
+            s,
+            "  edge {:<3} dual point {:<44} sign of moment {}",
+            label(d.contact, d.side),
+            coords,
+            sign_word(d.sign)
+        );
+    }
+    match a.method {
+        Method::Proposition3 => {
+            let _ = writeln!(
+                s,
+                "\nLemma 2: each friction cone is a dual segment of one sign:"
+            );
+            for seg in a.segments.iter().flatten() {
+                let _ = writeln!(
+                    s,
+                    "  S{} from {} to {}, sign {}",
+                    seg.contact + 1,
+                    label(seg.contact, seg.ends[0].side),
+                    label(seg.contact, seg.ends[1].side),
+                    sign_symbol(seg.sign)
+                );
+            }
+            let _ = writeln!(s, "\nProposition 3 (strict):");
+        }
+        _ => {
+            let _ = writeln!(
+                s,
+                "\nGeneralised test (notes, section 5): split the edge dual points by sign of moment;\n\
+                 force closure iff both sides are non-empty, not all collinear, and the relative\n\
+                 interiors of their convex hulls meet."
+            );
+        }
+    }
+    match a.condition {
+        Condition::Holds => {
+            let _ = writeln!(
+                s,
+                "  (a) holds: dual points of both signs.\n  (b) holds: the relative interiors of the \
+                 hull of the positive points and of the negative points meet."
+            );
+        }
+        Condition::AllSameSign(sg) => {
+            let _ = writeln!(
+                s,
+                "  (a) fails: every dual point has sign {}: every contact force turns the same way\n  \
+                 about the reference origin, so no combination balances a torque the other way.",
+                sign_symbol(sg)
+            );
+        }
+        Condition::Collinear => {
+            let _ = writeln!(
+                s,
+                "  every dual point lies on one line: the contact wrenches span at most a plane."
+            );
+        }
+        Condition::Separated { through } => {
+            let _ = writeln!(
+                s,
+                "  (a) holds: dual points of both signs.\n  (b) fails: the line through dual points {} \
+                 and {} has all positive points on one\n  closed side and all negative ones on \
+                 the other: the hulls' relative interiors do not meet.",
+                label(through[0].0, through[0].1),
+                label(through[1].0, through[1].1)
+            );
+        }
+        _ => {}
+    }
+    let _ = writeln!(s, "\nWitness:");
+    match &a.witness {
+        Witness::Equilibrium(eq) => {
+            let _ = writeln!(s, "  a strictly positive combination of the edge wrenches sums to zero (checked exactly).");
+            for (i, f) in eq.forces.iter().enumerate() {
+                let _ = writeln!(
+                    s,
+                    "  contact {}: force {} = {:.6} e{}+ + {:.6} e{}-",
+                    i + 1,
+                    pt(*f),
+                    eq.weights[2 * i],
+                    i + 1,
+                    eq.weights[2 * i + 1],
+                    i + 1
+                );
+            }
+            if let Some(m) = eq.meeting_point {
+                let _ = writeln!(s, "  their lines of action meet at {} (Lemma 3: concurrent, positively spanning).", pt(m));
+            }
+            if let Some(d) = eq.dual_point {
+                let _ = writeln!(s, "  in the dual plane the hulls meet at {}.", pt(d));
+            }
+        }
+        Witness::Unresisted(u) => {
+            let [fx, fy, t] = u.wrench;
+            let _ = writeln!(
+                s,
+                "  the external wrench (fx, fy, torque) = ({fx}, {fy}, {t}) cannot be resisted:\n  \
+                 every contact wrench w has c . w >= 0 for c = that wrench (checked exactly)."
+            );
+        }
+        _ => {}
+    }
+    s
+}
+
+/// The explanation as one JSON object.
+pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
+    let p = |p: Point| json!([p.x, p.y]);
+    let section_v = match &a.section_v {
+        SectionV::NotNeeded => json!({"outcome": "not_needed"}),
+        SectionV::Moved {
+            containing,
+            direction,
+            apex,
+            origin,
+        } => {
+            json!({"outcome": "moved", "containing": containing.iter().map(|i| i + 1).collect::<Vec<_>>(),
+                    "direction": p(*direction), "apex": apex + 1, "origin": p(*origin)})
+        }
+        SectionV::OrientationsCoverAllDirections { containing } => {
+            json!({"outcome": "orientations_cover_all_directions",
+                    "containing": containing.iter().map(|i| i + 1).collect::<Vec<_>>()})
+        }
+        SectionV::Unrepresentable { containing } => json!({"outcome": "unrepresentable",
+                    "containing": containing.iter().map(|i| i + 1).collect::<Vec<_>>()}),
+        _ => json!({"outcome": "other"}),
+    };
+    let dual: Vec<Value> = a
+        .dual_points
+        .iter()
+        .map(|d| json!({"edge": label(d.contact, d.side), "sign": sign_symbol(d.sign), "point": d.coordinates.map(p)}))
+        .collect();
+    let condition = match a.condition {
+        Condition::Holds => json!({"kind": "holds"}),
+        Condition::AllSameSign(sg) => json!({"kind": "all_same_sign", "sign": sign_symbol(sg)}),
+        Condition::Collinear => json!({"kind": "collinear"}),
+        Condition::Separated { through } => json!({"kind": "separated",
+            "through": [label(through[0].0, through[0].1), label(through[1].0, through[1].1)]}),
+        _ => json!({"kind": "other"}),
+    };
+    let witness = match &a.witness {
+        Witness::Equilibrium(eq) => json!({"kind": "equilibrium", "weights": eq.weights,
+            "exact_weights": eq.exact_weights().iter().map(|w| w.to_string()).collect::<Vec<_>>(),
+            "forces": eq.forces.iter().map(|f| p(*f)).collect::<Vec<_>>(),
+            "meeting_point": eq.meeting_point.map(p), "dual_point": eq.dual_point.map(p)}),
+        Witness::Unresisted(u) => json!({"kind": "unresisted_wrench", "wrench": u.wrench,
+            "exact": u.exact().iter().map(|w| w.to_string()).collect::<Vec<_>>()}),
+        _ => json!({"kind": "other"}),
+    };
+    json!({
+        "id": id,
+        "force_closure": a.force_closure,
+        "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),
+        "section_v": section_v,
+        "origin": p(a.origin),
+        "method": match a.method { Method::Proposition3 => "proposition_3", _ => "sign_split" },
+        "dual_points": dual,
+        "segments": a.segments.as_ref().map(|ss| ss.iter().map(|s| json!({"contact": s.contact + 1, "sign": sign_symbol(s.sign)})).collect::<Vec<_>>()),
+        "condition": condition,
+        "witness": witness,
+    })
+}
