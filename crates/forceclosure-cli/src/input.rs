@@ -190,10 +190,15 @@ impl<R: Read> Records<R> {
                     .flexible(true)
                     .has_headers(true)
                     .from_reader(input);
-                let header = reader
-                    .headers()
-                    .context("cannot read the CSV header")?
-                    .clone();
+                let header = match reader.headers() {
+                    Ok(h) => h.clone(),
+                    Err(e) if matches!(e.kind(), csv::ErrorKind::Utf8 { .. }) => {
+                        bail!("no recognisable header: the first line is not UTF-8 text")
+                    }
+                    Err(e) => {
+                        return Err(anyhow::Error::new(e).context("cannot read the CSV header"))
+                    }
+                };
                 if header.len() == 1
                     && header
                         .get(0)

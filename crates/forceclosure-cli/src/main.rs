@@ -43,7 +43,7 @@ enum Command {
 #[derive(Args)]
 struct GraspArgs {
     /// Friction coefficient shared by the contacts given with --contact.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     mu: Option<f64>,
     /// A contact as x,y,nx,ny (point and inward normal); repeat for each finger.
     #[arg(long = "contact", value_name = "X,Y,NX,NY", allow_hyphen_values = true)]
