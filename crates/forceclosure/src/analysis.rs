@@ -133,6 +133,16 @@ pub fn is_force_closure(grasp: &Grasp) -> bool {
 
 /// [`is_force_closure`] for any number of friction cones.
 pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
+    if let Ok(three) = <&[FrictionCone; 3]>::try_from(cones) {
+        if let Some(v) = closure::three_fingers_filtered(three) {
+            return v;
+        }
+    }
+    exact_sign_split(cones)
+}
+
+/// The sign-split test about an origin off every edge line, all signs exact.
+pub(crate) fn exact_sign_split(cones: &[FrictionCone]) -> bool {
     let origin = origin::origin_off_edge_lines(cones);
     let mut cfg = DualConfiguration::new(cones, origin);
     closure::decide(&mut cfg) == Decision::ForceClosure

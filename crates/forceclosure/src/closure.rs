@@ -349,3 +349,95 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
     }
     Some(lambda)
 }
+
+/// The three-finger decision in floating point alone, when every sign it needs is
+/// certified by the filter; `None` sends the grasp to the exact path.
+///
+/// This is Proposition 3 specialised so that it touches as few determinants as possible.
+/// With the same-sign segments `S_k`, `S_l` (points `A`) and the other segment
+/// `S_m = [p, q]`:
+///
+/// 1. the sides of the four points of `A` relative to the line `pq` (4 orientations): all on
+///    one side, and the line separates (condition (b) fails);
+/// 2. otherwise `A` is two-dimensional, the line cuts it in a chord, and the chord is the
+///    hull of the crossings of the segments `xy` with `x` left and `y` right of `pq`. The
+///    crossing of `xy` lies beyond `p` iff `orient(x, y, p) < 0` and before `q` iff
+///    `orient(x, y, q) > 0`; the open chord meets the open segment `(p, q)` iff some
+///    crossing is beyond `p` and some crossing is before `q` (at most 8 more orientations,
+///    usually two or three).
+///
+/// Any zero or uncertain sign (degenerate or near-degenerate input) returns `None`: the
+/// general exact path then decides.
+#[inline]
+pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> {
+    if cones.iter().all(|k| k.mu() == 0.0) {
+        // Three frictionless contacts give three wrenches, and three vectors never
+        // positively span R^3.
+        return Some(false);
+    }
+    let w = predicates::FilteredWrenches::new(cones)?;
+    let mut sign = [Sign::Zero; 3];
+    for (i, s) in sign.iter_mut().enumerate() {
+        let (plus, minus) = (w.moment_sign(2 * i)?, w.moment_sign(2 * i + 1)?);
+        if plus != minus || plus == Sign::Zero {
+            // A cone contains the origin (or an edge line passes through it).
+            return None;
+        }
+        *s = plus;
+    }
+    // Condition (a): the signs must differ. m is the contact with the lone sign.
+    let m = if sign[0] == sign[1] {
+        if sign[1] == sign[2] {
+            return Some(false);
+        }
+        2
+    } else if sign[0] == sign[2] {
+        1
+    } else {
+        0
+    };
+    let sigma = sign[(m + 1) % 3];
+    let (p, q) = (2 * m, 2 * m + 1);
+    let a = [2 * ((m + 1) % 3), 2 * ((m + 1) % 3) + 1, 2 * ((m + 2) % 3), 2 * ((m + 2) % 3) + 1];
+    // Orientation of dual points = det * product of the three signs of moment.
+    // (p, q, x): signs -sigma, -sigma, sigma -> det * sigma.
+    let mut left = [false; 4];
+    for (l, &x) in left.iter_mut().zip(&a) {
+        match w.det_sign(p, q, x)?.times(sigma) {
+            Sign::Zero => return None,
+            s => *l = s == Sign::Positive,
+        }
+    }
+    if left.iter().all(|&l| l) || left.iter().all(|&l| !l) {
+        return Some(false);
+    }
+    // (x, y, p) with x, y in A: signs sigma, sigma, -sigma -> det * -sigma.
+    let minus_sigma = sigma.flip();
+    let (mut beyond_p, mut before_q) = (false, false);
+    for (i, &x) in a.iter().enumerate() {
+        if !left[i] {
+            continue;
+        }
+        for (j, &y) in a.iter().enumerate() {
+            if left[j] {
+                continue;
+            }
+            if !beyond_p {
+                match w.det_sign(x, y, p)?.times(minus_sigma) {
+                    Sign::Zero => return None,
+                    s => beyond_p = s == Sign::Negative,
+                }
+            }
+            if !before_q {
+                match w.det_sign(x, y, q)?.times(minus_sigma) {
+                    Sign::Zero => return None,
+                    s => before_q = s == Sign::Positive,
+                }
+            }
+            if beyond_p && before_q {
+                return Some(true);
+            }
+        }
+    }
+    Some(false)
+}

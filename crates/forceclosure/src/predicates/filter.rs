@@ -154,3 +154,31 @@ mod tests {
         assert_eq!(h.certified_sign(), None);
     }
 }
+
+/// Whether the filter's error analysis covers a leaf (see the module docs).
+#[inline]
+pub(crate) fn in_range(x: f64) -> bool {
+    leaf_in_range(x)
+}
+
+/// `(k + 1) u`: the certified-sign threshold factor for a tree of depth `k <= 16`.
+#[inline]
+pub(crate) const fn threshold(depth: u32) -> f64 {
+    (depth as f64 + 1.0) * U
+}
+
+/// Sign of `value` if `|value| > factor * magnitude` certifies it (or both are zero).
+#[inline]
+pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Option<super::Sign> {
+    use super::Sign;
+    let bound = factor * magnitude;
+    if value > bound {
+        Some(Sign::Positive)
+    } else if value < -bound {
+        Some(Sign::Negative)
+    } else if magnitude == 0.0 {
+        Some(Sign::Zero)
+    } else {
+        None
+    }
+}

@@ -224,6 +224,60 @@ pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> 
     exact_sign!(wrench_det(a, b, c))
 }
 
+/// The six primitive wrenches of a three-finger grasp about the coordinate origin, in `f64`
+/// with the magnitudes of their expression trees: the filter's inputs, computed once per
+/// grasp so that each determinant costs only its own cofactor expansion.
+///
+/// The trees are exactly those of [`moment_sign`] and [`wrench_orientation`] (shared
+/// subexpressions evaluated once give the same rounded values), so the same error bounds
+/// hold: depth 4 for a moment, 9 for a determinant. `None` from a sign means "not
+/// certified": ask the exact predicate.
+pub(crate) struct FilteredWrenches {
+    value: [[f64; 3]; 6],
+    magnitude: [[f64; 3]; 6],
+}
+
+impl FilteredWrenches {
+    /// The filtered wrenches, or `None` when an input lies outside the filter's range.
+    #[inline]
+    pub(crate) fn new(cones: &[FrictionCone; 3]) -> Option<FilteredWrenches> {
+        let mut value = [[0.0; 3]; 6];
+        let mut magnitude = [[0.0; 3]; 6];
+        for (i, k) in cones.iter().enumerate() {
+            let (c, n, mu) = (k.contact().point(), k.contact().normal(), k.mu());
+            if ![c.x, c.y, n.x, n.y, mu].iter().all(|&x| filter::in_range(x)) {
+                return None;
+            }
+            let (t1, t2) = (mu * n.y, mu * n.x);
+            let (mx, my) = (n.x.abs() + t1.abs(), n.y.abs() + t2.abs());
+            let edges = [(n.x - t1, n.y + t2), (n.x + t1, n.y - t2)];
+            for (s, (ex, ey)) in edges.into_iter().enumerate() {
+                value[2 * i + s] = [ex, ey, c.x * ey - c.y * ex];
+                magnitude[2 * i + s] = [mx, my, c.x.abs() * my + c.y.abs() * mx];
+            }
+        }
+        Some(FilteredWrenches { value, magnitude })
+    }
+
+    /// Certified sign of the moment of edge `i` about the coordinate origin.
+    #[inline]
+    pub(crate) fn moment_sign(&self, i: usize) -> Option<Sign> {
+        filter::sign_if_certified(self.value[i][2], self.magnitude[i][2], filter::threshold(4))
+    }
+
+    /// Certified sign of `det[w_i; w_j; w_k]`.
+    #[inline]
+    pub(crate) fn det_sign(&self, i: usize, j: usize, k: usize) -> Option<Sign> {
+        let (a, b, c) = (&self.value[i], &self.value[j], &self.value[k]);
+        let v = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        let (a, b, c) = (&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]);
+        let m = a[0] * (b[1] * c[2] + b[2] * c[1]) + a[1] * (b[0] * c[2] + b[2] * c[0])
+            + a[2] * (b[0] * c[1] + b[1] * c[0]);
+        filter::sign_if_certified(v, m, filter::threshold(9))
+    }
+}
+
 /// The primitive wrench of an edge about the coordinate origin, exactly.
 pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
     wrench::<Dyadic>(edge)
