@@ -5,6 +5,7 @@
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
 
+mod bench;
 mod check;
 mod explain;
 mod input;
@@ -37,6 +38,21 @@ enum Command {
     Explain(ExplainArgs),
     /// Draw one grasp's primal and dual planes (the paper's Figure 6) as SVG.
     Plot(PlotArgs),
+    /// Time the exact test, the exact reference and the floating-point floor on random grasps.
+    Bench(BenchArgs),
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// How many random grasps (the public data set's `random` distribution).
+    #[arg(long, default_value_t = 1_000_000)]
+    grasps: usize,
+    /// Seed of the generator.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
 }
 
 /// One grasp: from flags, or by id from a file.
@@ -129,6 +145,7 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Check(a) => check(a),
+        Command::Bench(a) => bench::run(a.grasps, a.seed, a.json),
         Command::Explain(a) => {
             let (id, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
             let analysis = forceclosure::analyze_cones(&cones);

@@ -1,6 +1,6 @@
 //! Verdicts that explain themselves: [`analyze`] and its parts.
 
-use crate::closure::{self, Decision, DualConfiguration};
+use crate::closure::{self, Decision, DualConfiguration, DualOracle};
 use crate::contact::{FrictionCone, Grasp, Point, Side};
 use crate::dual::{DualPoint, DualSegment};
 use crate::origin::{self, SectionV};
@@ -145,7 +145,7 @@ pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
 pub(crate) fn exact_sign_split(cones: &[FrictionCone]) -> bool {
     let origin = origin::origin_off_edge_lines(cones);
     let mut cfg = DualConfiguration::new(cones, origin);
-    closure::decide(&mut cfg) == Decision::ForceClosure
+    closure::decide_exactly(&mut cfg) == Decision::ForceClosure
 }
 
 /// The generalised test about a chosen reference origin, or `None` when `origin` lies on
@@ -171,7 +171,7 @@ pub fn is_force_closure_about(cones: &[FrictionCone], origin: Point) -> Option<b
     if (0..cfg.len()).any(|i| cfg.moment(i) == Sign::Zero) {
         return None;
     }
-    Some(closure::decide(&mut cfg) == Decision::ForceClosure)
+    Some(closure::decide_exactly(&mut cfg) == Decision::ForceClosure)
 }
 
 /// The verdict with its explanation: the paper's pipeline, step by step.
@@ -209,7 +209,7 @@ pub fn analyze_cones(cones: &[FrictionCone]) -> Analysis {
         _ => (origin::origin_off_edge_lines(cones), Method::SignSplit),
     };
     let mut cfg = DualConfiguration::new(cones, origin);
-    let decision = closure::decide(&mut cfg);
+    let decision = closure::decide_exactly(&mut cfg);
     let dual_points: Vec<DualPoint> = cones
         .iter()
         .enumerate()

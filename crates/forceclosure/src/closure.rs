@@ -29,8 +29,70 @@
 use crate::contact::{FrictionCone, Point, Side};
 use crate::predicates::{self, ConeEdge, Dyadic, Sign};
 
-/// The cone edges of a grasp with their signs of moment about a reference origin, and a
-/// cache of the wrench orientations already decided.
+/// What the decision needs to know about the dual points: their signs of moment and the
+/// signs of wrench determinants. The exact configuration always answers
+/// (`Uncertain = Infallible`); the filtered one may not, and then the exact path decides.
+pub(crate) trait DualOracle {
+    /// Why a sign could not be given.
+    type Uncertain;
+    /// Number of dual points (cone edges).
+    fn len(&self) -> usize;
+    /// Sign of moment of edge `i` about the reference origin (never zero here).
+    fn moment(&self, i: usize) -> Sign;
+    /// `sign(det[w_i; w_j; w_k])` for distinct sorted `i < j < k`.
+    fn sorted_det(&mut self, i: usize, j: usize, k: usize) -> Result<Sign, Self::Uncertain>;
+
+    /// `sign(det[w_i; w_j; w_k])` for any indices.
+    fn det(&mut self, i: usize, j: usize, k: usize) -> Result<Sign, Self::Uncertain> {
+        if i == j || j == k || i == k {
+            return Ok(Sign::Zero);
+        }
+        // Sort the indices, tracking the parity of the permutation.
+        let (mut a, mut b, mut c, mut odd) = (i, j, k, false);
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+            odd = !odd;
+        }
+        if b > c {
+            std::mem::swap(&mut b, &mut c);
+            odd = !odd;
+        }
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+            odd = !odd;
+        }
+        let s = self.sorted_det(a, b, c)?;
+        Ok(if odd { s.flip() } else { s })
+    }
+
+    /// Orientation of the dual points `i, j, k` (positive: counter-clockwise):
+    /// `sign(det[w_i; w_j; w_k]) * sign(tau_i tau_j tau_k)` (notes, section 3).
+    fn orient(&mut self, i: usize, j: usize, k: usize) -> Result<Sign, Self::Uncertain> {
+        Ok(self
+            .det(i, j, k)?
+            .times(self.moment(i))
+            .times(self.moment(j))
+            .times(self.moment(k)))
+    }
+
+    /// Whether every dual point lies on one line: the wrenches have rank below 3.
+    fn collinear(&mut self) -> Result<bool, Self::Uncertain> {
+        let n = self.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    if self.sorted_det(i, j, k)? != Sign::Zero {
+                        return Ok(false);
+                    }
+                }
+            }
+        }
+        Ok(true)
+    }
+}
+
+/// The cone edges of a grasp with their exact signs of moment about a reference origin,
+/// and a cache of the wrench orientations already decided.
 pub(crate) struct DualConfiguration<'a> {
     edges: Vec<ConeEdge<'a>>,
     moments: Vec<Sign>,
@@ -56,75 +118,71 @@ impl<'a> DualConfiguration<'a> {
         }
     }
 
-    pub(crate) fn len(&self) -> usize {
-        self.edges.len()
-    }
-
     pub(crate) fn edge(&self, i: usize) -> ConeEdge<'a> {
         self.edges[i]
     }
 
-    pub(crate) fn moment(&self, i: usize) -> Sign {
+    /// The exact determinant sign (the oracle never fails).
+    pub(crate) fn det_sign(&mut self, i: usize, j: usize, k: usize) -> Sign {
+        let Ok(s) = self.det(i, j, k);
+        s
+    }
+}
+
+impl DualOracle for DualConfiguration<'_> {
+    type Uncertain = std::convert::Infallible;
+
+    fn len(&self) -> usize {
+        self.edges.len()
+    }
+
+    fn moment(&self, i: usize) -> Sign {
         self.moments[i]
     }
 
-    /// `sign(det[w_i; w_j; w_k])`, each unordered triple decided once.
-    pub(crate) fn det(&mut self, i: usize, j: usize, k: usize) -> Sign {
-        if i == j || j == k || i == k {
-            return Sign::Zero;
-        }
-        // Sort the indices, tracking the parity of the permutation.
-        let (mut a, mut b, mut c, mut odd) = (i, j, k, false);
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-            odd = !odd;
-        }
-        if b > c {
-            std::mem::swap(&mut b, &mut c);
-            odd = !odd;
-        }
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-            odd = !odd;
-        }
+    fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
         let n = self.edges.len();
         let slot = (a * n + b) * n + c;
-        let s = match self.dets[slot] {
+        Ok(match self.dets[slot] {
             Some(s) => s,
             None => {
                 let s = predicates::wrench_orientation(self.edges[a], self.edges[b], self.edges[c]);
                 self.dets[slot] = Some(s);
                 s
             }
-        };
-        if odd {
-            s.flip()
-        } else {
-            s
-        }
+        })
+    }
+}
+
+/// The three-finger configuration about the coordinate origin in floating point, every
+/// sign certified by the filter or reported uncertain.
+struct FilteredDual {
+    wrenches: predicates::FilteredWrenches,
+    moments: [Sign; 6],
+    dets: [Option<Sign>; 216],
+}
+
+impl DualOracle for FilteredDual {
+    type Uncertain = ();
+
+    fn len(&self) -> usize {
+        6
     }
 
-    /// Orientation of the dual points `i, j, k` (positive: counter-clockwise).
-    pub(crate) fn orient(&mut self, i: usize, j: usize, k: usize) -> Sign {
-        self.det(i, j, k)
-            .times(self.moments[i])
-            .times(self.moments[j])
-            .times(self.moments[k])
+    fn moment(&self, i: usize) -> Sign {
+        self.moments[i]
     }
 
-    /// Whether every dual point lies on one line: the wrenches have rank below 3.
-    pub(crate) fn collinear(&mut self) -> bool {
-        let n = self.len();
-        for i in 0..n {
-            for j in i + 1..n {
-                for k in j + 1..n {
-                    if self.det(i, j, k) != Sign::Zero {
-                        return false;
-                    }
-                }
+    fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, ()> {
+        let slot = (a * 6 + b) * 6 + c;
+        match self.dets[slot] {
+            Some(s) => Ok(s),
+            None => {
+                let s = self.wrenches.det_sign(a, b, c).ok_or(())?;
+                self.dets[slot] = Some(s);
+                Ok(s)
             }
         }
-        true
     }
 }
 
@@ -148,42 +206,42 @@ pub(crate) enum Decision {
 
 /// Whether the line through dual points `p`, `q` (both in `own`) has `own` on its closed
 /// left side, `other` on its closed right side, and not every point on it.
-fn line_separates(
-    cfg: &mut DualConfiguration<'_>,
+fn line_separates<O: DualOracle>(
+    o: &mut O,
     p: usize,
     q: usize,
     own: &[usize],
     other: &[usize],
-) -> bool {
+) -> Result<bool, O::Uncertain> {
     let mut strict = false;
     for &x in own {
         if x == p || x == q {
             continue;
         }
-        match cfg.orient(p, q, x) {
-            Sign::Negative => return false,
+        match o.orient(p, q, x)? {
+            Sign::Negative => return Ok(false),
             Sign::Positive => strict = true,
             Sign::Zero => {}
         }
     }
     for &y in other {
-        match cfg.orient(p, q, y) {
-            Sign::Positive => return false,
+        match o.orient(p, q, y)? {
+            Sign::Positive => return Ok(false),
             Sign::Negative => strict = true,
             Sign::Zero => {}
         }
     }
-    strict
+    Ok(strict)
 }
 
 /// A line through two points of one set that weakly and properly separates the two sets,
 /// if there is one: exactly when `relint conv A` and `relint conv B` are disjoint, given
 /// that `A u B` is not collinear (see the module docs). Returns `(p, q, p_and_q_in_a)`.
-pub(crate) fn separating_line(
-    cfg: &mut DualConfiguration<'_>,
+pub(crate) fn separating_line<O: DualOracle>(
+    o: &mut O,
     a: &[usize],
     b: &[usize],
-) -> Option<(usize, usize, bool)> {
+) -> Result<Option<(usize, usize, bool)>, O::Uncertain> {
     // The smaller set first: for Proposition 3 that is the lone segment, whose line is the
     // most frequent separator.
     let order: [(&[usize], &[usize], bool); 2] = if a.len() <= b.len() {
@@ -194,42 +252,66 @@ pub(crate) fn separating_line(
     for (own, other, own_is_a) in order {
         for &p in own {
             for &q in own {
-                if p != q && line_separates(cfg, p, q, own, other) {
-                    return Some((p, q, own_is_a));
+                if p != q && line_separates(o, p, q, own, other)? {
+                    return Ok(Some((p, q, own_is_a)));
                 }
             }
         }
     }
-    None
+    Ok(None)
 }
 
 /// The decision on a configuration whose origin lies on no edge line.
-pub(crate) fn decide(cfg: &mut DualConfiguration<'_>) -> Decision {
-    let n = cfg.len();
-    let positive: Vec<usize> = (0..n)
-        .filter(|&i| cfg.moment(i) == Sign::Positive)
-        .collect();
-    let negative: Vec<usize> = (0..n)
-        .filter(|&i| cfg.moment(i) == Sign::Negative)
-        .collect();
-    debug_assert_eq!(positive.len() + negative.len(), n, "origin on an edge line");
+pub(crate) fn decide<O: DualOracle>(o: &mut O) -> Result<Decision, O::Uncertain> {
+    let n = o.len();
+    // Positive indices first, then negative ones, without allocating for small grasps.
+    let mut stack = [0usize; 16];
+    let mut heap = Vec::new();
+    let order: &mut [usize] = if n <= stack.len() {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, 0);
+        &mut heap
+    };
+    let mut split = 0;
+    for i in 0..n {
+        if o.moment(i) == Sign::Positive {
+            order[split] = i;
+            split += 1;
+        }
+    }
+    let mut next = split;
+    for i in 0..n {
+        if o.moment(i) != Sign::Positive {
+            debug_assert_eq!(o.moment(i), Sign::Negative, "origin on an edge line");
+            order[next] = i;
+            next += 1;
+        }
+    }
+    let (positive, negative) = order.split_at(split);
     if positive.is_empty() {
-        return Decision::AllSameSign(Sign::Negative);
+        return Ok(Decision::AllSameSign(Sign::Negative));
     }
     if negative.is_empty() {
-        return Decision::AllSameSign(Sign::Positive);
+        return Ok(Decision::AllSameSign(Sign::Positive));
     }
-    if let Some((p, q, in_positive)) = separating_line(cfg, &positive, &negative) {
-        return Decision::Separated {
+    if let Some((p, q, in_positive)) = separating_line(o, positive, negative)? {
+        return Ok(Decision::Separated {
             p,
             q,
             positive_left: in_positive,
-        };
+        });
     }
-    if cfg.collinear() {
-        return Decision::Collinear;
+    if o.collinear()? {
+        return Ok(Decision::Collinear);
     }
-    Decision::ForceClosure
+    Ok(Decision::ForceClosure)
+}
+
+/// The exact decision.
+pub(crate) fn decide_exactly(cfg: &mut DualConfiguration<'_>) -> Decision {
+    let Ok(d) = decide(cfg);
+    d
 }
 
 /// The external wrench the grasp cannot resist, exactly: a nonzero `c` with `c . w >= 0`
@@ -315,13 +397,13 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
         'search: for (x, &a) in others.iter().enumerate() {
             for (y, &b) in others.iter().enumerate().skip(x + 1) {
                 for &c in others.iter().skip(y + 1) {
-                    let d = cfg.det(a, b, c);
+                    let d = cfg.det_sign(a, b, c);
                     if d == Sign::Zero {
                         continue;
                     }
                     // Cramer: -w_j = alpha w_a + beta w_b + gamma w_c with
                     // alpha = -det[w_j; w_b; w_c] / D, and so on.
-                    let ok = [cfg.det(j, b, c), cfg.det(a, j, c), cfg.det(a, b, j)]
+                    let ok = [cfg.det_sign(j, b, c), cfg.det_sign(a, j, c), cfg.det_sign(a, b, j)]
                         .iter()
                         .all(|s| s.times(d) != Sign::Positive);
                     if ok {
@@ -376,15 +458,24 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
         return Some(false);
     }
     let w = predicates::FilteredWrenches::new(cones)?;
-    let mut sign = [Sign::Zero; 3];
-    for (i, s) in sign.iter_mut().enumerate() {
-        let (plus, minus) = (w.moment_sign(2 * i)?, w.moment_sign(2 * i + 1)?);
-        if plus != minus || plus == Sign::Zero {
-            // A cone contains the origin (or an edge line passes through it).
+    let mut moments = [Sign::Zero; 6];
+    for (i, s) in moments.iter_mut().enumerate() {
+        *s = w.moment_sign(i)?;
+        if *s == Sign::Zero {
+            // An edge line through the origin: the exact path moves the origin.
             return None;
         }
-        *s = plus;
     }
+    if moments[0] != moments[1] || moments[2] != moments[3] || moments[4] != moments[5] {
+        // A cone contains the origin: the sign split, still in floating point.
+        let mut o = FilteredDual {
+            wrenches: w,
+            moments,
+            dets: [None; 216],
+        };
+        return decide(&mut o).ok().map(|d| d == Decision::ForceClosure);
+    }
+    let sign = [moments[0], moments[2], moments[4]];
     // Condition (a): the signs must differ. m is the contact with the lone sign.
     let m = if sign[0] == sign[1] {
         if sign[1] == sign[2] {

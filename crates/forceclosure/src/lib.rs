@@ -59,6 +59,7 @@
 #![deny(missing_docs)]
 
 pub mod analysis;
+pub mod batch;
 mod closure;
 pub mod contact;
 pub mod dual;
@@ -66,6 +67,8 @@ pub mod error;
 pub mod origin;
 pub mod predicates;
 pub mod reference;
+#[cfg(feature = "sampling")]
+pub mod sampling;
 
 pub use analysis::{
     analyze, analyze_cones, is_force_closure, is_force_closure_about, is_force_closure_cones,

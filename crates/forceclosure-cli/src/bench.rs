@@ -1,0 +1,118 @@
+//! `forceclosure bench`: times the exact test against the reference and the cost floor.
+
+use anyhow::{bail, Result};
+use forceclosure::{batch, predicates, reference, Grasp};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// The reference is about a hundred times slower; it is timed on this many grasps at most.
+const REFERENCE_SUBSET: usize = 20_000;
+
+/// Median of `rounds` timings of `f`, in nanoseconds per item.
+fn median_ns(rounds: usize, items: usize, mut f: impl FnMut() -> u64) -> (f64, u64) {
+    let mut times = Vec::with_capacity(rounds);
+    let mut check = 0;
+    for _ in 0..rounds {
+        let t = Instant::now();
+        check = black_box(f());
+        times.push(t.elapsed().as_nanos() as f64 / items as f64);
+    }
+    times.sort_by(f64::total_cmp);
+    (times[times.len() / 2], check)
+}
+
+/// The floor: the six primitive wrenches and the eight determinants that take one edge
+/// of each contact, in plain f64, no filter and no decision.
+fn float_floor(g: &Grasp) -> f64 {
+    let mut w = [[0.0f64; 3]; 6];
+    for (i, k) in g.cones().iter().enumerate() {
+        let (c, n, mu) = (k.contact().point(), k.contact().normal(), k.mu());
+        for (s, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let (ex, ey) = (n.x - sign * mu * n.y, n.y + sign * mu * n.x);
+            w[2 * i + s] = [ex, ey, c.x * ey - c.y * ex];
+        }
+    }
+    let det = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]| {
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0])
+    };
+    let mut acc = 0.0;
+    for i in 0..2 {
+        for j in 2..4 {
+            for k in 4..6 {
+                acc += det(&w[i], &w[j], &w[k]);
+            }
+        }
+    }
+    acc
+}
+
+fn checksum(v: impl Iterator<Item = bool>) -> u64 {
+    v.enumerate().fold(0xcbf2_9ce4_8422_2325u64, |h, (i, b)| {
+        (h ^ (i as u64 * 2 + u64::from(b))).wrapping_mul(0x100_0000_01b3)
+    })
+}
+
+pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
+    if n == 0 {
+        bail!("--grasps must be at least 1");
+    }
+    let grasps = forceclosure::sampling::random_grasps(n, seed);
+    let subset = &grasps[..n.min(REFERENCE_SUBSET)];
+
+    let (dual_ns, dual_sum) = median_ns(5, n, || checksum(grasps.iter().map(|g| forceclosure::is_force_closure(black_box(g)))));
+    let (floor_ns, _) = median_ns(5, n, || {
+        grasps.iter().map(|g| float_floor(black_box(g))).sum::<f64>().to_bits()
+    });
+    let (par_ns, par_sum) = median_ns(5, n, || checksum(batch::par_is_force_closure_all(&grasps).into_iter()));
+    let (hull_ns, hull_sum) = median_ns(3, subset.len(), || {
+        checksum(subset.iter().map(|g| reference::salisbury_roth(black_box(g).cones())))
+    });
+    let subset_dual = checksum(subset.iter().map(forceclosure::is_force_closure));
+    let agree = hull_sum == subset_dual && par_sum == dual_sum;
+
+    // The exact-fallback rate and the slowest fallback, in a pass of its own.
+    let (mut fallbacks, mut slowest_ns, mut positives) = (0usize, 0f64, 0usize);
+    for g in &grasps {
+        let before = predicates::exact_evaluations();
+        let t = Instant::now();
+        let v = forceclosure::is_force_closure(g);
+        let dt = t.elapsed().as_nanos() as f64;
+        positives += usize::from(v);
+        if predicates::exact_evaluations() > before {
+            fallbacks += 1;
+            slowest_ns = slowest_ns.max(dt);
+        }
+    }
+    let fallback_rate = fallbacks as f64 / n as f64;
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({
+                "dual_plane_ns": dual_ns,
+                "wrench_hull_ns": hull_ns,
+                "float_floor_ns": floor_ns,
+                "batch_parallel_ns": par_ns,
+                "dual_over_floor": dual_ns / floor_ns,
+                "hull_over_dual": hull_ns / dual_ns,
+                "fallback_rate": fallback_rate,
+                "agree": agree,
+                "grasps": n,
+            })
+        );
+    } else {
+        println!("{n} random grasps (seed {seed}), {positives} force closure; single thread unless noted, median ns per grasp");
+        println!("  dual_plane      {dual_ns:>10.1}   is_force_closure (exact)");
+        println!("  wrench_hull     {hull_ns:>10.1}   Salisbury-Roth exact reference (first {} grasps)", subset.len());
+        println!("  float_floor     {floor_ns:>10.1}   6 wrenches + 8 determinants in plain f64, no decision");
+        println!("  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads", rayon::current_num_threads());
+        println!("  dual / floor    {:>10.2}", dual_ns / floor_ns);
+        println!("  hull / dual     {:>10.1}", hull_ns / dual_ns);
+        println!("  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0);
+        println!("  verdicts agree  {agree:>10}");
+    }
+    if !agree {
+        bail!("the dual-plane test and the reference disagree");
+    }
+    Ok(())
+}
