@@ -60,13 +60,29 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
     let grasps = forceclosure::sampling::random_grasps(n, seed);
     let subset = &grasps[..n.min(REFERENCE_SUBSET)];
 
-    let (dual_ns, dual_sum) = median_ns(5, n, || checksum(grasps.iter().map(|g| forceclosure::is_force_closure(black_box(g)))));
-    let (floor_ns, _) = median_ns(5, n, || {
-        grasps.iter().map(|g| float_floor(black_box(g))).sum::<f64>().to_bits()
+    let (dual_ns, dual_sum) = median_ns(5, n, || {
+        checksum(
+            grasps
+                .iter()
+                .map(|g| forceclosure::is_force_closure(black_box(g))),
+        )
     });
-    let (par_ns, par_sum) = median_ns(5, n, || checksum(batch::par_is_force_closure_all(&grasps).into_iter()));
+    let (floor_ns, _) = median_ns(5, n, || {
+        grasps
+            .iter()
+            .map(|g| float_floor(black_box(g)))
+            .sum::<f64>()
+            .to_bits()
+    });
+    let (par_ns, par_sum) = median_ns(5, n, || {
+        checksum(batch::par_is_force_closure_all(&grasps).into_iter())
+    });
     let (hull_ns, hull_sum) = median_ns(3, subset.len(), || {
-        checksum(subset.iter().map(|g| reference::salisbury_roth(black_box(g).cones())))
+        checksum(
+            subset
+                .iter()
+                .map(|g| reference::salisbury_roth(black_box(g).cones())),
+        )
     });
     let subset_dual = checksum(subset.iter().map(forceclosure::is_force_closure));
     let agree = hull_sum == subset_dual && par_sum == dual_sum;
@@ -103,9 +119,15 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
     } else {
         println!("{n} random grasps (seed {seed}), {positives} force closure; single thread unless noted, median ns per grasp");
         println!("  dual_plane      {dual_ns:>10.1}   is_force_closure (exact)");
-        println!("  wrench_hull     {hull_ns:>10.1}   Salisbury-Roth exact reference (first {} grasps)", subset.len());
+        println!(
+            "  wrench_hull     {hull_ns:>10.1}   Salisbury-Roth exact reference (first {} grasps)",
+            subset.len()
+        );
         println!("  float_floor     {floor_ns:>10.1}   6 wrenches + 8 determinants in plain f64, no decision");
-        println!("  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads", rayon::current_num_threads());
+        println!(
+            "  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads",
+            rayon::current_num_threads()
+        );
         println!("  dual / floor    {:>10.2}", dual_ns / floor_ns);
         println!("  hull / dual     {:>10.1}", hull_ns / dual_ns);
         println!("  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0);

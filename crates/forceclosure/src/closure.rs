@@ -403,9 +403,13 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
                     }
                     // Cramer: -w_j = alpha w_a + beta w_b + gamma w_c with
                     // alpha = -det[w_j; w_b; w_c] / D, and so on.
-                    let ok = [cfg.det_sign(j, b, c), cfg.det_sign(a, j, c), cfg.det_sign(a, b, j)]
-                        .iter()
-                        .all(|s| s.times(d) != Sign::Positive);
+                    let ok = [
+                        cfg.det_sign(j, b, c),
+                        cfg.det_sign(a, j, c),
+                        cfg.det_sign(a, b, j),
+                    ]
+                    .iter()
+                    .all(|s| s.times(d) != Sign::Positive);
                     if ok {
                         found = Some((a, b, c, d));
                         break 'search;
@@ -489,7 +493,12 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
     };
     let sigma = sign[(m + 1) % 3];
     let (p, q) = (2 * m, 2 * m + 1);
-    let a = [2 * ((m + 1) % 3), 2 * ((m + 1) % 3) + 1, 2 * ((m + 2) % 3), 2 * ((m + 2) % 3) + 1];
+    let a = [
+        2 * ((m + 1) % 3),
+        2 * ((m + 1) % 3) + 1,
+        2 * ((m + 2) % 3),
+        2 * ((m + 2) % 3) + 1,
+    ];
     // Orientation of dual points = det * product of the three signs of moment.
     // (p, q, x): signs -sigma, -sigma, sigma -> det * sigma.
     let mut left = [false; 4];

@@ -122,6 +122,52 @@ impl Ring for Bounded {
     }
 }
 
+/// Whether the filter's error analysis covers a leaf (see the module docs).
+#[inline]
+pub(crate) fn in_range(x: f64) -> bool {
+    leaf_in_range(x)
+}
+
+/// `2^-e` for the binary exponent `e` of a positive normal `x` (so `x * 2^-e` lies in
+/// `[1, 2)`), `1` for zero, `None` for a subnormal or non-finite `x`.
+#[inline]
+pub(crate) fn inverse_power_of_two(x: f64) -> Option<f64> {
+    if x == 0.0 {
+        return Some(1.0);
+    }
+    let biased = ((x.to_bits() >> 52) & 0x7ff) as i64;
+    if biased == 0 || biased == 0x7ff {
+        return None;
+    }
+    // 2^-(biased - 1023), built from its bits; in range because 1 <= biased <= 2046.
+    let e = 1023 - (biased - 1023);
+    (1..=2046)
+        .contains(&e)
+        .then(|| f64::from_bits((e as u64) << 52))
+}
+
+/// `(k + 1) u`: the certified-sign threshold factor for a tree of depth `k <= 16`.
+#[inline]
+pub(crate) const fn threshold(depth: u32) -> f64 {
+    (depth as f64 + 1.0) * U
+}
+
+/// Sign of `value` if `|value| > factor * magnitude` certifies it (or both are zero).
+#[inline]
+pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Option<super::Sign> {
+    use super::Sign;
+    let bound = factor * magnitude;
+    if value > bound {
+        Some(Sign::Positive)
+    } else if value < -bound {
+        Some(Sign::Negative)
+    } else if magnitude == 0.0 {
+        Some(Sign::Zero)
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::Sign;
@@ -152,33 +198,5 @@ mod tests {
         assert_eq!(t.certified_sign(), None);
         let h = Bounded::leaf(1e300).mul(&Bounded::leaf(1.0));
         assert_eq!(h.certified_sign(), None);
-    }
-}
-
-/// Whether the filter's error analysis covers a leaf (see the module docs).
-#[inline]
-pub(crate) fn in_range(x: f64) -> bool {
-    leaf_in_range(x)
-}
-
-/// `(k + 1) u`: the certified-sign threshold factor for a tree of depth `k <= 16`.
-#[inline]
-pub(crate) const fn threshold(depth: u32) -> f64 {
-    (depth as f64 + 1.0) * U
-}
-
-/// Sign of `value` if `|value| > factor * magnitude` certifies it (or both are zero).
-#[inline]
-pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Option<super::Sign> {
-    use super::Sign;
-    let bound = factor * magnitude;
-    if value > bound {
-        Some(Sign::Positive)
-    } else if value < -bound {
-        Some(Sign::Negative)
-    } else if magnitude == 0.0 {
-        Some(Sign::Zero)
-    } else {
-        None
     }
 }

@@ -239,21 +239,35 @@ pub(crate) struct FilteredWrenches {
 
 impl FilteredWrenches {
     /// The filtered wrenches, or `None` when an input lies outside the filter's range.
+    ///
+    /// Every sign here is invariant under scaling all contact points by one positive
+    /// factor and each normal by its own (the moments and determinants scale by positive
+    /// factors), so the points and normals are first scaled by powers of two to magnitude
+    /// about 1. Such a scaling is exact whenever the result is a normal number, which the
+    /// range check then guarantees; it lets grasps at `1e150` or `1e-20` use the filter.
     #[inline]
     pub(crate) fn new(cones: &[FrictionCone; 3]) -> Option<FilteredWrenches> {
+        let size = cones.iter().fold(0.0f64, |m, k| {
+            let c = k.contact().point();
+            m.max(c.x.abs()).max(c.y.abs())
+        });
+        let point_scale = filter::inverse_power_of_two(size)?;
         let mut value = [[0.0; 3]; 6];
         let mut magnitude = [[0.0; 3]; 6];
         for (i, k) in cones.iter().enumerate() {
             let (c, n, mu) = (k.contact().point(), k.contact().normal(), k.mu());
-            if ![c.x, c.y, n.x, n.y, mu].iter().all(|&x| filter::in_range(x)) {
+            let normal_scale = filter::inverse_power_of_two(n.x.abs().max(n.y.abs()))?;
+            let (x, y) = (c.x * point_scale, c.y * point_scale);
+            let (nx, ny) = (n.x * normal_scale, n.y * normal_scale);
+            if ![x, y, nx, ny, mu].iter().all(|&v| filter::in_range(v)) {
                 return None;
             }
-            let (t1, t2) = (mu * n.y, mu * n.x);
-            let (mx, my) = (n.x.abs() + t1.abs(), n.y.abs() + t2.abs());
-            let edges = [(n.x - t1, n.y + t2), (n.x + t1, n.y - t2)];
+            let (t1, t2) = (mu * ny, mu * nx);
+            let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
+            let edges = [(nx - t1, ny + t2), (nx + t1, ny - t2)];
             for (s, (ex, ey)) in edges.into_iter().enumerate() {
-                value[2 * i + s] = [ex, ey, c.x * ey - c.y * ex];
-                magnitude[2 * i + s] = [mx, my, c.x.abs() * my + c.y.abs() * mx];
+                value[2 * i + s] = [ex, ey, x * ey - y * ex];
+                magnitude[2 * i + s] = [mx, my, x.abs() * my + y.abs() * mx];
             }
         }
         Some(FilteredWrenches { value, magnitude })
@@ -272,7 +286,8 @@ impl FilteredWrenches {
         let v = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
             + a[2] * (b[0] * c[1] - b[1] * c[0]);
         let (a, b, c) = (&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]);
-        let m = a[0] * (b[1] * c[2] + b[2] * c[1]) + a[1] * (b[0] * c[2] + b[2] * c[0])
+        let m = a[0] * (b[1] * c[2] + b[2] * c[1])
+            + a[1] * (b[0] * c[2] + b[2] * c[0])
             + a[2] * (b[0] * c[1] + b[1] * c[0]);
         filter::sign_if_certified(v, m, filter::threshold(9))
     }
