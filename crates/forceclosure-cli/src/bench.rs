@@ -53,6 +53,8 @@ fn checksum(v: impl Iterator<Item = bool>) -> u64 {
     })
 }
 
+/// Generates `n` grasps from `seed`, times every method, prints text or one JSON object,
+/// and fails if the exact methods disagree.
 pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
     if n == 0 {
         bail!("--grasps must be at least 1");

@@ -11,10 +11,13 @@ const CHUNK: usize = 1 << 14;
 
 /// One output row.
 pub struct Verdict {
+    /// The grasp's id.
     pub id: String,
+    /// Force closure, or the error message of a bad row.
     pub outcome: Result<bool, String>,
 }
 
+/// The verdict for one record.
 pub fn evaluate(record: Record) -> Verdict {
     Verdict {
         id: record.id,
@@ -32,6 +35,7 @@ pub struct VerdictWriter<W: Write> {
 }
 
 impl<W: Write> VerdictWriter<W> {
+    /// A writer that has written the CSV header (if any).
     pub fn new(out: W, format: Format) -> Result<Self> {
         Ok(match format {
             Format::Csv => {
@@ -51,6 +55,7 @@ impl<W: Write> VerdictWriter<W> {
         })
     }
 
+    /// Writes one row.
     pub fn write(&mut self, v: &Verdict) -> Result<()> {
         match (self.format, &mut self.csv, &mut self.raw) {
             (Format::Csv, Some(w), _) => {
@@ -74,6 +79,7 @@ impl<W: Write> VerdictWriter<W> {
         Ok(())
     }
 
+    /// Flushes everything.
     pub fn finish(self) -> Result<()> {
         if let Some(mut w) = self.csv {
             w.flush()?;
@@ -88,8 +94,11 @@ impl<W: Write> VerdictWriter<W> {
 /// Counts for the summary line.
 #[derive(Default)]
 pub struct Summary {
+    /// Rows that are force closure.
     pub force_closure: u64,
+    /// Rows that are not.
     pub not_force_closure: u64,
+    /// Rows that could not be read or validated.
     pub errors: u64,
 }
 

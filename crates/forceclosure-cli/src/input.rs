@@ -33,7 +33,9 @@ impl Format {
 /// One grasp as read: its id, and the cones or what is wrong (naming the line).
 #[derive(Debug)]
 pub struct Record {
+    /// The `id` column or field, or `line-N` when there is none.
     pub id: String,
+    /// The validated cones, or what is wrong, naming the line and the field.
     pub cones: Result<Vec<FrictionCone>, String>,
 }
 
@@ -167,7 +169,11 @@ impl CsvLayout {
 }
 
 /// A stream of records from a reader.
-pub enum Records<R: Read> {
+pub struct Records<R: Read> {
+    source: Source<R>,
+}
+
+enum Source<R: Read> {
     Csv {
         reader: csv::Reader<R>,
         layout: CsvLayout,
@@ -207,33 +213,37 @@ impl<R: Read> Records<R> {
                     bail!("no recognisable header: the file does not look comma-separated (found {:?})", header.get(0).unwrap_or(""));
                 }
                 let layout = CsvLayout::from_header(&header)?;
-                Ok(Records::Csv {
-                    reader,
-                    layout,
-                    header,
-                    record: csv::StringRecord::new(),
+                Ok(Records {
+                    source: Source::Csv {
+                        reader,
+                        layout,
+                        header,
+                        record: csv::StringRecord::new(),
+                    },
                 })
             }
-            Format::Jsonl => Ok(Records::Jsonl {
-                reader: std::io::BufReader::new(input),
-                line: 0,
-                buf: String::new(),
+            Format::Jsonl => Ok(Records {
+                source: Source::Jsonl {
+                    reader: std::io::BufReader::new(input),
+                    line: 0,
+                    buf: String::new(),
+                },
             }),
         }
     }
 
     /// Bytes consumed so far, for progress.
     pub fn position(&self) -> u64 {
-        match self {
-            Records::Csv { reader, .. } => reader.position().byte(),
-            Records::Jsonl { .. } => 0,
+        match &self.source {
+            Source::Csv { reader, .. } => reader.position().byte(),
+            Source::Jsonl { .. } => 0,
         }
     }
 
     /// The next record, `None` at the end; an `Err` only for an unreadable stream.
     pub fn next_record(&mut self) -> Result<Option<Record>> {
-        match self {
-            Records::Csv {
+        match &mut self.source {
+            Source::Csv {
                 reader,
                 layout,
                 header,
@@ -259,7 +269,7 @@ impl<R: Read> Records<R> {
                     }
                 }
             }
-            Records::Jsonl { reader, line, buf } => loop {
+            Source::Jsonl { reader, line, buf } => loop {
                 buf.clear();
                 let mut bytes = Vec::new();
                 let n = reader

@@ -5,16 +5,12 @@
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
 
-mod bench;
-mod check;
-mod explain;
-mod input;
-mod plot;
+use forceclosure_cli::{bench, check, explain, input, plot};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use forceclosure::FrictionCone;
-use input::Format;
+use forceclosure_cli::input::Format;
 use std::fs::File;
 use std::io::{self, BufWriter, Read, Write};
 use std::process::ExitCode;
