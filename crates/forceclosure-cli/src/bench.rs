@@ -2,7 +2,9 @@
 
 use anyhow::{bail, Result};
 use forceclosure::{batch, predicates, reference, Grasp};
+use std::fmt::Write as _;
 use std::hint::black_box;
+use std::io::Write as _;
 use std::time::Instant;
 
 /// The reference is about a hundred times slower; it is timed on this many grasps at most.
@@ -103,8 +105,10 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         }
     }
     let fallback_rate = fallbacks as f64 / n as f64;
+    let mut out = String::new();
     if json {
-        println!(
+        writeln!(
+            out,
             "{}",
             serde_json::json!({
                 "dual_plane_ns": dual_ns,
@@ -117,24 +121,33 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
                 "agree": agree,
                 "grasps": n,
             })
-        );
+        )?;
     } else {
-        println!("{n} random grasps (seed {seed}), {positives} force closure; single thread unless noted, median ns per grasp");
-        println!("  dual_plane      {dual_ns:>10.1}   is_force_closure (exact)");
-        println!(
+        writeln!(
+            out,"{n} random grasps (seed {seed}), {positives} force closure; single thread unless noted, median ns per grasp")?;
+        writeln!(
+            out,
+            "  dual_plane      {dual_ns:>10.1}   is_force_closure (exact)"
+        )?;
+        writeln!(
+            out,
             "  wrench_hull     {hull_ns:>10.1}   Salisbury-Roth exact reference (first {} grasps)",
             subset.len()
-        );
-        println!("  float_floor     {floor_ns:>10.1}   6 wrenches + 8 determinants in plain f64, no decision");
-        println!(
+        )?;
+        writeln!(
+            out,"  float_floor     {floor_ns:>10.1}   6 wrenches + 8 determinants in plain f64, no decision")?;
+        writeln!(
+            out,
             "  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads",
             rayon::current_num_threads()
-        );
-        println!("  dual / floor    {:>10.2}", dual_ns / floor_ns);
-        println!("  hull / dual     {:>10.1}", hull_ns / dual_ns);
-        println!("  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0);
-        println!("  verdicts agree  {agree:>10}");
+        )?;
+        writeln!(out, "  dual / floor    {:>10.2}", dual_ns / floor_ns)?;
+        writeln!(out, "  hull / dual     {:>10.1}", hull_ns / dual_ns)?;
+        writeln!(
+            out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
+        writeln!(out, "  verdicts agree  {agree:>10}")?;
     }
+    std::io::stdout().write_all(out.as_bytes())?;
     if !agree {
         bail!("the dual-plane test and the reference disagree");
     }

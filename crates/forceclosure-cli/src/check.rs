@@ -9,6 +9,28 @@ use std::time::Instant;
 /// Records evaluated together: bounds memory whatever the file size.
 const CHUNK: usize = 1 << 14;
 
+/// Set by the SIGINT handler; the run stops between chunks.
+pub static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The error a run stopped by SIGINT returns, after writing every row it decided.
+#[derive(Debug)]
+pub struct Interrupted {
+    /// Rows written before stopping.
+    pub rows: u64,
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "interrupted after {} grasps (their verdicts were written)",
+            self.rows
+        )
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
 /// One output row.
 pub struct Verdict {
     /// The grasp's id.
@@ -147,6 +169,11 @@ pub fn run<R: Read, W: Write>(
         if let Some(bar) = &progress {
             bar.set_position(records.position());
         }
+        if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+            writer.finish().context("cannot write the output")?;
+            let rows = summary.force_closure + summary.not_force_closure + summary.errors;
+            return Err(Interrupted { rows }.into());
+        }
     }
     writer.finish().context("cannot write the output")?;
     if let Some(bar) = progress {
@@ -154,9 +181,13 @@ pub fn run<R: Read, W: Write>(
     }
     let secs = started.elapsed().as_secs_f64();
     let total = summary.force_closure + summary.not_force_closure + summary.errors;
-    eprintln!(
+    // A closed stderr must not turn a finished run into a failure (eprintln! would panic).
+    let _ = writeln!(
+        std::io::stderr(),
         "forceclosure: {total} grasps: {} force closure, {} not, {} errors; {secs:.2} s",
-        summary.force_closure, summary.not_force_closure, summary.errors
+        summary.force_closure,
+        summary.not_force_closure,
+        summary.errors
     );
     Ok(summary)
 }

@@ -39,14 +39,60 @@ pub struct Record {
     pub cones: Result<Vec<FrictionCone>, String>,
 }
 
+/// Why a field is not a number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NumberError {
+    /// Nothing but white space.
+    Empty,
+    /// Not a decimal floating-point number (hex, locale commas, words, invalid UTF-8).
+    Invalid,
+    /// A finite decimal whose value overflows `f64` (such as `1e400`).
+    OutOfRange,
+}
+
 /// Parses one number exactly as Rust's correctly rounded `f64` parser does, accepting the
 /// data set's spellings `nan`, `inf` and `-inf` (which validation then rejects by name).
-pub fn parse_number(text: &str) -> Option<f64> {
-    let t = text.trim();
+/// A finite spelling that overflows to infinity is an error of its own, so that `1e400`
+/// is not reported as if the file said `inf`.
+pub fn parse_number(text: &[u8]) -> Result<f64, NumberError> {
+    let t = std::str::from_utf8(text)
+        .map_err(|_| NumberError::Invalid)?
+        .trim();
     if t.is_empty() {
-        return None;
+        return Err(NumberError::Empty);
     }
-    t.parse::<f64>().ok()
+    let v: f64 = t.parse().map_err(|_| NumberError::Invalid)?;
+    if v.is_infinite() && !t.to_ascii_lowercase().contains("inf") {
+        return Err(NumberError::OutOfRange);
+    }
+    Ok(v)
+}
+
+/// A field's text for a message: lossy UTF-8, cut to a readable length.
+pub fn quote_field(text: &[u8]) -> String {
+    const MAX: usize = 40;
+    let s = String::from_utf8_lossy(text);
+    if s.chars().count() <= MAX {
+        format!("{s:?}")
+    } else {
+        let head: String = s.chars().take(MAX).collect();
+        format!("{head:?}... ({} bytes)", text.len())
+    }
+}
+
+/// The message for a field that is not a number.
+pub fn number_message(line: u64, field: &str, text: &[u8], e: NumberError) -> String {
+    match e {
+        NumberError::Empty => format!("line {line}, field {field}: empty"),
+        NumberError::Invalid => format!(
+            "line {line}, field {field}: not a number: {}",
+            quote_field(text)
+        ),
+        NumberError::OutOfRange => format!(
+            "line {line}, field {field}: {} is out of the range of f64",
+            quote_field(text)
+        ),
+    }
 }
 
 /// Validates contacts given as `[x, y, nx, ny]` with their friction coefficients; `mus`
@@ -124,11 +170,11 @@ impl CsvLayout {
         })
     }
 
-    fn record(&self, rec: &csv::StringRecord, names: &csv::StringRecord, line: u64) -> Record {
+    fn record(&self, rec: &csv::ByteRecord, names: &csv::StringRecord, line: u64) -> Record {
         let id = self
             .id
             .and_then(|i| rec.get(i))
-            .map(str::to_string)
+            .map(|b| String::from_utf8_lossy(b).into_owned())
             .unwrap_or_else(|| format!("line-{line}"));
         let cones = (|| {
             if rec.len() != self.width {
@@ -139,14 +185,9 @@ impl CsvLayout {
                 ));
             }
             let num = |col: usize| -> Result<f64, String> {
-                let text = rec.get(col).unwrap_or("");
-                parse_number(text).ok_or_else(|| {
-                    let name = names.get(col).unwrap_or("?").trim();
-                    if text.trim().is_empty() {
-                        format!("line {line}, field {name}: empty")
-                    } else {
-                        format!("line {line}, field {name}: not a number: {text:?}")
-                    }
+                let text = rec.get(col).unwrap_or(b"");
+                parse_number(text).map_err(|e| {
+                    number_message(line, names.get(col).unwrap_or("?").trim(), text, e)
                 })
             };
             let mut contacts = Vec::with_capacity(self.contacts.len());
@@ -178,7 +219,7 @@ enum Source<R: Read> {
         reader: csv::Reader<R>,
         layout: CsvLayout,
         header: csv::StringRecord,
-        record: csv::StringRecord,
+        record: csv::ByteRecord,
     },
     Jsonl {
         reader: std::io::BufReader<R>,
@@ -218,7 +259,7 @@ impl<R: Read> Records<R> {
                         reader,
                         layout,
                         header,
-                        record: csv::StringRecord::new(),
+                        record: csv::ByteRecord::new(),
                     },
                 })
             }
@@ -250,7 +291,7 @@ impl<R: Read> Records<R> {
                 record,
             } => {
                 let line = reader.position().line();
-                match reader.read_record(record) {
+                match reader.read_byte_record(record) {
                     Ok(false) => Ok(None),
                     Ok(true) => {
                         let line = record.position().map_or(line, |p| p.line());
@@ -316,7 +357,7 @@ fn json_number(v: &serde_json::Value, what: &str, line: u64) -> Result<f64, Stri
             .as_f64()
             .ok_or_else(|| format!("line {line}, field {what}: number out of range")),
         serde_json::Value::String(s) => {
-            parse_number(s).ok_or_else(|| format!("line {line}, field {what}: not a number: {s:?}"))
+            parse_number(s.as_bytes()).map_err(|e| number_message(line, what, s.as_bytes(), e))
         }
         serde_json::Value::Null => Err(format!("line {line}, field {what}: missing")),
         other => Err(format!("line {line}, field {what}: not a number: {other}")),
@@ -388,7 +429,7 @@ pub fn parse_contact_flag(text: &str) -> Result<[f64; 4], String> {
     }
     let mut out = [0.0; 4];
     for (o, p) in out.iter_mut().zip(&parts) {
-        *o = parse_number(p).ok_or_else(|| format!("not a number: {p:?} in {text:?}"))?;
+        *o = parse_number(p.as_bytes()).map_err(|_| format!("not a number: {p:?} in {text:?}"))?;
     }
     Ok(out)
 }

@@ -115,12 +115,19 @@ struct PlotArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // SIGINT stops a long run between chunks, with what was decided written out.
+    let _ =
+        ctrlc::set_handler(|| check::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed));
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             if is_broken_pipe(&e) {
                 // The reader went away (`| head`): stop quietly, as Unix tools do.
                 return ExitCode::SUCCESS;
+            }
+            if let Some(i) = e.downcast_ref::<check::Interrupted>() {
+                let _ = writeln!(io::stderr(), "forceclosure: {i}");
+                return ExitCode::from(130);
             }
             let _ = writeln!(io::stderr(), "forceclosure: error: {e:#}");
             ExitCode::FAILURE
@@ -162,7 +169,8 @@ fn run(cli: Cli) -> Result<()> {
             let analysis = forceclosure::analyze_cones(&cones);
             let doc = plot::figure(&cones, &analysis);
             svg::save(&a.output, &doc).with_context(|| format!("cannot write {}", a.output))?;
-            eprintln!(
+            let _ = writeln!(
+                io::stderr(),
                 "forceclosure: wrote {} ({})",
                 a.output,
                 if analysis.force_closure {
