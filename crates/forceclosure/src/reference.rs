@@ -12,7 +12,9 @@
 //! every such pair, `c = w_i x w_j` has dot products `c . w_k` of both signs. This costs
 //! `O(m^3)` for `m` wrenches: a reference, not the product.
 
+use crate::analysis::{Analysis, Witness};
 use crate::contact::FrictionCone;
+use crate::predicates::Dyadic;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
@@ -210,4 +212,73 @@ pub fn positively_span(ws: &[[Exact; 3]]) -> bool {
 /// ```
 pub fn salisbury_roth(cones: &[FrictionCone]) -> bool {
     positively_span(&wrenches(cones))
+}
+
+impl From<&Dyadic> for Exact {
+    /// The same exact value in the reference's number type.
+    fn from(d: &Dyadic) -> Exact {
+        Exact {
+            mantissa: d
+                .mantissa()
+                .to_string()
+                .parse()
+                .unwrap_or_else(|_| BigInt::zero()),
+            exponent: d.exponent(),
+        }
+    }
+}
+
+/// Checks the witness of an [`Analysis`] exactly, in this module's arithmetic and against
+/// its own wrenches: strictly positive weights whose weighted wrench sum is exactly zero
+/// for a force-closure verdict, or a nonzero `c` with `c . w >= 0` for every primitive
+/// wrench otherwise.
+///
+/// # Errors
+/// A description of what fails; an `Ok` is a proof of the verdict.
+///
+/// ```
+/// use forceclosure::{analyze, reference, Grasp};
+/// let g = Grasp::from_values(0.3, [[10.0, 2.0, 0.0, 1.0], [11.0, 4.0, -1.0, -1.0], [9.0, 4.0, 1.0, -1.0]])?;
+/// assert_eq!(reference::check_witness(g.cones(), &analyze(&g)), Ok(()));
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String> {
+    let ws = wrenches(cones);
+    match &a.witness {
+        Witness::Equilibrium(eq) => {
+            if !a.force_closure {
+                return Err("an equilibrium witness for a grasp that is not force closure".into());
+            }
+            let l: Vec<Exact> = eq.exact_weights().iter().map(Exact::from).collect();
+            if l.len() != ws.len() {
+                return Err(format!("{} weights for {} wrenches", l.len(), ws.len()));
+            }
+            if let Some(i) = l.iter().position(|x| x.signum() <= 0) {
+                return Err(format!("weight {i} is not strictly positive"));
+            }
+            for axis in 0..3 {
+                let s = l
+                    .iter()
+                    .zip(&ws)
+                    .fold(Exact::zero_value(), |acc, (x, w)| &acc + &(x * &w[axis]));
+                if s.signum() != 0 {
+                    return Err(format!("the weighted wrench sum has a nonzero component {axis}"));
+                }
+            }
+            Ok(())
+        }
+        Witness::Unresisted(u) => {
+            if a.force_closure {
+                return Err("an unresisted wrench for a force-closure grasp".into());
+            }
+            let c = [0, 1, 2].map(|i| Exact::from(&u.exact()[i]));
+            if c.iter().all(|v| v.signum() == 0) {
+                return Err("the unresisted wrench is zero".into());
+            }
+            match ws.iter().position(|w| dot(&c, w).signum() < 0) {
+                Some(k) => Err(format!("c . w_{k} < 0")),
+                None => Ok(()),
+            }
+        }
+    }
 }

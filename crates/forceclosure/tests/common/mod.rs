@@ -4,11 +4,10 @@
 
 pub mod gen;
 
-use forceclosure::analysis::{Analysis, Witness};
+use forceclosure::analysis::Analysis;
 use forceclosure::predicates::Dyadic;
 use forceclosure::reference::{self, Exact};
 use forceclosure::FrictionCone;
-use num_bigint::BigInt;
 
 pub const DATASET: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -55,54 +54,10 @@ pub fn read_dataset_rows(path: &str) -> Option<Vec<Row>> {
 
 /// The predicates' exact value in the reference's own number type.
 pub fn exact(d: &Dyadic) -> Exact {
-    Exact {
-        mantissa: d.mantissa().to_string().parse::<BigInt>().expect("integer"),
-        exponent: d.exponent(),
-    }
+    Exact::from(d)
 }
 
-/// Checks the witness of an analysis exactly, in the reference's arithmetic, against the
-/// reference's own wrenches.
+/// The witness checked exactly by the reference (see `reference::check_witness`).
 pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String> {
-    let ws = reference::wrenches(cones);
-    match &a.witness {
-        Witness::Equilibrium(eq) => {
-            if !a.force_closure {
-                return Err("equilibrium witness for a grasp that is not force closure".into());
-            }
-            let l: Vec<Exact> = eq.exact_weights().iter().map(exact).collect();
-            if l.len() != ws.len() {
-                return Err(format!("{} weights for {} wrenches", l.len(), ws.len()));
-            }
-            if let Some(i) = l.iter().position(|x| x.signum() <= 0) {
-                return Err(format!("weight {i} is not strictly positive"));
-            }
-            for axis in 0..3 {
-                let s = l
-                    .iter()
-                    .zip(&ws)
-                    .fold(Exact::from_f64(0.0), |acc, (x, w)| &acc + &(x * &w[axis]));
-                if s.signum() != 0 {
-                    return Err(format!("weighted wrench sum has nonzero component {axis}"));
-                }
-            }
-            Ok(())
-        }
-        Witness::Unresisted(u) => {
-            if a.force_closure {
-                return Err("unresisted wrench for a force-closure grasp".into());
-            }
-            let c: [Exact; 3] = [0, 1, 2].map(|i| exact(&u.exact()[i]));
-            if c.iter().all(|v| v.signum() == 0) {
-                return Err("zero unresisted wrench".into());
-            }
-            for (k, w) in ws.iter().enumerate() {
-                if reference::dot(&c, w).signum() < 0 {
-                    return Err(format!("c . w_{k} < 0"));
-                }
-            }
-            Ok(())
-        }
-        _ => Err("unknown witness".into()),
-    }
+    reference::check_witness(cones, a)
 }
