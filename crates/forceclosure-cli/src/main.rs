@@ -36,6 +36,21 @@ enum Command {
     Plot(PlotArgs),
     /// Time the exact test, the exact reference and the floating-point floor on random grasps.
     Bench(BenchArgs),
+    /// Write seeded random grasps (the public data set's `random` distribution) as CSV.
+    Sample(SampleArgs),
+}
+
+#[derive(Args)]
+struct SampleArgs {
+    /// How many grasps.
+    #[arg(long, default_value_t = 1000)]
+    grasps: usize,
+    /// Seed of the generator.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Write here instead of stdout.
+    #[arg(short, long, value_name = "OUT")]
+    output: Option<String>,
 }
 
 #[derive(Args)]
@@ -149,6 +164,15 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Check(a) => check(a),
         Command::Bench(a) => bench::run(a.grasps, a.seed, a.json),
+        Command::Sample(a) => match a.output.as_deref() {
+            None | Some("-") => {
+                bench::sample(a.grasps, a.seed, BufWriter::new(io::stdout().lock()))
+            }
+            Some(path) => {
+                let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
+                bench::sample(a.grasps, a.seed, BufWriter::new(f))
+            }
+        },
         Command::Explain(a) => {
             let (id, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
             let analysis = forceclosure::analyze_cones(&cones);

@@ -262,7 +262,9 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
                     .zip(&ws)
                     .fold(Exact::zero_value(), |acc, (x, w)| &acc + &(x * &w[axis]));
                 if s.signum() != 0 {
-                    return Err(format!("the weighted wrench sum has a nonzero component {axis}"));
+                    return Err(format!(
+                        "the weighted wrench sum has a nonzero component {axis}"
+                    ));
                 }
             }
             Ok(())
