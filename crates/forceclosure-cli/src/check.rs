@@ -2,6 +2,7 @@
 
 use crate::input::{Format, Record, Records};
 use anyhow::{Context, Result};
+use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
@@ -31,27 +32,73 @@ impl std::fmt::Display for Interrupted {
 
 impl std::error::Error for Interrupted {}
 
+/// What `check` computes besides the verdict.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extras {
+    /// The minimal friction coefficient (`--min-mu`).
+    pub min_mu: bool,
+}
+
 /// One output row.
 pub struct Verdict {
     /// The grasp's id.
     pub id: String,
     /// Force closure, or the error message of a bad row.
     pub outcome: Result<bool, String>,
+    /// The minimal friction coefficient, when asked for and the row is valid.
+    pub min_mu: Option<MinFriction>,
 }
 
-/// The verdict for one record.
+/// The verdict for one record, with no extras.
 pub fn evaluate(record: Record) -> Verdict {
+    evaluate_with(record, Extras::default())
+}
+
+/// The verdict for one record, with the extras asked for.
+pub fn evaluate_with(record: Record, extras: Extras) -> Verdict {
+    let min_mu = match (&record.cones, extras.min_mu) {
+        (Ok(cones), true) => {
+            let contacts: Vec<forceclosure::Contact> = cones.iter().map(|k| *k.contact()).collect();
+            Some(forceclosure::friction::min_friction(&contacts))
+        }
+        _ => None,
+    };
     Verdict {
         id: record.id,
         outcome: record
             .cones
             .map(|cones| forceclosure::is_force_closure_cones(&cones)),
+        min_mu,
+    }
+}
+
+/// `(lower, upper, note)` columns for a minimal friction coefficient.
+pub fn min_mu_columns(m: &MinFriction) -> (String, String, &'static str) {
+    match m {
+        MinFriction::Bracket { lower, upper } => (format!("{lower:?}"), format!("{upper:?}"), ""),
+        MinFriction::Frictionless => (
+            String::new(),
+            "0.0".to_string(),
+            "force closure without friction",
+        ),
+        MinFriction::Never(NoFrictionSuffices::BeyondF64) => (
+            String::new(),
+            String::new(),
+            "no finite mu suffices: it would exceed the largest f64",
+        ),
+        MinFriction::Never(_) => (
+            String::new(),
+            String::new(),
+            "no finite mu suffices: even half-plane friction cones leave a wrench unresisted",
+        ),
+        _ => (String::new(), String::new(), ""),
     }
 }
 
 /// Writes verdicts as CSV (`id,force_closure,message`) or JSON Lines.
 pub struct VerdictWriter<W: Write> {
     format: Format,
+    extras: Extras,
     csv: Option<csv::Writer<W>>,
     raw: Option<W>,
 }
@@ -59,18 +106,29 @@ pub struct VerdictWriter<W: Write> {
 impl<W: Write> VerdictWriter<W> {
     /// A writer that has written the CSV header (if any).
     pub fn new(out: W, format: Format) -> Result<Self> {
+        Self::with_extras(out, format, Extras::default())
+    }
+
+    /// A writer with extra columns.
+    pub fn with_extras(out: W, format: Format, extras: Extras) -> Result<Self> {
         Ok(match format {
             Format::Csv => {
                 let mut w = csv::Writer::from_writer(out);
-                w.write_record(["id", "force_closure", "message"])?;
+                let mut header = vec!["id", "force_closure", "message"];
+                if extras.min_mu {
+                    header.extend(["mu_star_lower", "mu_star_upper"]);
+                }
+                w.write_record(&header)?;
                 VerdictWriter {
                     format,
+                    extras,
                     csv: Some(w),
                     raw: None,
                 }
             }
             Format::Jsonl => VerdictWriter {
                 format,
+                extras,
                 csv: None,
                 raw: Some(out),
             },
@@ -81,18 +139,35 @@ impl<W: Write> VerdictWriter<W> {
     pub fn write(&mut self, v: &Verdict) -> Result<()> {
         match (self.format, &mut self.csv, &mut self.raw) {
             (Format::Csv, Some(w), _) => {
-                let (fc, msg) = match &v.outcome {
+                let (fc, mut msg) = match &v.outcome {
                     Ok(true) => ("true", ""),
                     Ok(false) => ("false", ""),
                     Err(m) => ("error", m.as_str()),
                 };
-                w.write_record([v.id.as_str(), fc, msg])?;
+                if self.extras.min_mu {
+                    let (lo, hi, note) = v.min_mu.as_ref().map(min_mu_columns).unwrap_or_default();
+                    if msg.is_empty() {
+                        msg = note;
+                    }
+                    w.write_record([v.id.as_str(), fc, msg, lo.as_str(), hi.as_str()])?;
+                } else {
+                    w.write_record([v.id.as_str(), fc, msg])?;
+                }
             }
             (_, _, Some(w)) => {
-                let obj = match &v.outcome {
+                let mut obj = match &v.outcome {
                     Ok(fc) => serde_json::json!({"id": v.id, "force_closure": fc}),
                     Err(m) => serde_json::json!({"id": v.id, "force_closure": null, "error": m}),
                 };
+                if let Some(m) = &v.min_mu {
+                    let (lo, hi, note) = min_mu_columns(m);
+                    let num = |s: &str| s.parse::<f64>().ok();
+                    obj["mu_star_lower"] = serde_json::json!(num(&lo));
+                    obj["mu_star_upper"] = serde_json::json!(num(&hi));
+                    if !note.is_empty() {
+                        obj["note"] = serde_json::json!(note);
+                    }
+                }
                 serde_json::to_writer(&mut *w, &obj)?;
                 w.write_all(b"\n")?;
             }
@@ -132,9 +207,10 @@ pub fn run<R: Read, W: Write>(
     in_format: Format,
     output: W,
     out_format: Format,
+    extras: Extras,
 ) -> Result<Summary> {
     let mut records = Records::new(input, in_format)?;
-    let mut writer = VerdictWriter::new(output, out_format)?;
+    let mut writer = VerdictWriter::with_extras(output, out_format, extras)?;
     let progress = (std::io::stderr().is_terminal() && size.is_some()).then(|| {
         let bar = indicatif::ProgressBar::new(size.unwrap_or(0));
         bar.set_style(
@@ -157,7 +233,10 @@ pub fn run<R: Read, W: Write>(
         if chunk.is_empty() {
             break;
         }
-        let verdicts: Vec<Verdict> = chunk.par_drain(..).map(evaluate).collect();
+        let verdicts: Vec<Verdict> = chunk
+            .par_drain(..)
+            .map(|r| evaluate_with(r, extras))
+            .collect();
         for v in &verdicts {
             match v.outcome {
                 Ok(true) => summary.force_closure += 1,

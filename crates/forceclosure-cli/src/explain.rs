@@ -1,6 +1,7 @@
 //! `forceclosure explain`: why a grasp is, or is not, force closure, in the paper's terms.
 
 use forceclosure::analysis::{Analysis, Condition, Method, Witness};
+use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
 use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
 use forceclosure::{FrictionCone, Point, Side};
@@ -36,6 +37,25 @@ fn contacts_list(v: &[usize]) -> String {
         .map(|i| (i + 1).to_string())
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+fn contacts_of(cones: &[FrictionCone]) -> Vec<forceclosure::Contact> {
+    cones.iter().map(|k| *k.contact()).collect()
+}
+
+fn min_mu_text(m: &MinFriction) -> String {
+    match m {
+        MinFriction::Bracket { lower, upper } => format!(
+            "mu* is in ({lower:?}, {upper:?}]: not force closure at {lower:?}, force closure at {upper:?} \
+             (adjacent f64 values, both checked exactly)"
+        ),
+        MinFriction::Frictionless => "mu* = 0: force closure even without friction".to_string(),
+        MinFriction::Never(NoFrictionSuffices::BeyondF64) => {
+            "no f64 friction coefficient suffices (it would exceed the largest f64)".to_string()
+        }
+        _ => "no finite friction coefficient suffices: even half-plane cones leave a wrench unresisted"
+            .to_string(),
+    }
 }
 
 /// The explanation as text a grasping researcher follows.
@@ -219,6 +239,11 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
         }
         _ => {}
     }
+    let _ = writeln!(
+        s,
+        "\nMinimal friction (all contacts sharing one mu):\n  {}",
+        min_mu_text(&min_friction(&contacts_of(cones)))
+    );
     s
 }
 
@@ -266,8 +291,11 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
             "exact": u.exact().iter().map(|w| w.to_string()).collect::<Vec<_>>()}),
         _ => json!({"kind": "other"}),
     };
+    let (lo, hi, note) = crate::check::min_mu_columns(&min_friction(&contacts_of(cones)));
+    let num = |s: &str| s.parse::<f64>().ok();
     json!({
         "id": id,
+        "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note},
         "force_closure": a.force_closure,
         "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),
         "section_v": section_v,

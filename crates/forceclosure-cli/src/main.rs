@@ -96,6 +96,10 @@ struct CheckArgs {
     /// Worker threads (default: all cores).
     #[arg(long, value_name = "N")]
     threads: Option<usize>,
+    /// Add the minimal friction coefficient as columns mu_star_lower,mu_star_upper: the
+    /// adjacent f64 values between which force closure starts (both exact-checked).
+    #[arg(long)]
+    min_mu: bool,
     #[command(flatten)]
     grasp: GraspArgs,
 }
@@ -270,10 +274,11 @@ fn check(a: CheckArgs) -> Result<()> {
     let out_format = a.format.unwrap_or(in_format);
     let (reader, size) = open_input(file)?;
     let what = file.unwrap_or("stdin");
+    let extras = check::Extras { min_mu: a.min_mu };
     match a.output.as_deref() {
         None | Some("-") => {
             let out = BufWriter::with_capacity(1 << 16, io::stdout().lock());
-            check::run(reader, size, in_format, out, out_format)
+            check::run(reader, size, in_format, out, out_format, extras)
                 .with_context(|| format!("while checking {what}"))?;
         }
         Some(path) => {
@@ -284,6 +289,7 @@ fn check(a: CheckArgs) -> Result<()> {
                 in_format,
                 BufWriter::with_capacity(1 << 16, f),
                 out_format,
+                extras,
             )
             .with_context(|| format!("while checking {what}"))?;
         }

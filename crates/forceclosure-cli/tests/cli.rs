@@ -356,3 +356,51 @@ fn stdin_with_explicit_jsonl_format() {
     assert_eq!(r[2].1, "error");
     assert!(r[2].2.contains("no mu"), "{}", r[2].2);
 }
+
+#[test]
+fn min_mu_columns_are_certified_by_the_reference() {
+    let text = stdout_of(bin().args(["check", EXAMPLES, "--min-mu"]));
+    let mut out = csv::Reader::from_reader(text.as_bytes());
+    assert_eq!(
+        out.headers().unwrap().iter().collect::<Vec<_>>(),
+        [
+            "id",
+            "force_closure",
+            "message",
+            "mu_star_lower",
+            "mu_star_upper"
+        ]
+    );
+    let mut rd = csv::Reader::from_path(EXAMPLES).unwrap();
+    let mut brackets = 0;
+    for (rec, row) in rd.records().zip(out.records()) {
+        let (rec, row) = (rec.unwrap(), row.unwrap());
+        let v: Vec<f64> = (1..14).map(|i| rec[i].parse().unwrap()).collect();
+        let at = |mu: f64| {
+            Grasp::from_values(
+                mu,
+                [
+                    [v[1], v[2], v[3], v[4]],
+                    [v[5], v[6], v[7], v[8]],
+                    [v[9], v[10], v[11], v[12]],
+                ],
+            )
+            .map(|g| reference::salisbury_roth(g.cones()))
+        };
+        match (&row[3], &row[4]) {
+            ("", "") => {
+                if at(0.0).is_ok() {
+                    assert!(row[2].starts_with("no finite mu suffices"), "{}", &row[2]);
+                    assert!(!at(f64::MAX).unwrap());
+                }
+            }
+            (lo, hi) => {
+                let (lo, hi): (f64, f64) = (lo.parse().unwrap(), hi.parse().unwrap());
+                assert_eq!(lo.next_up(), hi);
+                assert!(!at(lo).unwrap() && at(hi).unwrap(), "{}", &row[0]);
+                brackets += 1;
+            }
+        }
+    }
+    assert!(brackets >= 5);
+}

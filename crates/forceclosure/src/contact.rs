@@ -120,6 +120,12 @@ impl Friction {
         Ok(Friction(mu + 0.0))
     }
 
+    /// A coefficient the caller knows to be finite and non-negative.
+    pub(crate) fn from_valid(mu: f64) -> Friction {
+        debug_assert!(mu.is_finite() && mu >= 0.0);
+        Friction(mu + 0.0)
+    }
+
     /// The coefficient.
     pub fn mu(self) -> f64 {
         self.0

@@ -64,6 +64,7 @@ mod closure;
 pub mod contact;
 pub mod dual;
 pub mod error;
+pub mod friction;
 pub mod origin;
 pub mod predicates;
 pub mod reference;
