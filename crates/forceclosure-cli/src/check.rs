@@ -3,6 +3,7 @@
 use crate::input::{Format, Record, Records};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
+use forceclosure::quality::{Quality, QualityFrame};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
@@ -37,6 +38,8 @@ impl std::error::Error for Interrupted {}
 pub struct Extras {
     /// The minimal friction coefficient (`--min-mu`).
     pub min_mu: bool,
+    /// The epsilon quality measures (`--quality`).
+    pub quality: bool,
 }
 
 /// One output row.
@@ -47,6 +50,8 @@ pub struct Verdict {
     pub outcome: Result<bool, String>,
     /// The minimal friction coefficient, when asked for and the row is valid.
     pub min_mu: Option<MinFriction>,
+    /// The epsilon measures, when asked for and the row is valid.
+    pub quality: Option<Quality>,
 }
 
 /// The verdict for one record, with no extras.
@@ -63,12 +68,20 @@ pub fn evaluate_with(record: Record, extras: Extras) -> Verdict {
         }
         _ => None,
     };
+    let quality = match (&record.cones, extras.quality) {
+        (Ok(cones), true) => Some(forceclosure::quality::quality(
+            cones,
+            QualityFrame::default(),
+        )),
+        _ => None,
+    };
     Verdict {
         id: record.id,
         outcome: record
             .cones
             .map(|cones| forceclosure::is_force_closure_cones(&cones)),
         min_mu,
+        quality,
     }
 }
 
@@ -118,6 +131,9 @@ impl<W: Write> VerdictWriter<W> {
                 if extras.min_mu {
                     header.extend(["mu_star_lower", "mu_star_upper"]);
                 }
+                if extras.quality {
+                    header.extend(["epsilon_l1", "epsilon_linf"]);
+                }
                 w.write_record(&header)?;
                 VerdictWriter {
                     format,
@@ -144,21 +160,36 @@ impl<W: Write> VerdictWriter<W> {
                     Ok(false) => ("false", ""),
                     Err(m) => ("error", m.as_str()),
                 };
+                let mut extra: Vec<String> = Vec::new();
                 if self.extras.min_mu {
                     let (lo, hi, note) = v.min_mu.as_ref().map(min_mu_columns).unwrap_or_default();
                     if msg.is_empty() {
                         msg = note;
                     }
-                    w.write_record([v.id.as_str(), fc, msg, lo.as_str(), hi.as_str()])?;
-                } else {
-                    w.write_record([v.id.as_str(), fc, msg])?;
+                    extra.extend([lo, hi]);
                 }
+                if self.extras.quality {
+                    match &v.quality {
+                        Some(q) => extra.extend([
+                            format!("{:?}", q.epsilon_l1),
+                            format!("{:?}", q.epsilon_linf),
+                        ]),
+                        None => extra.extend([String::new(), String::new()]),
+                    }
+                }
+                let mut row = vec![v.id.as_str(), fc, msg];
+                row.extend(extra.iter().map(String::as_str));
+                w.write_record(&row)?;
             }
             (_, _, Some(w)) => {
                 let mut obj = match &v.outcome {
                     Ok(fc) => serde_json::json!({"id": v.id, "force_closure": fc}),
                     Err(m) => serde_json::json!({"id": v.id, "force_closure": null, "error": m}),
                 };
+                if let Some(q) = &v.quality {
+                    obj["epsilon_l1"] = serde_json::json!(q.epsilon_l1);
+                    obj["epsilon_linf"] = serde_json::json!(q.epsilon_linf);
+                }
                 if let Some(m) = &v.min_mu {
                     let (lo, hi, note) = min_mu_columns(m);
                     let num = |s: &str| s.parse::<f64>().ok();

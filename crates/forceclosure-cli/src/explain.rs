@@ -4,6 +4,7 @@ use forceclosure::analysis::{Analysis, Condition, Method, Witness};
 use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
 use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
+use forceclosure::quality::{quality, QualityFrame};
 use forceclosure::{FrictionCone, Point, Side};
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -244,6 +245,13 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
         "\nMinimal friction (all contacts sharing one mu):\n  {}",
         min_mu_text(&min_friction(&contacts_of(cones)))
     );
+    let q = quality(cones, QualityFrame::default());
+    let _ = writeln!(
+        s,
+        "\nQuality (Ferrari-Canny; reference point the contacts' centroid, length the farthest contact):\n  \
+         epsilon_l1 = {:?}, epsilon_linf = {:?}",
+        q.epsilon_l1, q.epsilon_linf
+    );
     s
 }
 
@@ -292,10 +300,12 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
         _ => json!({"kind": "other"}),
     };
     let (lo, hi, note) = crate::check::min_mu_columns(&min_friction(&contacts_of(cones)));
+    let q = quality(cones, QualityFrame::default());
     let num = |s: &str| s.parse::<f64>().ok();
     json!({
         "id": id,
         "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note},
+        "quality": {"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf},
         "force_closure": a.force_closure,
         "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),
         "section_v": section_v,

@@ -100,6 +100,10 @@ struct CheckArgs {
     /// adjacent f64 values between which force closure starts (both exact-checked).
     #[arg(long)]
     min_mu: bool,
+    /// Add the Ferrari-Canny measures as columns epsilon_l1,epsilon_linf (centroid of the
+    /// contacts as reference point, farthest contact distance as length).
+    #[arg(long)]
+    quality: bool,
     #[command(flatten)]
     grasp: GraspArgs,
 }
@@ -274,7 +278,10 @@ fn check(a: CheckArgs) -> Result<()> {
     let out_format = a.format.unwrap_or(in_format);
     let (reader, size) = open_input(file)?;
     let what = file.unwrap_or("stdin");
-    let extras = check::Extras { min_mu: a.min_mu };
+    let extras = check::Extras {
+        min_mu: a.min_mu,
+        quality: a.quality,
+    };
     match a.output.as_deref() {
         None | Some("-") => {
             let out = BufWriter::with_capacity(1 << 16, io::stdout().lock());

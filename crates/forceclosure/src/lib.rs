@@ -67,6 +67,7 @@ pub mod error;
 pub mod friction;
 pub mod origin;
 pub mod predicates;
+pub mod quality;
 pub mod reference;
 #[cfg(feature = "sampling")]
 pub mod sampling;
