@@ -78,3 +78,8 @@ pub use analysis::{
 };
 pub use contact::{Contact, Friction, FrictionCone, Grasp, Point, Side};
 pub use error::{validate_finite, Field, InputError, Location};
+
+/// The README's Rust example, compiled and run as a doctest so that it stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
