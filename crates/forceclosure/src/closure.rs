@@ -465,21 +465,54 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
     let mut moments = [Sign::Zero; 6];
     for (i, s) in moments.iter_mut().enumerate() {
         *s = w.moment_sign(i)?;
-        if *s == Sign::Zero {
-            // An edge line through the origin: the exact path moves the origin.
-            return None;
+    }
+    if let Some(sign) = segment_signs(&moments) {
+        return proposition_3_filtered(&w, sign);
+    }
+    // A cone contains the origin (or an edge line passes through it). Section V's idea,
+    // cheaply: a point just beside an apex, along the contact's tangent, lies outside that
+    // cone and, unless the apex is inside another cone, outside all of them. Any origin
+    // is correct (the verdict does not depend on it); these are merely likely ones.
+    for o in w.apex_side_points() {
+        let mut about = [Sign::Zero; 6];
+        let mut certified = true;
+        for (i, s) in about.iter_mut().enumerate() {
+            match w.moment_sign_about(i, o) {
+                Some(v) => *s = v,
+                None => {
+                    certified = false;
+                    break;
+                }
+            }
+        }
+        if let Some(sign) = certified.then(|| segment_signs(&about)).flatten() {
+            return proposition_3_filtered(&w, sign);
         }
     }
-    if moments[0] != moments[1] || moments[2] != moments[3] || moments[4] != moments[5] {
-        // A cone contains the origin: the sign split, still in floating point.
-        let mut o = FilteredDual {
-            wrenches: w,
-            moments,
-            dets: [None; 216],
-        };
-        return decide(&mut o).ok().map(|d| d == Decision::ForceClosure);
+    if moments.contains(&Sign::Zero) {
+        // An edge line through the origin and no nearby origin certified: exact path.
+        return None;
     }
+    // The sign split about the coordinate origin, still in floating point.
+    let mut o = FilteredDual {
+        wrenches: w,
+        moments,
+        dets: [None; 216],
+    };
+    decide(&mut o).ok().map(|d| d == Decision::ForceClosure)
+}
+
+/// The sign of each contact's dual segment when Lemma 2 applies: both edge moments of one
+/// strict sign for every contact.
+fn segment_signs(moments: &[Sign; 6]) -> Option<[Sign; 3]> {
     let sign = [moments[0], moments[2], moments[4]];
+    let paired = moments[0] == moments[1] && moments[2] == moments[3] && moments[4] == moments[5];
+    (paired && !sign.contains(&Sign::Zero)).then_some(sign)
+}
+
+/// Proposition 3 in floating point for segment signs `sign` (see
+/// [`three_fingers_filtered`]); `None` when a sign is zero or uncertain.
+fn proposition_3_filtered(w: &predicates::FilteredWrenches, sign: [Sign; 3]) -> Option<bool> {
     // Condition (a): the signs must differ. m is the contact with the lone sign.
     let m = if sign[0] == sign[1] {
         if sign[1] == sign[2] {

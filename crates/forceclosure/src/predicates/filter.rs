@@ -79,9 +79,11 @@ impl Bounded {
 
 #[inline]
 fn leaf_in_range(x: f64) -> bool {
-    let a = x.abs();
-    a == 0.0
-        || (a >= f64::powi(2.0, -LEAF_EXPONENT_LIMIT) && a <= f64::powi(2.0, LEAF_EXPONENT_LIMIT))
+    // By the biased exponent: |x| in [2^-64, 2^64) is exponent field 1023-64 ..= 1023+63.
+    // (A slightly smaller range than the analysis allows, and one comparison cheaper.)
+    let biased = (x.to_bits() >> 52) & 0x7ff;
+    x == 0.0
+        || biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64
 }
 
 impl Ring for Bounded {

@@ -235,6 +235,9 @@ pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> 
 pub(crate) struct FilteredWrenches {
     value: [[f64; 3]; 6],
     magnitude: [[f64; 3]; 6],
+    /// The scaled contact points and normals, for moments about other origins.
+    points: [[f64; 2]; 3],
+    normals: [[f64; 2]; 3],
 }
 
 impl FilteredWrenches {
@@ -254,6 +257,8 @@ impl FilteredWrenches {
         let point_scale = filter::inverse_power_of_two(size)?;
         let mut value = [[0.0; 3]; 6];
         let mut magnitude = [[0.0; 3]; 6];
+        let mut points = [[0.0; 2]; 3];
+        let mut normals = [[0.0; 2]; 3];
         for (i, k) in cones.iter().enumerate() {
             let (c, n, mu) = (k.contact().point(), k.contact().normal(), k.mu());
             let normal_scale = filter::inverse_power_of_two(n.x.abs().max(n.y.abs()))?;
@@ -262,6 +267,8 @@ impl FilteredWrenches {
             if ![x, y, nx, ny, mu].iter().all(|&v| filter::in_range(v)) {
                 return None;
             }
+            points[i] = [x, y];
+            normals[i] = [nx, ny];
             let (t1, t2) = (mu * ny, mu * nx);
             let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
             let edges = [(nx - t1, ny + t2), (nx + t1, ny - t2)];
@@ -270,7 +277,45 @@ impl FilteredWrenches {
                 magnitude[2 * i + s] = [mx, my, x.abs() * my + y.abs() * mx];
             }
         }
-        Some(FilteredWrenches { value, magnitude })
+        Some(FilteredWrenches {
+            value,
+            magnitude,
+            points,
+            normals,
+        })
+    }
+
+    /// Points beside each apex, along its tangent `+-perp(n)`, at a sixteenth of the
+    /// grasp's spread: likely origins outside every cone (in the scaled coordinates).
+    pub(crate) fn apex_side_points(&self) -> impl Iterator<Item = [f64; 2]> + '_ {
+        let p = &self.points;
+        let spread = (0..3)
+            .flat_map(|i| (i + 1..3).map(move |j| (i, j)))
+            .map(|(i, j)| (p[i][0] - p[j][0]).abs().max((p[i][1] - p[j][1]).abs()))
+            .fold(0.0f64, f64::max);
+        let step = spread / 16.0;
+        (0..6).filter_map(move |k| {
+            let (i, side) = (k / 2, if k % 2 == 0 { 1.0 } else { -1.0 });
+            let [nx, ny] = self.normals[i];
+            // |n| is in [1, 2) after scaling, so the offset is about `step` long.
+            let o = [p[i][0] - side * step * ny, p[i][1] + side * step * nx];
+            (step > 0.0 && filter::in_range(o[0]) && filter::in_range(o[1])).then_some(o)
+        })
+    }
+
+    /// Certified sign of the moment of edge `i` about the point `o` (scaled coordinates):
+    /// `(c - o) x e`, depth 4 like [`moment_sign`].
+    #[inline]
+    pub(crate) fn moment_sign_about(&self, i: usize, o: [f64; 2]) -> Option<Sign> {
+        let [x, y] = self.points[i / 2];
+        let (rx, ry) = (x - o[0], y - o[1]);
+        let [ex, ey, _] = self.value[i];
+        let [mx, my, _] = self.magnitude[i];
+        filter::sign_if_certified(
+            rx * ey - ry * ex,
+            rx.abs() * my + ry.abs() * mx,
+            filter::threshold(4),
+        )
     }
 
     /// Certified sign of the moment of edge `i` about the coordinate origin.
