@@ -105,6 +105,22 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         }
     }
     let fallback_rate = fallbacks as f64 / n as f64;
+    // The minimal friction coefficient and the quality measures, on a few grasps.
+    let few = &grasps[..n.min(1000)];
+    let t = Instant::now();
+    for g in few {
+        let contacts: Vec<forceclosure::Contact> = g.cones().iter().map(|k| *k.contact()).collect();
+        black_box(forceclosure::friction::min_friction(&contacts));
+    }
+    let min_mu_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
+    let t = Instant::now();
+    for g in few {
+        black_box(forceclosure::quality::quality(
+            g.cones(),
+            Default::default(),
+        ));
+    }
+    let quality_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
     let mut out = String::new();
     if json {
         writeln!(
@@ -146,6 +162,16 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         writeln!(
             out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
         writeln!(out, "  verdicts agree  {agree:>10}")?;
+        writeln!(
+            out,
+            "  min_friction    {min_mu_us:>10.1}   us per grasp (first {} grasps)",
+            few.len()
+        )?;
+        writeln!(
+            out,
+            "  quality         {quality_us:>10.1}   us per grasp (both epsilons, first {} grasps)",
+            few.len()
+        )?;
     }
     std::io::stdout().write_all(out.as_bytes())?;
     if !agree {
