@@ -106,6 +106,20 @@ fn line(v: &View, a: Point, b: Point, color: &str, width: f64, dash: Option<&str
     l
 }
 
+/// The line through `p` with direction `d`, long enough to cross the whole panel.
+fn through(v: &View, p: Point, d: Point, color: &str, width: f64, dash: &str) -> Line {
+    let d = unit(d);
+    let far = 3.0 * v.span();
+    line(
+        v,
+        Point::new(p.x - far * d.x, p.y - far * d.y),
+        Point::new(p.x + far * d.x, p.y + far * d.y),
+        color,
+        width,
+        Some(dash),
+    )
+}
+
 fn text(x: f64, y: f64, s: &str, size: f64, anchor: &str) -> Text {
     Text::new(s)
         .set("x", x)
@@ -331,17 +345,7 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
     match &a.witness {
         Witness::Equilibrium(eq) => {
             for (k, f) in cones.iter().zip(&eq.forces) {
-                let c = k.contact().point();
-                let d = unit(*f);
-                let far = 3.0 * v.span();
-                g_clip = g_clip.add(line(
-                    &v,
-                    Point::new(c.x - far * d.x, c.y - far * d.y),
-                    Point::new(c.x + far * d.x, c.y + far * d.y),
-                    WITNESS,
-                    1.2,
-                    Some("6,4"),
-                ));
+                g_clip = g_clip.add(through(&v, k.contact().point(), *f, WITNESS, 1.2, "6,4"));
             }
             if let Some(m) = meeting.filter(|m| v.contains(*m)) {
                 g_clip = g_clip.add(dot(&v, m, 5.0, WITNESS));
@@ -354,16 +358,7 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
                 // The line of action p x f = t, drawn through its point nearest the origin.
                 let n2 = fx * fx + fy * fy;
                 let p = Point::new(-t * fy / n2, t * fx / n2);
-                let d = unit(f);
-                let far = 3.0 * v.span();
-                g_clip = g_clip.add(line(
-                    &v,
-                    Point::new(p.x - far * d.x, p.y - far * d.y),
-                    Point::new(p.x + far * d.x, p.y + far * d.y),
-                    SEPARATOR,
-                    1.5,
-                    Some("8,4"),
-                ));
+                g_clip = g_clip.add(through(&v, p, f, SEPARATOR, 1.5, "8,4"));
             }
         }
         _ => {}
@@ -435,24 +430,16 @@ fn dual(a: &Analysis) -> Group {
         }
     }
     match (&a.condition, &a.witness) {
-        (Condition::Separated { through }, _) => {
+        (Condition::Separated { through: ends }, _) => {
             let find = |(c, s): (usize, Side)| {
                 a.dual_points
                     .iter()
                     .find(|d| d.contact == c && d.side == s)
                     .and_then(|d| d.coordinates)
             };
-            if let (Some(p), Some(q)) = (find(through[0]), find(through[1])) {
-                let d = unit(Point::new(q.x - p.x, q.y - p.y));
-                let far = 3.0 * v.span();
-                g_clip = g_clip.add(line(
-                    &v,
-                    Point::new(p.x - far * d.x, p.y - far * d.y),
-                    Point::new(p.x + far * d.x, p.y + far * d.y),
-                    SEPARATOR,
-                    1.5,
-                    Some("8,4"),
-                ));
+            if let (Some(p), Some(q)) = (find(ends[0]), find(ends[1])) {
+                let d = Point::new(q.x - p.x, q.y - p.y);
+                g_clip = g_clip.add(through(&v, p, d, SEPARATOR, 1.5, "8,4"));
             }
         }
         (_, Witness::Equilibrium(eq)) => {
