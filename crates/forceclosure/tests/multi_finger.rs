@@ -127,3 +127,74 @@ fn two_fingers_reduce_to_nguyen() {
     println!("{total} two-finger grasps, {fc} force closure, all as Nguyen says");
     assert!(fc > 100);
 }
+
+/// The metamorphic checks of the three-finger test, for 2 to 12 fingers with their own
+/// friction: quarter turns, mirror images, random permutations, power-of-two scalings of
+/// the points or of one normal, and exact dyadic translations never change a verdict.
+#[test]
+fn d_finger_verdicts_survive_exact_transforms() {
+    use rand::seq::SliceRandom;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(77);
+    let scaled = |v: f64, k: i32| {
+        let s = v * f64::powi(2.0, k);
+        (s.is_finite() && s * f64::powi(2.0, -k) == v).then_some(s)
+    };
+    let exact_sum = |a: f64, b: f64| {
+        let s = a + b;
+        let bb = s - a;
+        (s.is_finite() && (a - (s - bb)) + (b - bb) == 0.0).then_some(s)
+    };
+    let mut checked = 0;
+    for _ in 0..10_000 {
+        let d = rng.random_range(2..=12);
+        let (_, (mu, cs)) = gen::any_grasp(&mut rng, d);
+        let mus: Vec<f64> = (0..d)
+            .map(|_| mu * f64::from(rng.random_range(1..=4)) / 2.0)
+            .collect();
+        let verdict =
+            |cs: &[[f64; 4]], mus: &[f64]| cones(mus, cs).map(|k| is_force_closure_cones(&k));
+        let Some(v) = verdict(&cs, &mus) else {
+            continue;
+        };
+        checked += 1;
+        let turned: Vec<[f64; 4]> = cs.iter().map(|&[x, y, nx, ny]| [-y, x, -ny, nx]).collect();
+        assert_eq!(verdict(&turned, &mus), Some(v), "turn {cs:?} {mus:?}");
+        let mirrored: Vec<[f64; 4]> = cs.iter().map(|&[x, y, nx, ny]| [x, -y, nx, -ny]).collect();
+        assert_eq!(verdict(&mirrored, &mus), Some(v), "mirror {cs:?} {mus:?}");
+        let mut order: Vec<usize> = (0..d).collect();
+        order.shuffle(&mut rng);
+        let (pc, pm): (Vec<[f64; 4]>, Vec<f64>) = order.iter().map(|&i| (cs[i], mus[i])).unzip();
+        assert_eq!(
+            verdict(&pc, &pm),
+            Some(v),
+            "permutation {order:?} of {cs:?}"
+        );
+        let k = rng.random_range(-300..300);
+        let pts: Option<Vec<[f64; 4]>> = cs
+            .iter()
+            .map(|&[x, y, nx, ny]| Some([scaled(x, k)?, scaled(y, k)?, nx, ny]))
+            .collect();
+        if let Some(p) = pts {
+            assert_eq!(verdict(&p, &mus), Some(v), "points * 2^{k} of {cs:?}");
+        }
+        let i = rng.random_range(0..d);
+        if let (Some(a), Some(b)) = (scaled(cs[i][2], k), scaled(cs[i][3], k)) {
+            let mut s = cs.clone();
+            s[i][2] = a;
+            s[i][3] = b;
+            assert_eq!(verdict(&s, &mus), Some(v), "normal {i} * 2^{k} of {cs:?}");
+        }
+        let t = [
+            f64::from(rng.random_range(-16..16)) * 0.5,
+            f64::from(rng.random_range(-16..16)) * 0.25,
+        ];
+        let moved: Option<Vec<[f64; 4]>> = cs
+            .iter()
+            .map(|&[x, y, nx, ny]| Some([exact_sum(x, t[0])?, exact_sum(y, t[1])?, nx, ny]))
+            .collect();
+        if let Some(m) = moved {
+            assert_eq!(verdict(&m, &mus), Some(v), "translation {t:?} of {cs:?}");
+        }
+    }
+    assert!(checked > 7_500);
+}
