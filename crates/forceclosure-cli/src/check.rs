@@ -1,6 +1,6 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{Format, Record, Records};
+use crate::input::{CsvBlocks, Format, Record, Records};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
@@ -219,6 +219,37 @@ impl<W: Write> VerdictWriter<W> {
     }
 }
 
+/// Where the records come from: CSV blocks parsed on all threads, or a sequential reader.
+enum Chunks<R: Read> {
+    Blocks(CsvBlocks<R>),
+    Records(Records<R>),
+}
+
+impl<R: Read> Chunks<R> {
+    fn next_chunk(&mut self) -> Result<Option<Vec<Record>>> {
+        match self {
+            Chunks::Blocks(b) => b.next_block(),
+            Chunks::Records(r) => {
+                let mut chunk = Vec::with_capacity(CHUNK);
+                while chunk.len() < CHUNK {
+                    match r.next_record()? {
+                        Some(x) => chunk.push(x),
+                        None => break,
+                    }
+                }
+                Ok((!chunk.is_empty()).then_some(chunk))
+            }
+        }
+    }
+
+    fn position(&self) -> u64 {
+        match self {
+            Chunks::Blocks(b) => b.position(),
+            Chunks::Records(r) => r.position(),
+        }
+    }
+}
+
 /// Counts for the summary line.
 #[derive(Default)]
 pub struct Summary {
@@ -240,7 +271,10 @@ pub fn run<R: Read, W: Write>(
     out_format: Format,
     extras: Extras,
 ) -> Result<Summary> {
-    let mut records = Records::new(input, in_format)?;
+    let mut source = match in_format {
+        Format::Csv => Chunks::Blocks(CsvBlocks::new(input)?),
+        Format::Jsonl => Chunks::Records(Records::new(input, in_format)?),
+    };
     let mut writer = VerdictWriter::with_extras(output, out_format, extras)?;
     let progress = (std::io::stderr().is_terminal() && size.is_some()).then(|| {
         let bar = indicatif::ProgressBar::new(size.unwrap_or(0));
@@ -252,18 +286,7 @@ pub fn run<R: Read, W: Write>(
     });
     let mut summary = Summary::default();
     let started = Instant::now();
-    let mut chunk = Vec::with_capacity(CHUNK);
-    loop {
-        chunk.clear();
-        while chunk.len() < CHUNK {
-            match records.next_record()? {
-                Some(r) => chunk.push(r),
-                None => break,
-            }
-        }
-        if chunk.is_empty() {
-            break;
-        }
+    while let Some(mut chunk) = source.next_chunk()? {
         let verdicts: Vec<Verdict> = chunk
             .par_drain(..)
             .map(|r| evaluate_with(r, extras))
@@ -277,7 +300,7 @@ pub fn run<R: Read, W: Write>(
             writer.write(v).context("cannot write the output")?;
         }
         if let Some(bar) = &progress {
-            bar.set_position(records.position());
+            bar.set_position(source.position());
         }
         if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
             writer.finish().context("cannot write the output")?;

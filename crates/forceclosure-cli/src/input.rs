@@ -5,6 +5,7 @@
 
 use anyhow::{bail, Context, Result};
 use forceclosure::{Contact, Friction, FrictionCone, InputError};
+use rayon::prelude::*;
 use std::io::{BufRead, Read};
 
 /// Input formats.
@@ -117,6 +118,7 @@ pub fn validate(contacts: &[[f64; 4]], mus: &[f64]) -> Result<Vec<FrictionCone>,
 }
 
 /// Where the numbers of a grasp sit in a CSV record.
+#[derive(Clone, Debug)]
 pub struct CsvLayout {
     id: Option<usize>,
     mu: Option<usize>,
@@ -209,6 +211,75 @@ impl CsvLayout {
     }
 }
 
+/// Physical line numbers of records in a stream read once, in order.
+///
+/// The `csv` crate's own line counter skips blank lines and counts records, and a record's
+/// position is where the reader stood, before any blank lines it then skipped; messages
+/// would name the wrong line. So the reader below keeps the bytes it passed on since the
+/// last record asked about, and the line of a record is found by skipping the line ends
+/// at its position and counting the `\n` before its first byte.
+#[derive(Clone)]
+struct Lines {
+    passed: std::rc::Rc<std::cell::RefCell<Passed>>,
+    line: u64,
+}
+
+#[derive(Default)]
+struct Passed {
+    bytes: std::collections::VecDeque<u8>,
+    base: u64,
+}
+
+/// The first byte at or after `i` that is not a line end.
+fn skip_line_ends(at: impl Fn(usize) -> Option<u8>, mut i: usize) -> usize {
+    while matches!(at(i), Some(b'\n' | b'\r')) {
+        i += 1;
+    }
+    i
+}
+
+impl Lines {
+    /// The line of the record the reader stood at `offset` for.
+    fn line_of(&mut self, offset: u64) -> u64 {
+        let mut p = self.passed.borrow_mut();
+        let rel = offset.saturating_sub(p.base) as usize;
+        let start = skip_line_ends(|i| p.bytes.get(i).copied(), rel).min(p.bytes.len());
+        self.line += p.bytes.range(..start).filter(|&&b| b == b'\n').count() as u64;
+        p.bytes.drain(..start);
+        p.base += start as u64;
+        self.line
+    }
+}
+
+/// A reader that keeps what it passes on, for [`Lines`].
+struct LineCounter<R> {
+    inner: R,
+    passed: std::rc::Rc<std::cell::RefCell<Passed>>,
+}
+
+impl<R: Read> Read for LineCounter<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.passed.borrow_mut().bytes.extend(&buf[..n]);
+        Ok(n)
+    }
+}
+
+fn counted<R: Read>(input: R, first_line: u64) -> (LineCounter<R>, Lines) {
+    let passed = std::rc::Rc::new(std::cell::RefCell::new(Passed::default()));
+    let reader = LineCounter {
+        inner: input,
+        passed: passed.clone(),
+    };
+    (
+        reader,
+        Lines {
+            passed,
+            line: first_line,
+        },
+    )
+}
+
 /// A stream of records from a reader.
 pub struct Records<R: Read> {
     source: Source<R>,
@@ -216,10 +287,11 @@ pub struct Records<R: Read> {
 
 enum Source<R: Read> {
     Csv {
-        reader: csv::Reader<R>,
+        reader: csv::Reader<LineCounter<R>>,
         layout: CsvLayout,
         header: csv::StringRecord,
         record: csv::ByteRecord,
+        lines: Lines,
     },
     Jsonl {
         reader: std::io::BufReader<R>,
@@ -233,33 +305,19 @@ impl<R: Read> Records<R> {
     pub fn new(input: R, format: Format) -> Result<Records<R>> {
         match format {
             Format::Csv => {
+                let (input, lines) = counted(input, 1);
                 let mut reader = csv::ReaderBuilder::new()
                     .flexible(true)
                     .has_headers(true)
                     .from_reader(input);
-                let header = match reader.headers() {
-                    Ok(h) => h.clone(),
-                    Err(e) if matches!(e.kind(), csv::ErrorKind::Utf8 { .. }) => {
-                        bail!("no recognisable header: the first line is not UTF-8 text")
-                    }
-                    Err(e) => {
-                        return Err(anyhow::Error::new(e).context("cannot read the CSV header"))
-                    }
-                };
-                if header.len() == 1
-                    && header
-                        .get(0)
-                        .is_some_and(|h| h.contains(';') || h.contains('\t'))
-                {
-                    bail!("no recognisable header: the file does not look comma-separated (found {:?})", header.get(0).unwrap_or(""));
-                }
-                let layout = CsvLayout::from_header(&header)?;
+                let (layout, header) = csv_header(&mut reader)?;
                 Ok(Records {
                     source: Source::Csv {
                         reader,
                         layout,
                         header,
                         record: csv::ByteRecord::new(),
+                        lines,
                     },
                 })
             }
@@ -270,6 +328,28 @@ impl<R: Read> Records<R> {
                     buf: String::new(),
                 },
             }),
+        }
+    }
+
+    /// A CSV stream whose header was read elsewhere: records from line `first_line` on.
+    fn csv_continuation(
+        input: R,
+        layout: CsvLayout,
+        header: csv::StringRecord,
+        first_line: u64,
+    ) -> Self {
+        let (input, lines) = counted(input, first_line);
+        Records {
+            source: Source::Csv {
+                reader: csv::ReaderBuilder::new()
+                    .flexible(true)
+                    .has_headers(false)
+                    .from_reader(input),
+                layout,
+                header,
+                record: csv::ByteRecord::new(),
+                lines,
+            },
         }
     }
 
@@ -289,12 +369,13 @@ impl<R: Read> Records<R> {
                 layout,
                 header,
                 record,
+                lines,
             } => {
-                let line = reader.position().line();
+                let at = reader.position().byte();
                 match reader.read_byte_record(record) {
                     Ok(false) => Ok(None),
                     Ok(true) => {
-                        let line = record.position().map_or(line, |p| p.line());
+                        let line = lines.line_of(record.position().map_or(at, |p| p.byte()));
                         Ok(Some(layout.record(record, header, line)))
                     }
                     Err(e) => {
@@ -302,7 +383,7 @@ impl<R: Read> Records<R> {
                             return Err(anyhow::Error::new(e).context("cannot read the input"));
                         }
                         // A malformed record (such as invalid UTF-8): an error row, and on.
-                        let line = e.position().map_or(line, |p| p.line());
+                        let line = lines.line_of(e.position().map_or(at, |p| p.byte()));
                         Ok(Some(Record {
                             id: format!("line-{line}"),
                             cones: Err(format!("line {line}: {}", csv_error_text(&e))),
@@ -336,6 +417,231 @@ impl<R: Read> Records<R> {
                 return Ok(Some(json_record(text, *line)));
             },
         }
+    }
+}
+
+/// Reads and checks a CSV header: the layout of the grasp columns.
+fn csv_header<R: Read>(reader: &mut csv::Reader<R>) -> Result<(CsvLayout, csv::StringRecord)> {
+    let header = match reader.headers() {
+        Ok(h) => h.clone(),
+        Err(e) if matches!(e.kind(), csv::ErrorKind::Utf8 { .. }) => {
+            bail!("no recognisable header: the first line is not UTF-8 text")
+        }
+        Err(e) => return Err(anyhow::Error::new(e).context("cannot read the CSV header")),
+    };
+    if header.len() == 1
+        && header
+            .get(0)
+            .is_some_and(|h| h.contains(';') || h.contains('\t'))
+    {
+        bail!(
+            "no recognisable header: the file does not look comma-separated (found {:?})",
+            header.get(0).unwrap_or("")
+        );
+    }
+    let layout = CsvLayout::from_header(&header)?;
+    Ok((layout, header))
+}
+
+/// Bytes read from the input at a time by [`CsvBlocks`].
+const BLOCK: usize = 1 << 21;
+/// Bytes a thread parses at a time.
+const PIECE: usize = 1 << 16;
+
+/// CSV records in blocks, split and parsed on all threads, in input order.
+///
+/// Without quotes a CSV record ends at a line end, so a block cut after its last `\n`
+/// holds whole records, and so does any piece of it cut after a `\n`: each piece is parsed
+/// by its own `csv` reader, with the line numbers it would have had in one pass. Once a
+/// block holds a quote (a quoted field may span lines) the rest of the stream is read by
+/// one sequential reader instead, so the output is the same either way.
+pub struct CsvBlocks<R: Read> {
+    raw: Option<R>,
+    carry: Vec<u8>,
+    line: u64,
+    consumed: u64,
+    layout: CsvLayout,
+    header: csv::StringRecord,
+    sequential: Option<Records<std::io::Chain<std::io::Cursor<Vec<u8>>, R>>>,
+}
+
+fn fill<R: Read>(raw: &mut Option<R>, buf: &mut Vec<u8>, want: usize) -> Result<()> {
+    let Some(r) = raw else { return Ok(()) };
+    let start = buf.len();
+    buf.resize(start + want, 0);
+    let mut got = start;
+    while got < buf.len() {
+        match r.read(&mut buf[got..]) {
+            Ok(0) => {
+                *raw = None;
+                break;
+            }
+            Ok(n) => got += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(anyhow::Error::new(e).context("cannot read the input")),
+        }
+    }
+    buf.truncate(got);
+    Ok(())
+}
+
+impl<R: Read> CsvBlocks<R> {
+    /// Reads and checks the header.
+    pub fn new(input: R) -> Result<Self> {
+        let mut raw = Some(input);
+        let mut carry = Vec::new();
+        fill(&mut raw, &mut carry, BLOCK)?;
+        while raw.is_some() && !carry.contains(&b'\n') {
+            fill(&mut raw, &mut carry, BLOCK)?;
+        }
+        let body = carry
+            .strip_prefix(b"\xef\xbb\xbf".as_slice())
+            .unwrap_or(&carry);
+        let end = body
+            .iter()
+            .position(|&b| b == b'\n')
+            .map_or(body.len(), |i| i + 1);
+        let (head, rest) = body.split_at(end);
+        let mut reader = csv::ReaderBuilder::new()
+            .flexible(true)
+            .has_headers(true)
+            .from_reader(head);
+        let (layout, header) = csv_header(&mut reader)?;
+        let (rest, consumed) = (rest.to_vec(), (carry.len() - rest.len()) as u64);
+        Ok(CsvBlocks {
+            raw,
+            carry: rest,
+            line: 2,
+            consumed,
+            layout,
+            header,
+            sequential: None,
+        })
+    }
+
+    /// Bytes consumed so far, for progress.
+    pub fn position(&self) -> u64 {
+        self.consumed
+    }
+
+    /// The records of the next block, in order; `None` at the end.
+    pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
+        if let Some(seq) = &mut self.sequential {
+            let mut out = Vec::new();
+            while out.len() < PIECE / 16 {
+                match seq.next_record()? {
+                    Some(r) => out.push(r),
+                    None => break,
+                }
+            }
+            return Ok((!out.is_empty()).then_some(out));
+        }
+        if self.carry.len() < BLOCK {
+            let want = BLOCK - self.carry.len();
+            fill(&mut self.raw, &mut self.carry, want)?;
+        }
+        while self.raw.is_some() && !self.carry.contains(&b'\n') {
+            fill(&mut self.raw, &mut self.carry, BLOCK)?;
+        }
+        if self.carry.is_empty() {
+            return Ok(None);
+        }
+        if self.carry.contains(&b'"') {
+            let rest = std::io::Cursor::new(std::mem::take(&mut self.carry));
+            let raw = match self.raw.take() {
+                Some(r) => r,
+                None => return self.finish_sequentially(rest),
+            };
+            self.sequential = Some(Records::csv_continuation(
+                rest.chain(raw),
+                self.layout.clone(),
+                self.header.clone(),
+                self.line,
+            ));
+            return self.next_block();
+        }
+        let cut = if self.raw.is_none() {
+            self.carry.len()
+        } else {
+            self.carry
+                .iter()
+                .rposition(|&b| b == b'\n')
+                .map_or(self.carry.len(), |i| i + 1)
+        };
+        let block: Vec<u8> = self.carry.drain(..cut).collect();
+        self.consumed += cut as u64;
+        // Pieces cut after a line end, each with its first line number.
+        let mut pieces = Vec::new();
+        let (mut start, mut line) = (0usize, self.line);
+        while start < block.len() {
+            let end = if block.len() - start <= PIECE {
+                block.len()
+            } else {
+                block[start + PIECE..]
+                    .iter()
+                    .position(|&b| b == b'\n')
+                    .map_or(block.len(), |i| start + PIECE + i + 1)
+            };
+            pieces.push((&block[start..end], line));
+            line += block[start..end].iter().filter(|&&b| b == b'\n').count() as u64;
+            start = end;
+        }
+        self.line = line;
+        let (layout, header) = (&self.layout, &self.header);
+        let parsed: Vec<Vec<Record>> = pieces
+            .par_iter()
+            .map(|&(piece, first)| {
+                let mut rd = csv::ReaderBuilder::new()
+                    .flexible(true)
+                    .has_headers(false)
+                    .from_reader(piece);
+                let mut rec = csv::ByteRecord::new();
+                let mut out = Vec::new();
+                // Physical line numbers: skip the line ends at the reader's position and
+                // count those before the record's first byte.
+                let (mut seen, mut line) = (0usize, first);
+                let mut line_at = |byte: Option<u64>| {
+                    let at = byte.map_or(seen, |b| b as usize).clamp(seen, piece.len());
+                    let start = skip_line_ends(|i| piece.get(i).copied(), at).min(piece.len());
+                    line += memchr::memchr_iter(b'\n', &piece[seen..start]).count() as u64;
+                    seen = start;
+                    line
+                };
+                loop {
+                    match rd.read_byte_record(&mut rec) {
+                        Ok(false) => break,
+                        Ok(true) => {
+                            let l = line_at(rec.position().map(|p| p.byte()));
+                            out.push(layout.record(&rec, header, l));
+                        }
+                        Err(e) => {
+                            let l = line_at(e.position().map(|p| p.byte()));
+                            out.push(Record {
+                                id: format!("line-{l}"),
+                                cones: Err(format!("line {l}: {}", csv_error_text(&e))),
+                            });
+                        }
+                    }
+                }
+                out
+            })
+            .collect();
+        Ok(Some(parsed.into_iter().flatten().collect()))
+    }
+
+    /// The last bytes of a stream that hold a quote: parsed sequentially.
+    fn finish_sequentially(
+        &mut self,
+        rest: std::io::Cursor<Vec<u8>>,
+    ) -> Result<Option<Vec<Record>>> {
+        let mut seq =
+            Records::csv_continuation(rest, self.layout.clone(), self.header.clone(), self.line);
+        let mut out = Vec::new();
+        while let Some(r) = seq.next_record()? {
+            out.push(r);
+        }
+        self.raw = None;
+        Ok((!out.is_empty()).then_some(out))
     }
 }
 

@@ -247,3 +247,22 @@ fn sigpipe_when_piped_into_head_exits_quietly() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked") && !err.contains("error"), "{err}");
 }
+
+#[test]
+fn messages_name_physical_lines_past_blank_and_crlf_lines() {
+    ok(
+        format!("{HEADER}\n\na,1,2\n\n\nb,1,2\nc,1\r\nd,1\r\n\r\ne,1\n"),
+        "a,error,\"line 3: expected 14 fields as in the header, found 3\"\n\
+         b,error,\"line 6: expected 14 fields as in the header, found 3\"\n\
+         c,error,\"line 7: expected 14 fields as in the header, found 2\"\n\
+         d,error,\"line 8: expected 14 fields as in the header, found 2\"\n\
+         e,error,\"line 10: expected 14 fields as in the header, found 2\"\n",
+    );
+    // The same after a quoted field, which the reader parses in one sequential pass.
+    ok(
+        format!("{HEADER}\n\"q\",{T}\n\na,1,2\r\n\r\nb,1\n"),
+        "q,true,\n\
+         a,error,\"line 4: expected 14 fields as in the header, found 3\"\n\
+         b,error,\"line 6: expected 14 fields as in the header, found 2\"\n",
+    );
+}

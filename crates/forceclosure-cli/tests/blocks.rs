@@ -1,0 +1,78 @@
+//! The parallel block reader gives exactly what one sequential pass gives: same ids, same
+//! verdicts, same messages with the same line numbers, across blocks, pieces, blank and
+//! CRLF lines, bad rows, and a switch to sequential reading when a quote appears.
+
+use forceclosure_cli::input::{CsvBlocks, Format, Record, Records};
+use rand::{Rng, SeedableRng};
+
+const HEADER: &str = "id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\n";
+
+fn file(rows: usize, quote_at: Option<usize>, seed: u64) -> Vec<u8> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut s = String::from(HEADER);
+    for i in 0..rows {
+        let v: Vec<String> = (0..13)
+            .map(|_| format!("{}", rng.random_range(-3.0..3.0f64)))
+            .collect();
+        let mut line = format!("r{i},{}", v.join(","));
+        match rng.random_range(0..40) {
+            0 => line = format!("r{i},0.5,1,2"),        // too few fields
+            1 => line = line.replacen(',', ",abc,", 1), // too many fields
+            2 => line = format!("r{i},nan{}", &line[line.find(',').unwrap_or(0)..]),
+            3 => s.push('\n'),    // a blank line
+            4 => line.push('\r'), // CRLF
+            _ => {}
+        }
+        if Some(i) == quote_at {
+            line = format!("\"r{i}\nwith a line break\",{}", v.join(","));
+        }
+        s.push_str(&line);
+        s.push('\n');
+    }
+    s.into_bytes()
+}
+
+fn key(r: &Record) -> (String, Result<usize, String>) {
+    (
+        r.id.clone(),
+        r.cones.as_ref().map(Vec::len).map_err(Clone::clone),
+    )
+}
+
+fn compare(data: &[u8]) -> usize {
+    let mut seq = Records::new(data, Format::Csv).unwrap();
+    let mut expected = Vec::new();
+    while let Some(r) = seq.next_record().unwrap() {
+        expected.push(key(&r));
+    }
+    let mut blocks = CsvBlocks::new(data).unwrap();
+    let mut got = Vec::new();
+    while let Some(b) = blocks.next_block().unwrap() {
+        got.extend(b.iter().map(key));
+    }
+    assert_eq!(got.len(), expected.len());
+    for (g, e) in got.iter().zip(&expected) {
+        assert_eq!(g, e);
+    }
+    got.len()
+}
+
+#[test]
+fn many_blocks_and_pieces_match_one_pass() {
+    let data = file(60_000, None, 1);
+    assert!(data.len() > 4 << 20, "spans several 2 MiB blocks");
+    assert!(compare(&data) >= 60_000 - 1);
+}
+
+#[test]
+fn a_quote_late_in_the_file_switches_to_one_pass() {
+    let data = file(40_000, Some(30_000), 2);
+    assert!(compare(&data) >= 40_000 - 1);
+}
+
+#[test]
+fn a_quote_in_the_first_block_and_a_missing_final_newline() {
+    let mut data = file(500, Some(7), 3);
+    data.pop();
+    compare(&data);
+}
