@@ -3,17 +3,34 @@
 #![no_main]
 
 use forceclosure_cli::check::{self, VerdictWriter};
-use forceclosure_cli::input::{Format, Records};
+use forceclosure_cli::input::{CsvBlocks, Format, Records};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Some((&selector, body)) = data.split_first() else { return };
     let format = if selector & 1 == 0 { Format::Csv } else { Format::Jsonl };
     let Ok(mut records) = Records::new(body, format) else {
-        // Only a header can be rejected, and only for CSV.
+        // Only a header can be rejected, and only for CSV; the block reader agrees.
         assert_eq!(format, Format::Csv);
+        assert!(CsvBlocks::new(body).is_err(), "the block reader accepts a header the sequential one rejects");
         return;
     };
+    // The parallel block reader (what `check` uses for CSV) gives exactly the sequential
+    // reader's records: same ids, same validated grasps or messages, same line numbers.
+    if format == Format::Csv {
+        let key = |r: &forceclosure_cli::input::Record| (r.id.clone(), r.cones.as_ref().map(|c| format!("{c:?}")).map_err(Clone::clone));
+        let mut seq = Records::new(body, format).unwrap();
+        let mut expected = Vec::new();
+        while let Some(r) = seq.next_record().unwrap() {
+            expected.push(key(&r));
+        }
+        let mut blocks = CsvBlocks::new(body).expect("the block reader rejects a header the sequential one accepts");
+        let mut got = Vec::new();
+        while let Some(b) = blocks.next_block().unwrap() {
+            got.extend(b.iter().map(key));
+        }
+        assert_eq!(got, expected);
+    }
     let mut out = Vec::new();
     let mut writer = VerdictWriter::new(&mut out, Format::Jsonl).unwrap();
     let mut rows = 0usize;

@@ -460,9 +460,17 @@ pub struct CsvBlocks<R: Read> {
     carry: Vec<u8>,
     line: u64,
     consumed: u64,
-    layout: CsvLayout,
-    header: csv::StringRecord,
-    sequential: Option<Records<std::io::Chain<std::io::Cursor<Vec<u8>>, R>>>,
+    layout: Option<(CsvLayout, csv::StringRecord)>,
+    sequential: Option<Records<std::io::Chain<std::io::Cursor<Vec<u8>>, Rest<R>>>>,
+}
+
+/// What is left of the input after the bytes already read: nothing, once it ended.
+pub struct Rest<R>(Option<R>);
+
+impl<R: Read> Read for Rest<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        self.0.as_mut().map_or(Ok(0), |r| r.read(buf))
+    }
 }
 
 fn fill<R: Read>(raw: &mut Option<R>, buf: &mut Vec<u8>, want: usize) -> Result<()> {
@@ -502,26 +510,45 @@ impl<R: Read> CsvBlocks<R> {
             .position(|&b| b == b'\n')
             .map_or(body.len(), |i| i + 1);
         let (head, rest) = body.split_at(end);
+        let lone_cr = head
+            .iter()
+            .enumerate()
+            .any(|(i, &b)| b == b'\r' && head.get(i + 1) != Some(&b'\n'));
+        if head.contains(&b'"') || lone_cr {
+            // A quoted header (which might span lines), or one ended by a lone `\r` (the
+            // csv crate ends records there too): one sequential pass.
+            let all = std::io::Cursor::new(carry).chain(Rest(raw));
+            return Ok(CsvBlocks {
+                raw: None,
+                carry: Vec::new(),
+                line: 1,
+                consumed: 0,
+                layout: None,
+                sequential: Some(Records::new(all, Format::Csv)?),
+            });
+        }
         let mut reader = csv::ReaderBuilder::new()
             .flexible(true)
             .has_headers(true)
             .from_reader(head);
-        let (layout, header) = csv_header(&mut reader)?;
+        let layout = csv_header(&mut reader)?;
         let (rest, consumed) = (rest.to_vec(), (carry.len() - rest.len()) as u64);
         Ok(CsvBlocks {
             raw,
             carry: rest,
             line: 2,
             consumed,
-            layout,
-            header,
+            layout: Some(layout),
             sequential: None,
         })
     }
 
     /// Bytes consumed so far, for progress.
     pub fn position(&self) -> u64 {
-        self.consumed
+        match &self.sequential {
+            Some(s) => self.consumed + s.position(),
+            None => self.consumed,
+        }
     }
 
     /// The records of the next block, in order; `None` at the end.
@@ -536,6 +563,9 @@ impl<R: Read> CsvBlocks<R> {
             }
             return Ok((!out.is_empty()).then_some(out));
         }
+        let Some((layout, header)) = &self.layout else {
+            return Ok(None);
+        };
         if self.carry.len() < BLOCK {
             let want = BLOCK - self.carry.len();
             fill(&mut self.raw, &mut self.carry, want)?;
@@ -547,15 +577,13 @@ impl<R: Read> CsvBlocks<R> {
             return Ok(None);
         }
         if self.carry.contains(&b'"') {
-            let rest = std::io::Cursor::new(std::mem::take(&mut self.carry));
-            let raw = match self.raw.take() {
-                Some(r) => r,
-                None => return self.finish_sequentially(rest),
-            };
+            // A quoted field may span lines: from here on, one sequential pass.
+            let rest =
+                std::io::Cursor::new(std::mem::take(&mut self.carry)).chain(Rest(self.raw.take()));
             self.sequential = Some(Records::csv_continuation(
-                rest.chain(raw),
-                self.layout.clone(),
-                self.header.clone(),
+                rest,
+                layout.clone(),
+                header.clone(),
                 self.line,
             ));
             return self.next_block();
@@ -577,72 +605,62 @@ impl<R: Read> CsvBlocks<R> {
             let end = if block.len() - start <= PIECE {
                 block.len()
             } else {
-                block[start + PIECE..]
-                    .iter()
-                    .position(|&b| b == b'\n')
+                memchr::memchr(b'\n', &block[start + PIECE..])
                     .map_or(block.len(), |i| start + PIECE + i + 1)
             };
             pieces.push((&block[start..end], line));
-            line += block[start..end].iter().filter(|&&b| b == b'\n').count() as u64;
+            line += memchr::memchr_iter(b'\n', &block[start..end]).count() as u64;
             start = end;
         }
         self.line = line;
-        let (layout, header) = (&self.layout, &self.header);
         let parsed: Vec<Vec<Record>> = pieces
             .par_iter()
-            .map(|&(piece, first)| {
-                let mut rd = csv::ReaderBuilder::new()
-                    .flexible(true)
-                    .has_headers(false)
-                    .from_reader(piece);
-                let mut rec = csv::ByteRecord::new();
-                let mut out = Vec::new();
-                // Physical line numbers: skip the line ends at the reader's position and
-                // count those before the record's first byte.
-                let (mut seen, mut line) = (0usize, first);
-                let mut line_at = |byte: Option<u64>| {
-                    let at = byte.map_or(seen, |b| b as usize).clamp(seen, piece.len());
-                    let start = skip_line_ends(|i| piece.get(i).copied(), at).min(piece.len());
-                    line += memchr::memchr_iter(b'\n', &piece[seen..start]).count() as u64;
-                    seen = start;
-                    line
-                };
-                loop {
-                    match rd.read_byte_record(&mut rec) {
-                        Ok(false) => break,
-                        Ok(true) => {
-                            let l = line_at(rec.position().map(|p| p.byte()));
-                            out.push(layout.record(&rec, header, l));
-                        }
-                        Err(e) => {
-                            let l = line_at(e.position().map(|p| p.byte()));
-                            out.push(Record {
-                                id: format!("line-{l}"),
-                                cones: Err(format!("line {l}: {}", csv_error_text(&e))),
-                            });
-                        }
-                    }
-                }
-                out
-            })
+            .map(|&(piece, first)| parse_piece(piece, first, layout, header))
             .collect();
         Ok(Some(parsed.into_iter().flatten().collect()))
     }
+}
 
-    /// The last bytes of a stream that hold a quote: parsed sequentially.
-    fn finish_sequentially(
-        &mut self,
-        rest: std::io::Cursor<Vec<u8>>,
-    ) -> Result<Option<Vec<Record>>> {
-        let mut seq =
-            Records::csv_continuation(rest, self.layout.clone(), self.header.clone(), self.line);
-        let mut out = Vec::new();
-        while let Some(r) = seq.next_record()? {
-            out.push(r);
+/// The records of a piece of CSV without quotes that starts at line `first`.
+fn parse_piece(
+    piece: &[u8],
+    first: u64,
+    layout: &CsvLayout,
+    header: &csv::StringRecord,
+) -> Vec<Record> {
+    let mut rd = csv::ReaderBuilder::new()
+        .flexible(true)
+        .has_headers(false)
+        .from_reader(piece);
+    let mut rec = csv::ByteRecord::new();
+    let mut out = Vec::new();
+    // Physical line numbers: skip the line ends at the reader's position and count those
+    // before the record's first byte.
+    let (mut seen, mut line) = (0usize, first);
+    let mut line_at = |byte: Option<u64>| {
+        let at = byte.map_or(seen, |b| b as usize).clamp(seen, piece.len());
+        let start = skip_line_ends(|i| piece.get(i).copied(), at).min(piece.len());
+        line += memchr::memchr_iter(b'\n', &piece[seen..start]).count() as u64;
+        seen = start;
+        line
+    };
+    loop {
+        match rd.read_byte_record(&mut rec) {
+            Ok(false) => break,
+            Ok(true) => {
+                let l = line_at(rec.position().map(|p| p.byte()));
+                out.push(layout.record(&rec, header, l));
+            }
+            Err(e) => {
+                let l = line_at(e.position().map(|p| p.byte()));
+                out.push(Record {
+                    id: format!("line-{l}"),
+                    cones: Err(format!("line {l}: {}", csv_error_text(&e))),
+                });
+            }
         }
-        self.raw = None;
-        Ok((!out.is_empty()).then_some(out))
     }
+    out
 }
 
 fn csv_error_text(e: &csv::Error) -> String {

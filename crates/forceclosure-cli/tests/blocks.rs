@@ -76,3 +76,12 @@ fn a_quote_in_the_first_block_and_a_missing_final_newline() {
     data.pop();
     compare(&data);
 }
+
+/// Found by the `readers` fuzz target: a lone `\r` inside the header line ends the header
+/// record for the csv crate; the block reader used to parse the whole first line as the
+/// header and lost the record after the `\r`.
+#[test]
+fn regression_lone_carriage_return_in_the_header() {
+    let data = b"id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y\r\0,p3x,p3y,n3x,n3y,note\na,0.3,10,2,0,1,11,4,-1,-1\n";
+    assert_eq!(compare(data), 2);
+}
