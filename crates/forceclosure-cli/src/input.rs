@@ -461,8 +461,11 @@ pub struct CsvBlocks<R: Read> {
     line: u64,
     consumed: u64,
     layout: Option<(CsvLayout, csv::StringRecord)>,
-    sequential: Option<Records<std::io::Chain<std::io::Cursor<Vec<u8>>, Rest<R>>>>,
+    sequential: Option<Records<Resumed<R>>>,
 }
+
+/// The bytes already read, then the rest of the input.
+type Resumed<R> = std::io::Chain<std::io::Cursor<Vec<u8>>, Rest<R>>;
 
 /// What is left of the input after the bytes already read: nothing, once it ended.
 pub struct Rest<R>(Option<R>);
