@@ -443,10 +443,13 @@ fn csv_header<R: Read>(reader: &mut csv::Reader<R>) -> Result<(CsvLayout, csv::S
     Ok((layout, header))
 }
 
+/// Records returned at a time once reading is sequential.
+const CHUNK_RECORDS: usize = 1 << 14;
 /// Bytes read from the input at a time by [`CsvBlocks`].
-const BLOCK: usize = 1 << 21;
-/// Bytes a thread parses at a time.
-const PIECE: usize = 1 << 16;
+const BLOCK: usize = 1 << 22;
+/// Bytes a thread parses at a time (each piece builds a csv reader, which costs about as
+/// much as parsing a thousand rows).
+const PIECE: usize = 1 << 19;
 
 /// CSV records in blocks, split and parsed on all threads, in input order.
 ///
@@ -478,21 +481,13 @@ impl<R: Read> Read for Rest<R> {
 
 fn fill<R: Read>(raw: &mut Option<R>, buf: &mut Vec<u8>, want: usize) -> Result<()> {
     let Some(r) = raw else { return Ok(()) };
-    let start = buf.len();
-    buf.resize(start + want, 0);
-    let mut got = start;
-    while got < buf.len() {
-        match r.read(&mut buf[got..]) {
-            Ok(0) => {
-                *raw = None;
-                break;
-            }
-            Ok(n) => got += n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(anyhow::Error::new(e).context("cannot read the input")),
-        }
+    let got = r
+        .take(want as u64)
+        .read_to_end(buf)
+        .context("cannot read the input")?;
+    if got < want {
+        *raw = None;
     }
-    buf.truncate(got);
     Ok(())
 }
 
@@ -558,7 +553,7 @@ impl<R: Read> CsvBlocks<R> {
     pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
         if let Some(seq) = &mut self.sequential {
             let mut out = Vec::new();
-            while out.len() < PIECE / 16 {
+            while out.len() < CHUNK_RECORDS {
                 match seq.next_record()? {
                     Some(r) => out.push(r),
                     None => break,
