@@ -443,6 +443,8 @@ fn csv_header<R: Read>(reader: &mut csv::Reader<R>) -> Result<(CsvLayout, csv::S
     Ok((layout, header))
 }
 
+/// Bytes past which a block without a line end is read sequentially instead.
+const LONGEST_LINE: usize = 4 * BLOCK;
 /// Records returned at a time once reading is sequential.
 const CHUNK_RECORDS: usize = 1 << 14;
 /// Bytes read from the input at a time by [`CsvBlocks`].
@@ -497,7 +499,7 @@ impl<R: Read> CsvBlocks<R> {
         let mut raw = Some(input);
         let mut carry = Vec::new();
         fill(&mut raw, &mut carry, BLOCK)?;
-        while raw.is_some() && !carry.contains(&b'\n') {
+        while raw.is_some() && !carry.contains(&b'\n') && carry.len() <= LONGEST_LINE {
             fill(&mut raw, &mut carry, BLOCK)?;
         }
         let body = carry
@@ -512,7 +514,8 @@ impl<R: Read> CsvBlocks<R> {
             .iter()
             .enumerate()
             .any(|(i, &b)| b == b'\r' && head.get(i + 1) != Some(&b'\n'));
-        if head.contains(&b'"') || lone_cr {
+        let unended = raw.is_some() && !head.ends_with(b"\n");
+        if head.contains(&b'"') || lone_cr || unended {
             // A quoted header (which might span lines), or one ended by a lone `\r` (the
             // csv crate ends records there too): one sequential pass.
             let all = std::io::Cursor::new(carry).chain(Rest(raw));
@@ -568,13 +571,17 @@ impl<R: Read> CsvBlocks<R> {
             let want = BLOCK - self.carry.len();
             fill(&mut self.raw, &mut self.carry, want)?;
         }
-        while self.raw.is_some() && !self.carry.contains(&b'\n') {
+        while self.raw.is_some() && !self.carry.contains(&b'\n') && self.carry.len() <= LONGEST_LINE
+        {
             fill(&mut self.raw, &mut self.carry, BLOCK)?;
         }
         if self.carry.is_empty() {
             return Ok(None);
         }
-        if self.carry.contains(&b'"') {
+        // A quote, or no line end in sight (a huge line, or `\r`-only line ends): one
+        // sequential pass, whose memory does not grow with the file.
+        let unended = self.raw.is_some() && !self.carry.contains(&b'\n');
+        if self.carry.contains(&b'"') || unended {
             // A quoted field may span lines: from here on, one sequential pass.
             let rest =
                 std::io::Cursor::new(std::mem::take(&mut self.carry)).chain(Rest(self.raw.take()));
