@@ -266,3 +266,11 @@ fn messages_name_physical_lines_past_blank_and_crlf_lines() {
          b,error,\"line 6: expected 14 fields as in the header, found 2\"\n",
     );
 }
+
+#[test]
+fn carriage_returns_alone_end_lines_too() {
+    ok(
+        format!("{HEADER}\ra,{T}\rb,0,1\r"),
+        "a,true,\nb,error,\"line 1: expected 14 fields as in the header, found 3\"\n",
+    );
+}
