@@ -343,11 +343,6 @@ pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
     wrench::<Dyadic>(edge)
 }
 
-/// The exact edge direction `n +- mu perp(n)`.
-pub fn exact_edge(edge: ConeEdge<'_>) -> [Dyadic; 2] {
-    self::edge::<Dyadic>(edge)
-}
-
 /// `det[a; b; c]` of exact 3-vectors.
 pub fn exact_det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
     det3(a, b, c)
@@ -360,16 +355,6 @@ pub fn exact_cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
         a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
         a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
     ]
-}
-
-/// The dot product of exact 3-vectors.
-pub fn exact_dot3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> Dyadic {
-    a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]))
-}
-
-/// `f64` approximation of the primitive wrench, for display.
-pub fn approximate_wrench(edge: ConeEdge<'_>) -> [f64; 3] {
-    wrench::<Bounded>(edge).map(Bounded::value)
 }
 
 /// `f64` approximation of the moment about `origin`, for display.
