@@ -47,6 +47,16 @@
 //! [`is_force_closure`] runs. [`reference::salisbury_roth`] is an independent exact
 //! brute-force check.
 //!
+//! ## Past three fingers
+//!
+//! * [`is_force_closure_cones`] and [`analyze_cones`] take any number of
+//!   [`FrictionCone`]s, each with its own `mu` (the sign-split statement holds for any
+//!   number of edge wrenches).
+//! * [`friction::min_friction`]: the infimum of the friction coefficients that give force
+//!   closure, as two adjacent `f64` values both checked exactly.
+//! * [`quality::quality`]: the Ferrari-Canny epsilon measures (L1 and L-infinity).
+//! * [`batch`]: slices of grasps, in order, optionally on all cores.
+//!
 //! ## References
 //!
 //! * The paper in `shared/paper/`: Definition 4, Lemmas 2 and 3, Proposition 3, Section V.
