@@ -515,7 +515,9 @@ impl<R: Read> CsvBlocks<R> {
             .enumerate()
             .any(|(i, &b)| b == b'\r' && head.get(i + 1) != Some(&b'\n'));
         let unended = raw.is_some() && !head.ends_with(b"\n");
-        if head.contains(&b'"') || lone_cr || unended {
+        // The csv crate skips blank lines before the header; leave that to it.
+        let blank = head.iter().all(|&b| b == b'\r' || b == b'\n');
+        if head.contains(&b'"') || lone_cr || unended || blank {
             // A quoted header (which might span lines), or one ended by a lone `\r` (the
             // csv crate ends records there too): one sequential pass.
             let all = std::io::Cursor::new(carry).chain(Rest(raw));

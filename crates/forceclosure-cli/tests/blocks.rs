@@ -85,3 +85,11 @@ fn regression_lone_carriage_return_in_the_header() {
     let data = b"id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y\r\0,p3x,p3y,n3x,n3y,note\na,0.3,10,2,0,1,11,4,-1,-1\n";
     assert_eq!(compare(data), 2);
 }
+
+/// Found by the `readers` fuzz target: the csv crate skips blank lines before the header;
+/// the block reader took the blank first line as the header and rejected the file.
+#[test]
+fn regression_blank_lines_before_the_header() {
+    let data = b"\n\r\nid,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\na,0.3,10,2,0,1,11,4,-1,-1,9,4,1,-1\n";
+    assert_eq!(compare(data), 1);
+}
