@@ -193,6 +193,24 @@ impl FrictionCone {
     }
 }
 
+/// The largest absolute coordinate of the contact points (0 for none): the grasp's size
+/// for choosing scales.
+pub(crate) fn extent(cones: &[FrictionCone]) -> f64 {
+    cones.iter().fold(0.0f64, |m, k| {
+        let c = k.contact.point;
+        m.max(c.x.abs()).max(c.y.abs())
+    })
+}
+
+/// The centroid of the contact points (the origin for none).
+pub(crate) fn centroid(cones: &[FrictionCone]) -> Point {
+    let n = cones.len().max(1) as f64;
+    cones.iter().fold(Point::ORIGIN, |acc, k| {
+        let c = k.contact.point;
+        Point::new(acc.x + c.x / n, acc.y + c.y / n)
+    })
+}
+
 /// A three-finger grasp: three contacts sharing one friction coefficient.
 ///
 /// ```

@@ -6,7 +6,7 @@
 //! (notes, section 3). Lemma 2 needs an origin outside every closed double-sided cone;
 //! the generalisation of the notes (section 5) needs only an origin on no edge line.
 
-use crate::contact::{FrictionCone, Point, Side};
+use crate::contact::{centroid, extent, FrictionCone, Point, Side};
 use crate::dual::double_cone_contains;
 use crate::predicates::{self, ConeEdge, Sign};
 
@@ -225,11 +225,7 @@ fn point_outside_on_line(cones: &[FrictionCone], apex: usize, v: Point) -> Optio
     }
     ts.sort_by(f64::total_cmp);
     let (lo, hi) = (ts[0], ts[ts.len() - 1]);
-    let scale = cones
-        .iter()
-        .map(|k| k.contact().point())
-        .fold(0.0f64, |m, p| m.max(p.x.abs()).max(p.y.abs()));
-    let pad = (hi - lo).max(scale).max(f64::MIN_POSITIVE);
+    let pad = (hi - lo).max(extent(cones)).max(f64::MIN_POSITIVE);
     let mut candidates: Vec<f64> = Vec::new();
     // Gaps between consecutive covered pieces first: they keep the origin near the grasp.
     for w in ts.windows(2) {
@@ -245,11 +241,7 @@ fn point_outside_on_line(cones: &[FrictionCone], apex: usize, v: Point) -> Optio
     // Of the verified points, prefer one about the grasp's size away from every contact
     // and not much farther from the grasp: the dual plane then stays readable (any of them
     // is correct).
-    let n = cones.len() as f64;
-    let centre = cones.iter().fold(Point::ORIGIN, |acc, k| {
-        let p = k.contact().point();
-        Point::new(acc.x + p.x / n, acc.y + p.y / n)
-    });
+    let centre = centroid(cones);
     let distance = |a: Point, b: Point| (a.x - b.x).hypot(a.y - b.y);
     let size = cones
         .iter()
@@ -297,10 +289,7 @@ pub fn origin_off_edge_lines(cones: &[FrictionCone]) -> Point {
     if misses_all(Point::ORIGIN) {
         return Point::ORIGIN;
     }
-    let size = cones
-        .iter()
-        .map(|k| k.contact().point())
-        .fold(0.0f64, |m, p| m.max(p.x.abs()).max(p.y.abs()));
+    let size = extent(cones);
     let lines = 2 * cones.len();
     // 2^s with t^2 2^s finite for every t used.
     let headroom = ((2 * lines + 1) as f64).powi(2).log2().ceil() as i32;

@@ -23,7 +23,7 @@
 //! hull is built, and the result is not a decision, so floating point is appropriate.
 
 use crate::analysis::is_force_closure_cones;
-use crate::contact::{FrictionCone, Point};
+use crate::contact::{centroid, FrictionCone, Point};
 
 /// Where moments are taken and how torques are scaled to forces.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -69,13 +69,7 @@ fn norm(a: &W) -> f64 {
 
 /// The scaled edge wrenches `[w+, w-]` per contact.
 fn unit_wrenches(cones: &[FrictionCone], frame: QualityFrame) -> Vec<[W; 2]> {
-    let n = cones.len().max(1) as f64;
-    let r = frame.reference.unwrap_or_else(|| {
-        cones.iter().fold(Point::ORIGIN, |acc, k| {
-            let c = k.contact().point();
-            Point::new(acc.x + c.x / n, acc.y + c.y / n)
-        })
-    });
+    let r = frame.reference.unwrap_or_else(|| centroid(cones));
     let length = frame.length.unwrap_or_else(|| {
         let l = cones
             .iter()

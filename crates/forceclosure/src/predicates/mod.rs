@@ -250,11 +250,7 @@ impl FilteredWrenches {
     /// range check then guarantees; it lets grasps at `1e150` or `1e-20` use the filter.
     #[inline]
     pub(crate) fn new(cones: &[FrictionCone; 3]) -> Option<FilteredWrenches> {
-        let size = cones.iter().fold(0.0f64, |m, k| {
-            let c = k.contact().point();
-            m.max(c.x.abs()).max(c.y.abs())
-        });
-        let point_scale = filter::inverse_power_of_two(size)?;
+        let point_scale = filter::inverse_power_of_two(crate::contact::extent(cones))?;
         let mut value = [[0.0; 3]; 6];
         let mut magnitude = [[0.0; 3]; 6];
         let mut points = [[0.0; 2]; 3];
