@@ -1,5 +1,6 @@
 //! `forceclosure bench`: times the exact test against the reference and the cost floor.
 
+use crate::input::contacts_of;
 use anyhow::{bail, Result};
 use forceclosure::{batch, predicates, reference, Grasp};
 use std::fmt::Write as _;
@@ -109,8 +110,9 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
     let few = &grasps[..n.min(1000)];
     let t = Instant::now();
     for g in few {
-        let contacts: Vec<forceclosure::Contact> = g.cones().iter().map(|k| *k.contact()).collect();
-        black_box(forceclosure::friction::min_friction(&contacts));
+        black_box(forceclosure::friction::min_friction(&contacts_of(
+            g.cones(),
+        )));
     }
     let min_mu_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
     let t = Instant::now();

@@ -1,6 +1,6 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{CsvBlocks, Format, Record, Records};
+use crate::input::{contacts_of, CsvBlocks, Format, Record, Records};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
@@ -62,10 +62,7 @@ pub fn evaluate(record: Record) -> Verdict {
 /// The verdict for one record, with the extras asked for.
 pub fn evaluate_with(record: Record, extras: Extras) -> Verdict {
     let min_mu = match (&record.cones, extras.min_mu) {
-        (Ok(cones), true) => {
-            let contacts: Vec<forceclosure::Contact> = cones.iter().map(|k| *k.contact()).collect();
-            Some(forceclosure::friction::min_friction(&contacts))
-        }
+        (Ok(cones), true) => Some(forceclosure::friction::min_friction(&contacts_of(cones))),
         _ => None,
     };
     let quality = match (&record.cones, extras.quality) {

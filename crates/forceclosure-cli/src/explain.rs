@@ -1,5 +1,6 @@
 //! `forceclosure explain`: why a grasp is, or is not, force closure, in the paper's terms.
 
+use crate::input::contacts_of;
 use forceclosure::analysis::{Analysis, Condition, Method, Witness};
 use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
 use forceclosure::origin::SectionV;
@@ -38,10 +39,6 @@ fn contacts_list(v: &[usize]) -> String {
         .map(|i| (i + 1).to_string())
         .collect::<Vec<_>>()
         .join(", ")
-}
-
-fn contacts_of(cones: &[FrictionCone]) -> Vec<forceclosure::Contact> {
-    cones.iter().map(|k| *k.contact()).collect()
 }
 
 fn min_mu_text(m: &MinFriction) -> String {

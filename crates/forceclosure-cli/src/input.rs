@@ -752,6 +752,11 @@ fn json_record(text: &str, line: u64) -> Record {
     Record { id, cones }
 }
 
+/// The contacts of validated cones, without their friction (for `min_friction`).
+pub fn contacts_of(cones: &[FrictionCone]) -> Vec<Contact> {
+    cones.iter().map(|k| *k.contact()).collect()
+}
+
 /// Parses `x,y,nx,ny` from the command line.
 pub fn parse_contact_flag(text: &str) -> Result<[f64; 4], String> {
     let parts: Vec<&str> = text.split(',').collect();
