@@ -296,7 +296,6 @@ enum Source<R: Read> {
     Jsonl {
         reader: std::io::BufReader<R>,
         line: u64,
-        buf: String,
     },
 }
 
@@ -325,7 +324,6 @@ impl<R: Read> Records<R> {
                 source: Source::Jsonl {
                     reader: std::io::BufReader::new(input),
                     line: 0,
-                    buf: String::new(),
                 },
             }),
         }
@@ -391,8 +389,7 @@ impl<R: Read> Records<R> {
                     }
                 }
             }
-            Source::Jsonl { reader, line, buf } => loop {
-                buf.clear();
+            Source::Jsonl { reader, line } => loop {
                 let mut bytes = Vec::new();
                 let n = reader
                     .read_until(b'\n', &mut bytes)
@@ -401,16 +398,13 @@ impl<R: Read> Records<R> {
                     return Ok(None);
                 }
                 *line += 1;
-                match String::from_utf8(bytes) {
-                    Ok(s) => *buf = s,
-                    Err(_) => {
-                        return Ok(Some(Record {
-                            id: format!("line-{line}"),
-                            cones: Err(format!("line {line}: not valid UTF-8")),
-                        }))
-                    }
-                }
-                let text = buf.trim();
+                let Ok(text) = String::from_utf8(bytes) else {
+                    return Ok(Some(Record {
+                        id: format!("line-{line}"),
+                        cones: Err(format!("line {line}: not valid UTF-8")),
+                    }));
+                };
+                let text = text.trim();
                 if text.is_empty() {
                     continue;
                 }
