@@ -38,7 +38,7 @@
 //! | Lemma 2, a cone as a dual segment | [`dual::DualSegment::of_cone`] |
 //! | Lemma 3, concurrent positively spanning forces | [`analysis::Equilibrium`] (the witness is such a triple) |
 //! | Proposition 3, the test | [`analyze`], [`analysis::Method::Proposition3`] |
-//! | Section IV-C, polygon against segment | `closure::separating_line` (orientation tests only) |
+//! | Section IV-C, polygon against segment | `closure::three_fingers_filtered` (four to twelve orientations); for any number of fingers `closure::hulls` (monotone-chain hulls and rotating calipers, `O(d log d)`) |
 //! | Section V, moving the origin | [`origin::section_v`], [`origin::SectionV`] |
 //!
 //! Past the paper: cones containing the origin, wide cones (`atan(mu) >= pi/6`), edge

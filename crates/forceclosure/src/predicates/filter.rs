@@ -1,4 +1,5 @@
-//! The floating-point filter: an `f64` evaluation that knows its own error bound.
+//! The floating-point filter: an `f64` evaluation that knows its own error bound, and a
+//! second one that knows whether it rounded at all.
 //!
 //! # The bound
 //!
@@ -28,7 +29,22 @@
 //! at least `2^-j` is a multiple of `2^-(j+52)`, so tracing the deepest predicate here (a
 //! 3x3 determinant of wrenches, degree 7) shows every nonzero intermediate stays above
 //! `2^-900`, and every magnitude below `2^450`. A leaf outside that range marks the whole
-//! evaluation as uncertain and the exact path decides.
+//! evaluation as uncertain and the exact path decides. Polynomials of higher degree (the
+//! degree-10 [`super::dual_turn`]) can reach `2^-1160` that way, so a product that comes out
+//! below the smallest normal number from nonzero factors also marks the evaluation
+//! uncertain. (Sums and differences never lose accuracy to underflow: a subnormal sum of
+//! floats is exact.) Magnitudes stay below `2^700` for degree 10.
+
+//!
+//! # Exact zeros
+//!
+//! The bound can never certify a zero that comes from cancellation (`1 * 1 - 1 * 1`), and
+//! such zeros are what exactly degenerate grasps on integer grids are made of. So when the
+//! bound cannot decide, [`Unrounded`] evaluates the polynomial once more in `f64`, checking
+//! each operation for exactness: a sum by the error term of Knuth's TwoSum, a product by
+//! the significant bits of its factors (at most 53 together, and a normal result). If no
+//! operation rounded, the computed value *is* the exact value and its sign is the answer.
+//! Only when something rounded do the big integers decide.
 
 use super::Ring;
 
@@ -116,10 +132,104 @@ impl Ring for Bounded {
 
     #[inline]
     fn mul(&self, o: &Self) -> Self {
+        let value = self.value * o.value;
+        let underflow = value.abs() < f64::MIN_POSITIVE && self.value != 0.0 && o.value != 0.0;
         Bounded {
-            value: self.value * o.value,
+            value,
             magnitude: self.magnitude * o.magnitude,
-            depth: self.depth.max(o.depth) + 1,
+            depth: if underflow {
+                POISONED
+            } else {
+                self.depth.max(o.depth) + 1
+            },
+        }
+    }
+}
+
+/// An `f64` evaluation that records whether any operation rounded (see the module docs).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Unrounded {
+    value: f64,
+    exact: bool,
+}
+
+impl Unrounded {
+    /// The sign of the value, if no operation rounded.
+    #[inline]
+    pub(crate) fn exact_sign(self) -> Option<super::Sign> {
+        use super::Sign;
+        let sign = if self.value > 0.0 {
+            Sign::Positive
+        } else if self.value < 0.0 {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        };
+        self.exact.then_some(sign)
+    }
+}
+
+/// The number of bits from the highest to the lowest set bit of the significand.
+#[inline]
+fn significant_bits(x: f64) -> u32 {
+    let bits = x.to_bits();
+    let fraction = bits & ((1u64 << 52) - 1);
+    let m = if (bits >> 52) & 0x7ff == 0 {
+        fraction
+    } else {
+        fraction | (1u64 << 52)
+    };
+    64 - m.leading_zeros() - m.trailing_zeros()
+}
+
+/// Whether `a + b` rounded to `s` is exact: Knuth's TwoSum error term is zero.
+#[inline]
+fn sum_is_exact(a: f64, b: f64, s: f64) -> bool {
+    let b_virtual = s - a;
+    let a_virtual = s - b_virtual;
+    s.is_finite() && (a - a_virtual) + (b - b_virtual) == 0.0
+}
+
+impl Ring for Unrounded {
+    #[inline]
+    fn leaf(x: f64) -> Self {
+        Unrounded {
+            value: x,
+            exact: x.is_finite(),
+        }
+    }
+
+    #[inline]
+    fn add(&self, o: &Self) -> Self {
+        let value = self.value + o.value;
+        Unrounded {
+            value,
+            exact: self.exact && o.exact && sum_is_exact(self.value, o.value, value),
+        }
+    }
+
+    #[inline]
+    fn sub(&self, o: &Self) -> Self {
+        let value = self.value - o.value;
+        Unrounded {
+            value,
+            exact: self.exact && o.exact && sum_is_exact(self.value, -o.value, value),
+        }
+    }
+
+    #[inline]
+    fn mul(&self, o: &Self) -> Self {
+        let value = self.value * o.value;
+        // Odd significands of b1 and b2 bits multiply to at most b1 + b2 bits; a normal,
+        // finite result then holds them all.
+        let fits = self.value == 0.0
+            || o.value == 0.0
+            || (significant_bits(self.value) + significant_bits(o.value) <= 53
+                && value.is_finite()
+                && value.abs() >= f64::MIN_POSITIVE);
+        Unrounded {
+            value,
+            exact: self.exact && o.exact && fits,
         }
     }
 }
@@ -192,6 +302,37 @@ mod tests {
             .mul(&Bounded::leaf(0.1))
             .sub(&Bounded::leaf(0.01));
         assert_eq!(c.certified_sign(), None);
+    }
+
+    #[test]
+    fn refuses_products_that_underflow() {
+        // 2^-64 squared five times is 2^-2048 > 0, but value and magnitude both underflow
+        // to zero: without the guard the filter would certify an exact zero.
+        let mut p = Bounded::leaf(2f64.powi(-64));
+        for _ in 0..5 {
+            p = p.mul(&p);
+        }
+        assert_eq!(p.certified_sign(), None);
+    }
+
+    #[test]
+    fn unrounded_certifies_cancelled_zeros_and_refuses_rounding() {
+        let one = Unrounded::leaf(1.0);
+        let zero = one.mul(&one).sub(&one.mul(&one));
+        assert_eq!(zero.exact_sign(), Some(Sign::Zero));
+        // 0.1 * 0.1 rounds (the exact product of 0.1 and 0.1 has 106 significant bits).
+        let c = Unrounded::leaf(0.1)
+            .mul(&Unrounded::leaf(0.1))
+            .sub(&Unrounded::leaf(0.01));
+        assert_eq!(c.exact_sign(), None);
+        // 1 + 2^-60 rounds to 1, and the sum must say so.
+        let s = Unrounded::leaf(1.0).add(&Unrounded::leaf(2f64.powi(-60)));
+        assert_eq!(s.exact_sign(), None);
+        // A product into the subnormal range may drop bits.
+        let t = Unrounded::leaf(3.0 * 2f64.powi(-540)).mul(&Unrounded::leaf(2f64.powi(-540)));
+        assert_eq!(t.exact_sign(), None);
+        assert_eq!(significant_bits(5e-324), 1);
+        assert_eq!(significant_bits(3.0), 2);
     }
 
     #[test]

@@ -12,6 +12,8 @@
 //! | [`edge_cross_sign`] | `e_a x e_b` | 4 |
 //! | [`direction_side`] | `e x v` for a given direction `v` | 3 |
 //! | [`wrench_orientation`] | `det[w_a; w_b; w_c]`, `w = (ex, ey, c x e)` | 7 |
+//! | [`dual_coordinate_order`] | `X_a tau_b - X_b tau_a`, `X = ey` or `-ex`, `tau` about `o` | 5 |
+//! | [`dual_turn`] | `det[w_1; w_2; w_4] tau_3 - det[w_1; w_2; w_3] tau_4`, `tau` about `o` | 10 |
 //!
 //! The polynomials are written once, generically over a `Ring`, and evaluated twice at
 //! most: first with `filter::Bounded`, an `f64` evaluation carrying a proven error bound
@@ -92,8 +94,9 @@ thread_local! {
     static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
 }
 
-/// How many predicate evaluations on this thread the filter could not decide and exact
-/// arithmetic did, since the thread started. Read it before and after a call to see
+/// How many predicate evaluations on this thread needed big-integer arithmetic (neither
+/// the error-bounded filter nor the check that `f64` did not round could decide), since the
+/// thread started. Read it before and after a call to see
 /// whether that call needed the exact path.
 ///
 /// ```
@@ -108,15 +111,19 @@ pub fn exact_evaluations() -> u64 {
     EXACT_EVALUATIONS.with(Cell::get)
 }
 
-/// Sign of `poly` evaluated exactly: the filter first, the dyadic path when it cannot tell.
+/// Sign of `poly` evaluated exactly: the error-bounded filter first, then `f64` that proves
+/// it did not round (exact zeros from cancellation), then big integers.
 macro_rules! exact_sign {
     ($poly:ident ( $($arg:expr),* )) => {{
         match $poly::<Bounded>($($arg),*).certified_sign() {
             Some(s) => s,
-            None => {
-                EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
-                $poly::<Dyadic>($($arg),*).sign()
-            }
+            None => match $poly::<filter::Unrounded>($($arg),*).exact_sign() {
+                Some(s) => s,
+                None => {
+                    EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
+                    $poly::<Dyadic>($($arg),*).sign()
+                }
+            },
         }
     }};
 }
@@ -185,6 +192,34 @@ fn wrench_det<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
     det3(&wrench::<T>(a), &wrench::<T>(b), &wrench::<T>(c))
 }
 
+/// The dual point of `e` about `o` is `(ey, -ex) / tau`; this is the numerator of the
+/// difference of one coordinate of two dual points: degree 5.
+#[inline]
+fn dual_coordinate_difference<T: Ring>(
+    a: ConeEdge<'_>,
+    b: ConeEdge<'_>,
+    o: Point,
+    axis: Axis,
+) -> T {
+    let (ta, tb) = (moment::<T>(a, o), moment::<T>(b, o));
+    let (ea, eb) = (edge::<T>(a), edge::<T>(b));
+    match axis {
+        Axis::X => ea[1].mul(&tb).sub(&eb[1].mul(&ta)),
+        Axis::Y => eb[0].mul(&ta).sub(&ea[0].mul(&tb)),
+    }
+}
+
+/// `orient(d1, d2, d4) - orient(d1, d2, d3)` of dual points about `o`, times
+/// `tau_1 tau_2 tau_3 tau_4`: degree 10.
+#[inline]
+fn dual_turn_numerator<T: Ring>(e: [ConeEdge<'_>; 4], o: Point) -> T {
+    let w = e.map(wrench::<T>);
+    let d124 = det3(&w[0], &w[1], &w[3]);
+    let d123 = det3(&w[0], &w[1], &w[2]);
+    d124.mul(&moment::<T>(e[2], o))
+        .sub(&d123.mul(&moment::<T>(e[3], o)))
+}
+
 // ----- The predicates. -----------------------------------------------------------------
 
 /// Sign of the moment of an edge about `origin`: `tau = (c - o) x e` (degree 3).
@@ -222,6 +257,51 @@ pub fn direction_side(edge: ConeEdge<'_>, v: Point) -> Sign {
 /// signs of moment about `o`.
 pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> Sign {
     exact_sign!(wrench_det(a, b, c))
+}
+
+/// A coordinate axis of the dual plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// The first coordinate, `ey / tau`.
+    X,
+    /// The second coordinate, `-ex / tau`.
+    Y,
+}
+
+/// Sign of `X_a tau_b - X_b tau_a` for two cone edges, their moments `tau` about `origin`
+/// and their dual coordinate numerators `X` along `axis` (`ey` for [`Axis::X`], `-ex` for
+/// [`Axis::Y`]): degree 5.
+///
+/// The dual point of an edge about `o` is `(ey, -ex) / tau` (Definition 4), so its
+/// coordinate along `axis` compares as `sign(x_a - x_b) = this * sign(tau_a) * sign(tau_b)`:
+/// the order the convex hulls of the d-finger test sort by.
+///
+/// ```
+/// use forceclosure::predicates::{dual_coordinate_order, Axis, ConeEdge, Sign};
+/// use forceclosure::{Contact, Friction, FrictionCone, Point, Side};
+/// let cone = |x: f64| FrictionCone::new(Contact::new([x, -1.0], [0.0, 1.0]).unwrap(), Friction::new(0.0).unwrap());
+/// let (near, far) = (cone(1.0), cone(2.0));
+/// let e = |k| ConeEdge { cone: k, side: Side::Plus };
+/// // Dual points (1/x, 0): the nearer contact has the larger first coordinate.
+/// let s = dual_coordinate_order(e(&near), e(&far), Point::ORIGIN, Axis::X);
+/// assert_eq!(s, Sign::Positive); // both moments positive, so 1/1 > 1/2
+/// assert_eq!(dual_coordinate_order(e(&near), e(&far), Point::ORIGIN, Axis::Y), Sign::Zero);
+/// ```
+pub fn dual_coordinate_order(a: ConeEdge<'_>, b: ConeEdge<'_>, origin: Point, axis: Axis) -> Sign {
+    exact_sign!(dual_coordinate_difference(a, b, origin, axis))
+}
+
+/// Sign of `det[w_1; w_2; w_4] tau_3 - det[w_1; w_2; w_3] tau_4` for four cone edges, the
+/// moments `tau` about `origin`: degree 10.
+///
+/// For the dual points `d_i` about `origin` this is `sign((d_2 - d_1) x (d_4 - d_3))` times
+/// the four signs of moment, since `orient(d_1, d_2, d) = det[w_1; w_2; w] /
+/// (tau_1 tau_2 tau)` (notes, section 3) and `(d_2 - d_1) x (d_4 - d_3) = orient(d_1, d_2,
+/// d_4) - orient(d_1, d_2, d_3)`. Positive means `d_4` lies further left of the directed
+/// line `d_1 d_2` than `d_3` does: the comparison that walks the rotating calipers of the
+/// d-finger test.
+pub fn dual_turn(edges: [ConeEdge<'_>; 4], origin: Point) -> Sign {
+    exact_sign!(dual_turn_numerator(edges, origin))
 }
 
 /// The six primitive wrenches of a three-finger grasp about the coordinate origin, in `f64`
@@ -391,7 +471,9 @@ mod tests {
 
     #[test]
     fn subnormal_and_huge_inputs_fall_through_to_exact() {
-        let k = cone(5e-324, 0.0, 0.0, 1e300, 0.0);
+        // The largest subnormal (52 significant bits) times 1e300: the product rounds, so
+        // only the big integers can say (here: positive).
+        let k = cone(f64::from_bits(0x000f_ffff_ffff_ffff), 0.0, 0.0, 1e300, 0.0);
         let e = ConeEdge {
             cone: &k,
             side: Side::Plus,
@@ -399,5 +481,28 @@ mod tests {
         let before = exact_evaluations();
         assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
         assert_eq!(exact_evaluations(), before + 1);
+        // 5e-324 * 1e300 is out of the bounded filter's range but does not round.
+        let k = cone(5e-324, 0.0, 0.0, 1e300, 0.0);
+        let e = ConeEdge {
+            cone: &k,
+            side: Side::Plus,
+        };
+        let before = exact_evaluations();
+        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
+        assert_eq!(exact_evaluations(), before);
+    }
+
+    #[test]
+    fn cancelled_zeros_on_integer_grids_need_no_big_integers() {
+        // Two edges through (1, 2) and (2, 4) along (1, 2): both lines pass through the
+        // origin, a zero the error bound cannot certify (1 * 2 - 2 * 1 cancels).
+        let k = cone(1.0, 2.0, 1.0, 2.0, 0.0);
+        let e = ConeEdge {
+            cone: &k,
+            side: Side::Plus,
+        };
+        let before = exact_evaluations();
+        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Zero);
+        assert_eq!(exact_evaluations(), before);
     }
 }

@@ -25,9 +25,19 @@
 //! dual points, which is `sign(det[w_i; w_j; w_k]) * sign(tau_i tau_j tau_k)` (notes,
 //! section 3): the degree-7 predicate [`predicates::wrench_orientation`] and three signs of
 //! moment.
+//!
+//! The six points of three fingers try every pair ([`DualOracle::separating_line`]'s
+//! default). For any number of fingers the exact configuration takes the lines through
+//! hull edges only, found by rotating calipers (the [`hulls`] module): `O(d log d)`
+//! predicates in all, adding a degree-5 coordinate order and a degree-10 comparison of two
+//! points against one line to the orientations.
+
+mod hulls;
 
 use crate::contact::{FrictionCone, Point, Side};
-use crate::predicates::{self, ConeEdge, Dyadic, Sign};
+use crate::predicates::{self, Axis, ConeEdge, Dyadic, Sign};
+use std::cmp::Ordering;
+use std::collections::HashMap;
 
 /// What the decision needs to know about the dual points: their signs of moment and the
 /// signs of wrench determinants. The exact configuration always answers
@@ -75,6 +85,23 @@ pub(crate) trait DualOracle {
             .times(self.moment(k)))
     }
 
+    /// A line through two points of one set that weakly and properly separates the sets
+    /// `a` and `b` of dual points, if there is one: `(p, q, p_and_q_in_a)`, the set of `p`
+    /// and `q` on the closed left of `p -> q` and the other on the closed right. Such a
+    /// line exists exactly when `relint conv a` and `relint conv b` are disjoint and
+    /// `a u b` is not collinear (see the module docs). This default tries every pair of
+    /// points, `O(n^3)` orientations: the right thing for the six points of three fingers.
+    fn separating_line(
+        &mut self,
+        a: &[usize],
+        b: &[usize],
+    ) -> Result<Option<(usize, usize, bool)>, Self::Uncertain>
+    where
+        Self: Sized,
+    {
+        pair_search(self, a, b)
+    }
+
     /// Whether every dual point lies on one line: the wrenches have rank below 3.
     fn collinear(&mut self) -> Result<bool, Self::Uncertain> {
         let n = self.len();
@@ -92,11 +119,13 @@ pub(crate) trait DualOracle {
 }
 
 /// The cone edges of a grasp with their exact signs of moment about a reference origin,
-/// and a cache of the wrench orientations already decided.
+/// and a cache of the wrench orientations already decided (the witness search asks for
+/// the same ones again).
 pub(crate) struct DualConfiguration<'a> {
     edges: Vec<ConeEdge<'a>>,
+    origin: Point,
     moments: Vec<Sign>,
-    dets: Vec<Option<Sign>>,
+    dets: HashMap<[usize; 3], Sign>,
 }
 
 impl<'a> DualConfiguration<'a> {
@@ -110,11 +139,11 @@ impl<'a> DualConfiguration<'a> {
             .iter()
             .map(|&e| predicates::moment_sign(e, origin))
             .collect();
-        let n = edges.len();
         DualConfiguration {
             edges,
+            origin,
             moments,
-            dets: vec![None; n * n * n],
+            dets: HashMap::new(),
         }
     }
 
@@ -126,6 +155,37 @@ impl<'a> DualConfiguration<'a> {
     pub(crate) fn det_sign(&mut self, i: usize, j: usize, k: usize) -> Sign {
         let Ok(s) = self.det(i, j, k);
         s
+    }
+
+    /// The exact orientation of dual points `i, j, k`.
+    pub(crate) fn orientation(&mut self, i: usize, j: usize, k: usize) -> Sign {
+        let Ok(s) = self.orient(i, j, k);
+        s
+    }
+
+    /// The lexicographic order of dual points `i` and `j` (first coordinate, then second):
+    /// [`predicates::dual_coordinate_order`] times both signs of moment.
+    pub(crate) fn lexicographic(&self, i: usize, j: usize) -> Ordering {
+        let sign = self.moments[i].times(self.moments[j]);
+        let coordinate = |axis| {
+            predicates::dual_coordinate_order(self.edges[i], self.edges[j], self.origin, axis)
+                .times(sign)
+        };
+        match coordinate(Axis::X) {
+            Sign::Zero => coordinate(Axis::Y),
+            s => s,
+        }
+        .as_i8()
+        .cmp(&0)
+    }
+
+    /// `sign((d_2 - d_1) x (d_4 - d_3))` for dual points `d`: positive when `d_4` lies
+    /// further left of the directed line `d_1 d_2` than `d_3`.
+    pub(crate) fn turn(&self, d: [usize; 4]) -> Sign {
+        let sign = d
+            .iter()
+            .fold(Sign::Positive, |s, &i| s.times(self.moments[i]));
+        predicates::dual_turn(d.map(|i| self.edges[i]), self.origin).times(sign)
     }
 }
 
@@ -141,16 +201,31 @@ impl DualOracle for DualConfiguration<'_> {
     }
 
     fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
-        let n = self.edges.len();
-        let slot = (a * n + b) * n + c;
-        Ok(match self.dets[slot] {
-            Some(s) => s,
-            None => {
-                let s = predicates::wrench_orientation(self.edges[a], self.edges[b], self.edges[c]);
-                self.dets[slot] = Some(s);
-                s
-            }
-        })
+        let edges = &self.edges;
+        Ok(*self
+            .dets
+            .entry([a, b, c])
+            .or_insert_with(|| predicates::wrench_orientation(edges[a], edges[b], edges[c])))
+    }
+
+    /// The convex hulls of both sets and rotating calipers over their edges:
+    /// `O(n log n)` predicates (see [`hulls`]).
+    fn separating_line(
+        &mut self,
+        a: &[usize],
+        b: &[usize],
+    ) -> Result<Option<(usize, usize, bool)>, Self::Uncertain> {
+        Ok(hulls::separating_edge(self, a, b))
+    }
+
+    /// `O(n)`: a second dual point distinct from the first, then every other point on
+    /// their line.
+    fn collinear(&mut self) -> Result<bool, Self::Uncertain> {
+        let n = self.len();
+        let Some(q) = (1..n).find(|&j| self.lexicographic(0, j) != Ordering::Equal) else {
+            return Ok(true);
+        };
+        Ok((1..n).all(|k| k == q || self.det_sign(0, q, k) == Sign::Zero))
     }
 }
 
@@ -234,10 +309,8 @@ fn line_separates<O: DualOracle>(
     Ok(strict)
 }
 
-/// A line through two points of one set that weakly and properly separates the two sets,
-/// if there is one: exactly when `relint conv A` and `relint conv B` are disjoint, given
-/// that `A u B` is not collinear (see the module docs). Returns `(p, q, p_and_q_in_a)`.
-pub(crate) fn separating_line<O: DualOracle>(
+/// [`DualOracle::separating_line`] by trying every ordered pair of points of each set.
+fn pair_search<O: DualOracle>(
     o: &mut O,
     a: &[usize],
     b: &[usize],
@@ -295,7 +368,7 @@ pub(crate) fn decide<O: DualOracle>(o: &mut O) -> Result<Decision, O::Uncertain>
     if negative.is_empty() {
         return Ok(Decision::AllSameSign(Sign::Positive));
     }
-    if let Some((p, q, in_positive)) = separating_line(o, positive, negative)? {
+    if let Some((p, q, in_positive)) = o.separating_line(positive, negative)? {
         return Ok(Decision::Separated {
             p,
             q,
