@@ -1,7 +1,11 @@
 //! The three-finger test on grasp families like the data set's classes, against the
 //! exact reference.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use forceclosure::{is_force_closure, reference, sampling, Grasp};
+use forceclosure::{
+    is_force_closure, is_force_closure_cones, reference, sampling, Contact, Friction, FrictionCone,
+    Grasp,
+};
+use rand::{Rng, SeedableRng};
 use std::hint::black_box;
 
 /// The `random` class moved, scaled or made degenerate: the families the filter finds
@@ -61,5 +65,55 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// `d` contacts at random places on the unit circle, normals pointing inwards with a
+/// random tilt, `mu` in `[0.1, 0.6]`: mostly force closure, so the calipers run in full.
+fn circle_grasps(d: usize, count: usize) -> Vec<Vec<FrictionCone>> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(d as u64);
+    (0..count)
+        .map(|_| {
+            let mu = rng.random_range(0.1..0.6);
+            (0..d)
+                .map(|_| {
+                    let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+                    let tilt: f64 = rng.random_range(-0.5..0.5);
+                    let c =
+                        Contact::new([a.cos(), a.sin()], [-(a + tilt).cos(), -(a + tilt).sin()]);
+                    FrictionCone::new(
+                        c.expect("finite, nonzero normal"),
+                        Friction::new(mu).expect("mu >= 0"),
+                    )
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The d-finger test as `d` grows: `O(d log d)` (hulls and calipers), against the
+/// reference's `O(d^3)` pairs for the smaller `d`.
+fn fingers(c: &mut Criterion) {
+    let mut g = c.benchmark_group("d_fingers");
+    for d in [3, 6, 12, 24, 48, 96, 192, 384] {
+        let set = circle_grasps(d, 64);
+        g.throughput(Throughput::Elements(set.len() as u64));
+        g.bench_function(format!("dual_plane/{d}"), |b| {
+            b.iter(|| {
+                set.iter()
+                    .filter(|k| is_force_closure_cones(black_box(k)))
+                    .count()
+            })
+        });
+        if d <= 24 {
+            g.bench_function(format!("salisbury_roth/{d}"), |b| {
+                b.iter(|| {
+                    set.iter()
+                        .filter(|k| reference::salisbury_roth(black_box(k)))
+                        .count()
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, fingers);
 criterion_main!(benches);

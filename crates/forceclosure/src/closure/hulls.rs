@@ -46,7 +46,14 @@ pub(super) fn separating_edge(
 /// The vertices of `conv points`, counter-clockwise, without repeated or collinear points:
 /// Andrew's monotone chain.
 pub(super) fn convex_hull(cfg: &mut DualConfiguration<'_>, points: &[usize]) -> Vec<usize> {
-    let mut sorted = points.to_vec();
+    // Sorting by the rounded points first leaves the exact sort (adaptive: it finds the
+    // sorted runs) about one comparison per point; its worst case stays O(n log n).
+    let mut rounded: Vec<([f64; 2], usize)> = points
+        .iter()
+        .map(|&i| (cfg.approximate_point(i), i))
+        .collect();
+    rounded.sort_unstable_by(|(a, _), (b, _)| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    let mut sorted: Vec<usize> = rounded.into_iter().map(|(_, i)| i).collect();
     sorted.sort_by(|&i, &j| cfg.lexicographic(i, j));
     sorted.dedup_by(|i, j| cfg.lexicographic(*i, *j) == Ordering::Equal);
     if sorted.len() <= 2 {

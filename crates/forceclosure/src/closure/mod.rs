@@ -118,14 +118,11 @@ pub(crate) trait DualOracle {
     }
 }
 
-/// The cone edges of a grasp with their exact signs of moment about a reference origin,
-/// and a cache of the wrench orientations already decided (the witness search asks for
-/// the same ones again).
+/// The cone edges of a grasp with their exact signs of moment about a reference origin.
 pub(crate) struct DualConfiguration<'a> {
     edges: Vec<ConeEdge<'a>>,
     origin: Point,
     moments: Vec<Sign>,
-    dets: HashMap<[usize; 3], Sign>,
 }
 
 impl<'a> DualConfiguration<'a> {
@@ -143,7 +140,6 @@ impl<'a> DualConfiguration<'a> {
             edges,
             origin,
             moments,
-            dets: HashMap::new(),
         }
     }
 
@@ -179,6 +175,14 @@ impl<'a> DualConfiguration<'a> {
         .cmp(&0)
     }
 
+    /// Dual point `i` rounded to `f64`: a guess at the order, never a decision.
+    pub(crate) fn approximate_point(&self, i: usize) -> [f64; 2] {
+        let e = self.edges[i];
+        let f = e.cone.edge(e.side);
+        let tau = predicates::approximate_moment(e, self.origin);
+        [f.y / tau, -f.x / tau]
+    }
+
     /// `sign((d_2 - d_1) x (d_4 - d_3))` for dual points `d`: positive when `d_4` lies
     /// further left of the directed line `d_1 d_2` than `d_3`.
     pub(crate) fn turn(&self, d: [usize; 4]) -> Sign {
@@ -201,11 +205,8 @@ impl DualOracle for DualConfiguration<'_> {
     }
 
     fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
-        let edges = &self.edges;
-        Ok(*self
-            .dets
-            .entry([a, b, c])
-            .or_insert_with(|| predicates::wrench_orientation(edges[a], edges[b], edges[c])))
+        let e = &self.edges;
+        Ok(predicates::wrench_orientation(e[a], e[b], e[c]))
     }
 
     /// The convex hulls of both sets and rotating calipers over their edges:
@@ -226,6 +227,40 @@ impl DualOracle for DualConfiguration<'_> {
             return Ok(true);
         };
         Ok((1..n).all(|k| k == q || self.det_sign(0, q, k) == Sign::Zero))
+    }
+}
+
+/// The exact configuration remembering the determinant signs it was asked for: the
+/// witness search asks for the same ones again and again.
+struct RememberedDets<'c, 'a> {
+    cfg: &'c mut DualConfiguration<'a>,
+    dets: HashMap<[usize; 3], Sign>,
+}
+
+impl RememberedDets<'_, '_> {
+    fn det_sign(&mut self, i: usize, j: usize, k: usize) -> Sign {
+        let Ok(s) = self.det(i, j, k);
+        s
+    }
+}
+
+impl DualOracle for RememberedDets<'_, '_> {
+    type Uncertain = std::convert::Infallible;
+
+    fn len(&self) -> usize {
+        self.cfg.len()
+    }
+
+    fn moment(&self, i: usize) -> Sign {
+        self.cfg.moment(i)
+    }
+
+    fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
+        let cfg = &mut *self.cfg;
+        Ok(*self
+            .dets
+            .entry([a, b, c])
+            .or_insert_with(|| cfg.det_sign(a, b, c)))
     }
 }
 
@@ -463,6 +498,10 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
     let ws: Vec<[Dyadic; 3]> = (0..n)
         .map(|i| predicates::exact_wrench(cfg.edge(i)))
         .collect();
+    let mut cfg = RememberedDets {
+        cfg,
+        dets: HashMap::new(),
+    };
     let mut lambda = vec![Dyadic::ZERO; n];
     for j in 0..n {
         let others: Vec<usize> = (0..n).filter(|&i| i != j).collect();
