@@ -6,7 +6,7 @@ public data set, builds the wrenches exactly as the library documents (reference
 contacts' centroid, length the largest distance from it to a contact, unit normals, unit
 normal force), takes the distance from the origin to the nearest facet plane of qhull's
 hull (L1: the six edge wrenches; L-infinity: the 27 sums of one of {0, w+, w-} per contact)
-and reports the largest relative difference.
+and reports the largest relative difference; the same for the volume of the L1 hull.
   python3 bench/peers/quality.py [--data ../shared/data/grasps-public.csv] [--bin PATH]
 """
 import argparse
@@ -39,12 +39,17 @@ def wrenches(mu, contacts):
     return out
 
 
-def epsilon(points):
+def hull(points):
     import numpy as np
     from scipy.spatial import ConvexHull
 
-    h = ConvexHull(np.array(points))
-    return float(np.min(-h.equations[:, 3]))
+    return ConvexHull(np.array(points))
+
+
+def epsilon(points):
+    import numpy as np
+
+    return float(np.min(-hull(points).equations[:, 3]))
 
 
 def main():
@@ -58,7 +63,7 @@ def main():
     classes = {"random", "polygon", "origin_in_cone", "wide_cone"}
     out = subprocess.run([a.bin, "check", a.data, "--quality"], capture_output=True, text=True, check=True).stdout
     ours = {r["id"]: r for r in csv.DictReader(out.splitlines())}
-    worst = {"l1": 0.0, "linf": 0.0}
+    worst = {"l1": 0.0, "linf": 0.0, "volume": 0.0}
     compared = 0
     for row in csv.DictReader(open(a.data)):
         if row["class"] not in classes or row["expected"] != "true":
@@ -73,9 +78,11 @@ def main():
         for key, ref in (("l1", l1), ("linf", linf)):
             mine = float(got[f"epsilon_{key}"])
             worst[key] = max(worst[key], abs(mine - ref) / ref)
+        volume = hull([p for pair in w for p in pair]).volume
+        worst["volume"] = max(worst["volume"], abs(float(got["l1_volume"]) - volume) / volume)
         compared += 1
     print(f"{compared} force-closure rows of {sorted(classes)}")
-    print(f"  largest relative difference from qhull: epsilon_l1 {worst['l1']:.3e}, epsilon_linf {worst['linf']:.3e}")
+    print(f"  largest relative difference from qhull: epsilon_l1 {worst['l1']:.3e}, epsilon_linf {worst['linf']:.3e}, l1_volume {worst['volume']:.3e}")
     ok = max(worst.values()) <= 1e-9
     print("  within 1e-9" if ok else "  NOT within 1e-9")
     sys.exit(0 if ok else 1)

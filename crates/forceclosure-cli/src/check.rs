@@ -129,7 +129,7 @@ impl<W: Write> VerdictWriter<W> {
                     header.extend(["mu_star_lower", "mu_star_upper"]);
                 }
                 if extras.quality {
-                    header.extend(["epsilon_l1", "epsilon_linf"]);
+                    header.extend(["epsilon_l1", "epsilon_linf", "l1_volume"]);
                 }
                 w.write_record(&header)?;
                 VerdictWriter {
@@ -167,11 +167,10 @@ impl<W: Write> VerdictWriter<W> {
                 }
                 if self.extras.quality {
                     match &v.quality {
-                        Some(q) => extra.extend([
-                            format!("{:?}", q.epsilon_l1),
-                            format!("{:?}", q.epsilon_linf),
-                        ]),
-                        None => extra.extend([String::new(), String::new()]),
+                        Some(q) => extra.extend(
+                            [q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(|x| format!("{x:?}")),
+                        ),
+                        None => extra.extend([String::new(), String::new(), String::new()]),
                     }
                 }
                 let mut row = vec![v.id.as_str(), fc, msg];
@@ -186,6 +185,7 @@ impl<W: Write> VerdictWriter<W> {
                 if let Some(q) = &v.quality {
                     obj["epsilon_l1"] = serde_json::json!(q.epsilon_l1);
                     obj["epsilon_linf"] = serde_json::json!(q.epsilon_linf);
+                    obj["l1_volume"] = serde_json::json!(q.l1_volume);
                 }
                 if let Some(m) = &v.min_mu {
                     let (lo, hi, note) = min_mu_columns(m);

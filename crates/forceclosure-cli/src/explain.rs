@@ -246,8 +246,8 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
     let _ = writeln!(
         s,
         "\nQuality (Ferrari-Canny; reference point the contacts' centroid, length the farthest contact):\n  \
-         epsilon_l1 = {:?}, epsilon_linf = {:?}",
-        q.epsilon_l1, q.epsilon_linf
+         epsilon_l1 = {:?}, epsilon_linf = {:?}, volume of the L1 hull = {:?}",
+        q.epsilon_l1, q.epsilon_linf, q.l1_volume
     );
     s
 }
@@ -302,7 +302,7 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
     json!({
         "id": id,
         "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note},
-        "quality": {"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf},
+        "quality": {"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume},
         "force_closure": a.force_closure,
         "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),
         "section_v": section_v,

@@ -101,7 +101,8 @@ struct CheckArgs {
     #[arg(long)]
     min_mu: bool,
     /// Add the Ferrari-Canny measures as columns epsilon_l1,epsilon_linf (centroid of the
-    /// contacts as reference point, farthest contact distance as length).
+    /// contacts as reference point, farthest contact distance as length), and the volume
+    /// of the L1 wrench hull as l1_volume.
     #[arg(long)]
     quality: bool,
     #[command(flatten)]

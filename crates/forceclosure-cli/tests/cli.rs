@@ -404,3 +404,58 @@ fn min_mu_columns_are_certified_by_the_reference() {
     }
     assert!(brackets >= 5);
 }
+
+#[test]
+fn quality_columns_are_zero_exactly_when_the_reference_says_not_force_closure() {
+    let text = stdout_of(bin().args(["check", EXAMPLES, "--quality"]));
+    let mut out = csv::Reader::from_reader(text.as_bytes());
+    assert_eq!(
+        out.headers().unwrap().iter().collect::<Vec<_>>(),
+        [
+            "id",
+            "force_closure",
+            "message",
+            "epsilon_l1",
+            "epsilon_linf",
+            "l1_volume"
+        ]
+    );
+    let mut rd = csv::Reader::from_path(EXAMPLES).unwrap();
+    let (mut closed, mut open) = (0, 0);
+    for (rec, row) in rd.records().zip(out.records()) {
+        let (rec, row) = (rec.unwrap(), row.unwrap());
+        let v: Vec<f64> = (0..13).map(|i| rec[i + 1].parse().unwrap_or(0.0)).collect();
+        let grasp = Grasp::from_values(
+            v[0],
+            [
+                [v[1], v[2], v[3], v[4]],
+                [v[5], v[6], v[7], v[8]],
+                [v[9], v[10], v[11], v[12]],
+            ],
+        );
+        let Ok(grasp) = grasp else {
+            assert_eq!((&row[1], &row[3], &row[4], &row[5]), ("error", "", "", ""));
+            continue;
+        };
+        let q: Vec<f64> = (3..6).map(|i| row[i].parse().unwrap()).collect();
+        assert!(q[2] >= 0.0, "{}: volume {}", &row[0], q[2]);
+        if reference::salisbury_roth(grasp.cones()) {
+            assert!(
+                q[0] > 0.0 && q[1] >= q[0] && q[2] > 0.0,
+                "{}: {q:?}",
+                &row[0]
+            );
+            closed += 1;
+        } else {
+            assert_eq!((q[0], q[1]), (0.0, 0.0), "{}", &row[0]);
+            open += 1;
+        }
+    }
+    assert!(closed >= 5 && open >= 4, "{closed} closed, {open} open");
+    // JSON Lines carries the same three numbers as keys.
+    let text = stdout_of(bin().args(["check", EXAMPLES, "--quality", "--format", "jsonl"]));
+    let first: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
+    for key in ["epsilon_l1", "epsilon_linf", "l1_volume"] {
+        assert!(first[key].as_f64().is_some(), "{key} in {first}");
+    }
+}

@@ -94,3 +94,31 @@ fn squeeze_at_45_degrees_needs_mu_above_one() {
         }
     );
 }
+
+#[test]
+fn a_squeeze_almost_along_the_surface_needs_more_than_f64_holds() {
+    // Two fingers pressing (0, 1) and (0, -1) at points 2^-1074 apart in y and 1 apart in
+    // x: the segment between them leaves the normals at an angle whose tangent is 2^1074,
+    // so force closure needs mu > 2^1074 > f64::MAX, while closed half-planes do hold it.
+    let tiny = f64::from_bits(1);
+    let contacts = [
+        Contact::new([0.0, 0.0], [0.0, 1.0]).unwrap(),
+        Contact::new([1.0, tiny], [0.0, -1.0]).unwrap(),
+    ];
+    assert!(!reference_at(&contacts, f64::MAX));
+    assert_eq!(
+        min_friction(&contacts),
+        MinFriction::Never(NoFrictionSuffices::BeyondF64)
+    );
+    // 2^-1000 apart in y, a finite coefficient suffices again: mu* = 2^1000 exactly, where
+    // the cone edges run along the segment (marginal, so not force closure).
+    let near = [
+        Contact::new([0.0, 0.0], [0.0, 1.0]).unwrap(),
+        Contact::new([1.0, 2f64.powi(-1000)], [0.0, -1.0]).unwrap(),
+    ];
+    let MinFriction::Bracket { lower, upper } = min_friction(&near) else {
+        panic!("a finite coefficient suffices");
+    };
+    assert_eq!(lower, 2f64.powi(1000));
+    assert!(!reference_at(&near, lower) && reference_at(&near, upper));
+}

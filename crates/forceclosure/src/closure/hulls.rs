@@ -56,33 +56,43 @@ pub(super) fn convex_hull(cfg: &mut DualConfiguration<'_>, points: &[usize]) -> 
     let mut sorted: Vec<usize> = rounded.into_iter().map(|(_, i)| i).collect();
     sorted.sort_by(|&i, &j| cfg.lexicographic(i, j));
     sorted.dedup_by(|i, j| cfg.lexicographic(*i, *j) == Ordering::Equal);
+    monotone_chain(&sorted, |a, b, c| {
+        cfg.orientation(a, b, c) == Sign::Positive
+    })
+}
+
+/// Andrew's monotone chain over points already sorted lexicographically and without
+/// repeats: the hull's vertices counter-clockwise, keeping a vertex only where
+/// `turns_left(a, b, c)` (strictly). Also used for the facets of the quality module's 3D
+/// hull.
+pub(crate) fn monotone_chain(
+    sorted: &[usize],
+    mut turns_left: impl FnMut(usize, usize, usize) -> bool,
+) -> Vec<usize> {
     if sorted.len() <= 2 {
-        return sorted;
+        return sorted.to_vec();
     }
     // The lower chain left to right, then the upper chain right to left, ending where the
     // lower one began.
     let mut hull: Vec<usize> = Vec::with_capacity(sorted.len() + 1);
-    for &p in &sorted {
-        extend_chain(cfg, &mut hull, 2, p);
+    let mut extend = |hull: &mut Vec<usize>, floor: usize, p: usize| {
+        while let [.., a, b] = hull[..] {
+            if hull.len() < floor || turns_left(a, b, p) {
+                break;
+            }
+            hull.pop();
+        }
+        hull.push(p);
+    };
+    for &p in sorted {
+        extend(&mut hull, 2, p);
     }
     let floor = hull.len() + 1;
     for &p in sorted.iter().rev().skip(1) {
-        extend_chain(cfg, &mut hull, floor, p);
+        extend(&mut hull, floor, p);
     }
     hull.pop();
     hull
-}
-
-/// Pushes `p` onto a chain, first dropping the vertices (above the first `floor - 1`)
-/// where the chain would not turn strictly left.
-fn extend_chain(cfg: &mut DualConfiguration<'_>, chain: &mut Vec<usize>, floor: usize, p: usize) {
-    while let [.., a, b] = chain[..] {
-        if chain.len() < floor || cfg.orientation(a, b, p) == Sign::Positive {
-            break;
-        }
-        chain.pop();
-    }
-    chain.push(p);
 }
 
 /// An edge `p -> q` of `own` (counter-clockwise) with every vertex of `other` on its closed

@@ -32,7 +32,7 @@
 //! predicates in all, adding a degree-5 coordinate order and a degree-10 comparison of two
 //! points against one line to the orientations.
 
-mod hulls;
+pub(crate) mod hulls;
 
 use crate::contact::{FrictionCone, Point, Side};
 use crate::predicates::{self, Axis, ConeEdge, Dyadic, Sign};
