@@ -573,6 +573,9 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
         // positively span R^3.
         return Some(false);
     }
+    if let Some(positive) = predicates::three_finger_det_signs(cones) {
+        return Some(every_line_has_both_sides(positive));
+    }
     let w = predicates::FilteredWrenches::new(cones)?;
     let mut moments = [Sign::Zero; 6];
     for (i, s) in moments.iter_mut().enumerate() {
@@ -612,6 +615,63 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
         dets: [None; 216],
     };
     decide(&mut o).ok().map(|d| d == Decision::ForceClosure)
+}
+
+/// For each pair `i < j` of the six edges: the bits of the four triples holding both, and
+/// of those among them whose sorted order `(i, k, j)` is an odd permutation of
+/// `(i, j, k)` (the determinant's sign flips there).
+const LINES: [(u32, u32); 15] = {
+    let mut lines = [(0, 0); 15];
+    let (mut i, mut n) = (0, 0);
+    while i < 6 {
+        let mut j = i + 1;
+        while j < 6 {
+            let (mut support, mut odd) = (0u32, 0u32);
+            let mut k = 0;
+            while k < 6 {
+                if k != i && k != j {
+                    let bit = if k < i {
+                        1 << predicates::triple_bit(k, i, j)
+                    } else if k < j {
+                        1 << predicates::triple_bit(i, k, j)
+                    } else {
+                        1 << predicates::triple_bit(i, j, k)
+                    };
+                    support |= bit;
+                    if i < k && k < j {
+                        odd |= bit;
+                    }
+                }
+                k += 1;
+            }
+            lines[n] = (support, odd);
+            n += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    lines
+};
+
+/// The sign-split test of the notes (section 5) when all twenty wrench determinants are
+/// nonzero, read off their signs (`positive`, see [`predicates::triple_bit`]) without a
+/// branch.
+///
+/// A line through two dual points `d_i`, `d_j` separates `P` from `N` when every other
+/// dual point of `P` is on one side and every one of `N` on the other. Point `k`'s side,
+/// with `N` counted reversed, is `orient(i, j, k) * s_k = det[w_i; w_j; w_k] * s_i * s_j`
+/// (notes, section 3): the signs of moment leave only the common factor `s_i s_j`, which
+/// cannot make one-sided points two-sided. So no origin is needed, Section V included, and
+/// the grasp is force closure exactly when, for each of the fifteen lines, the four
+/// determinants `det[w_i; w_j; w_k]` take both signs. (With every determinant nonzero the
+/// dual points are in general position, so testing lines through points of different
+/// signs as well as the same sign changes nothing, and no line holds every point.)
+#[inline]
+fn every_line_has_both_sides(positive: u32) -> bool {
+    LINES.iter().fold(true, |ok, &(support, odd)| {
+        let side = (positive ^ odd) & support;
+        ok & (side != 0) & (side != support)
+    })
 }
 
 /// The sign of each contact's dual segment when Lemma 2 applies: both edge moments of one

@@ -98,8 +98,8 @@ fn leaf_in_range(x: f64) -> bool {
     // By the biased exponent: |x| in [2^-64, 2^64) is exponent field 1023-64 ..= 1023+63.
     // (A slightly smaller range than the analysis allows, and one comparison cheaper.)
     let biased = (x.to_bits() >> 52) & 0x7ff;
-    x == 0.0
-        || biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64
+    (x == 0.0)
+        | (biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64)
 }
 
 impl Ring for Bounded {

@@ -325,39 +325,26 @@ impl FilteredWrenches {
     ///
     /// Every sign here is invariant under scaling all contact points by one positive
     /// factor and each normal by its own (the moments and determinants scale by positive
-    /// factors), so the points and normals are first scaled by powers of two to magnitude
-    /// about 1. Such a scaling is exact whenever the result is a normal number, which the
-    /// range check then guarantees; it lets grasps at `1e150` or `1e-20` use the filter.
+    /// factors), so when an input is out of the filter's range the points and normals are
+    /// scaled by powers of two to magnitude about 1. Such a scaling is exact whenever the
+    /// result is a normal number, which the range check then guarantees; it lets grasps at
+    /// `1e150` or `1e-20` use the filter.
     #[inline]
     pub(crate) fn new(cones: &[FrictionCone; 3]) -> Option<FilteredWrenches> {
-        let point_scale = filter::inverse_power_of_two(crate::contact::extent(cones))?;
+        let scaled = scaled_inputs(cones)?;
         let mut value = [[0.0; 3]; 6];
         let mut magnitude = [[0.0; 3]; 6];
-        let mut points = [[0.0; 2]; 3];
-        let mut normals = [[0.0; 2]; 3];
-        for (i, k) in cones.iter().enumerate() {
-            let (c, n, mu) = (k.contact().point(), k.contact().normal(), k.mu());
-            let normal_scale = filter::inverse_power_of_two(n.x.abs().max(n.y.abs()))?;
-            let (x, y) = (c.x * point_scale, c.y * point_scale);
-            let (nx, ny) = (n.x * normal_scale, n.y * normal_scale);
-            if ![x, y, nx, ny, mu].iter().all(|&v| filter::in_range(v)) {
-                return None;
-            }
-            points[i] = [x, y];
-            normals[i] = [nx, ny];
-            let (t1, t2) = (mu * ny, mu * nx);
-            let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
-            let edges = [(nx - t1, ny + t2), (nx + t1, ny - t2)];
-            for (s, (ex, ey)) in edges.into_iter().enumerate() {
-                value[2 * i + s] = [ex, ey, x * ey - y * ex];
-                magnitude[2 * i + s] = [mx, my, x.abs() * my + y.abs() * mx];
-            }
+        for (i, c) in scaled.iter().enumerate() {
+            let (edges, m) = scaled_wrenches(c);
+            value[2 * i..2 * i + 2].copy_from_slice(&edges);
+            magnitude[2 * i] = m;
+            magnitude[2 * i + 1] = m;
         }
         Some(FilteredWrenches {
             value,
             magnitude,
-            points,
-            normals,
+            points: scaled.map(|c| [c[0], c[1]]),
+            normals: scaled.map(|c| [c[2], c[3]]),
         })
     }
 
@@ -373,7 +360,7 @@ impl FilteredWrenches {
         (0..6).filter_map(move |k| {
             let (i, side) = (k / 2, if k % 2 == 0 { 1.0 } else { -1.0 });
             let [nx, ny] = self.normals[i];
-            // |n| is in [1, 2) after scaling, so the offset is about `step` long.
+            // The offset is `step |n|` long: a guess at a nearby origin, nothing more.
             let o = [p[i][0] - side * step * ny, p[i][1] + side * step * nx];
             (step > 0.0 && filter::in_range(o[0]) && filter::in_range(o[1])).then_some(o)
         })
@@ -412,6 +399,129 @@ impl FilteredWrenches {
             + a[2] * (b[0] * c[1] + b[1] * c[0]);
         filter::sign_if_certified(v, m, filter::threshold(9))
     }
+}
+
+/// The inputs of a three-finger grasp as `[x, y, nx, ny, mu]` per contact, as given when
+/// every value is in the filter's range, else with the points scaled by one power of two
+/// and each normal by its own so that the largest coordinate lies in `[1, 2)`; `None` when
+/// a value is out of range even so (see [`FilteredWrenches::new`]).
+#[inline]
+fn scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
+    let raw = cones.each_ref().map(|k| {
+        let (c, n) = (k.contact().point(), k.contact().normal());
+        [c.x, c.y, n.x, n.y, k.mu()]
+    });
+    if all_in_range(&raw) {
+        return Some(raw);
+    }
+    let point_scale = filter::inverse_power_of_two(crate::contact::extent(cones))?;
+    let mut out = raw;
+    for c in &mut out {
+        let normal_scale = filter::inverse_power_of_two(c[2].abs().max(c[3].abs()))?;
+        c[0] *= point_scale;
+        c[1] *= point_scale;
+        c[2] *= normal_scale;
+        c[3] *= normal_scale;
+    }
+    all_in_range(&out).then_some(out)
+}
+
+/// Whether every value is in the filter's range; all checked, without short-circuit (a
+/// branch per value costs more than the check).
+#[inline]
+fn all_in_range(values: &[[f64; 5]; 3]) -> bool {
+    let mut in_range = true;
+    for c in values {
+        for &v in c {
+            in_range &= filter::in_range(v);
+        }
+    }
+    in_range
+}
+
+/// The two edge wrenches `(ex, ey, x ey - y ex)` of a scaled contact and their common
+/// magnitudes: the expression trees of [`moment_sign`] and [`wrench_orientation`].
+#[inline]
+fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) {
+    let (t1, t2) = (mu * ny, mu * nx);
+    let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
+    let wrench = |ex: f64, ey: f64| [ex, ey, x * ey - y * ex];
+    (
+        [wrench(nx - t1, ny + t2), wrench(nx + t1, ny - t2)],
+        [mx, my, x.abs() * my + y.abs() * mx],
+    )
+}
+
+/// The signs of all twenty determinants `det[w_i; w_j; w_k]`, `i < j < k`, of the six edge
+/// wrenches of a three-finger grasp, in one straight-line pass: bit `t` of the result is
+/// set when triple number `t` (see [`triple_bit`]) is positive. `None` unless every one of
+/// them is certified nonzero (or an input is outside the filter's range).
+///
+/// One bound serves all twenty (a *static* filter in Shewchuk's sense): with `X`, `Y`, `T`
+/// the largest computed magnitudes of the three wrench components, the exact magnitude of
+/// any determinant is at most `6 X Y T / (1 - u)^12` (six products of one entry from each
+/// column, each entry's magnitude computed with depth at most 4), and its error at most
+/// `gamma_9` times that, below `54.1 u X Y T`. `60 u X Y T`, rounded in three products,
+/// stays above it. Determinants that are small next to the grasp's scale fail this test
+/// and are left to the per-determinant bound of [`FilteredWrenches::det_sign`].
+#[inline]
+pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
+    let scaled = scaled_inputs(cones)?;
+    let mut v = [[0.0f64; 3]; 6];
+    let mut largest = [0.0f64; 3];
+    for (i, c) in scaled.iter().enumerate() {
+        let (edges, m) = scaled_wrenches(c);
+        v[2 * i..2 * i + 2].copy_from_slice(&edges);
+        for (l, m) in largest.iter_mut().zip(m) {
+            *l = l.max(m);
+        }
+    }
+    let bound = 60.0 * filter::threshold(0) * largest[0] * largest[1] * largest[2];
+    let cross = |b: &[f64; 3], c: &[f64; 3]| {
+        [
+            b[1] * c[2] - b[2] * c[1],
+            b[2] * c[0] - b[0] * c[2],
+            b[0] * c[1] - b[1] * c[0],
+        ]
+    };
+    // The triples in the order of `triple_bit`: by (j, k), then i.
+    let mut values = [0.0f64; 20];
+    let mut t = 0;
+    for j in 1..5 {
+        for k in j + 1..6 {
+            let c = cross(&v[j], &v[k]);
+            for a in &v[..j] {
+                values[t] = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
+                t += 1;
+            }
+        }
+    }
+    let (mut positive, mut certain) = (0u32, true);
+    for (t, &x) in values.iter().enumerate() {
+        positive |= u32::from(x > 0.0) << t;
+        certain &= x.abs() > bound;
+    }
+    certain.then_some(positive)
+}
+
+/// The bit of triple `i < j < k` of six edges in [`three_finger_det_signs`]: the
+/// triples ordered by `(j, k)` lexicographically, then by `i` (so that each cross product
+/// `w_j x w_k` serves a run of consecutive bits), 0 for `(0, 1, 2)` to 19 for `(3, 4, 5)`.
+pub(crate) const fn triple_bit(i: usize, j: usize, k: usize) -> u32 {
+    let mut t = 0;
+    let mut b = 1;
+    while b < 5 {
+        let mut c = b + 1;
+        while c < 6 {
+            if b == j && c == k {
+                return (t + i) as u32;
+            }
+            t += b;
+            c += 1;
+        }
+        b += 1;
+    }
+    t as u32
 }
 
 /// The primitive wrench of an edge about the coordinate origin, exactly.
@@ -490,6 +600,51 @@ mod tests {
         let before = exact_evaluations();
         assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
         assert_eq!(exact_evaluations(), before);
+    }
+
+    #[test]
+    fn triple_bits_number_the_twenty_triples_once() {
+        let mut seen = 0u32;
+        for i in 0..6 {
+            for j in i + 1..6 {
+                for k in j + 1..6 {
+                    let b = triple_bit(i, j, k);
+                    assert!(b < 20 && seen & (1 << b) == 0);
+                    seen |= 1 << b;
+                }
+            }
+        }
+        assert_eq!(seen, (1 << 20) - 1);
+        assert_eq!((triple_bit(0, 1, 2), triple_bit(3, 4, 5)), (0, 19));
+    }
+
+    #[test]
+    fn all_twenty_det_signs_agree_with_the_exact_predicate() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let mut certified = 0;
+        for _ in 0..2000 {
+            let mut r = || rng.random_range(-3.0..3.0);
+            let cones = [(); 3].map(|_| cone(r(), r(), r(), r(), r().abs()));
+            let Some(mask) = three_finger_det_signs(&cones) else {
+                continue;
+            };
+            certified += 1;
+            for i in 0..6 {
+                for j in i + 1..6 {
+                    for k in j + 1..6 {
+                        let e = |x: usize| ConeEdge {
+                            cone: &cones[x / 2],
+                            side: Side::BOTH[x % 2],
+                        };
+                        let exact = wrench_orientation(e(i), e(j), e(k));
+                        let bit = mask & (1 << triple_bit(i, j, k)) != 0;
+                        assert_eq!(exact, if bit { Sign::Positive } else { Sign::Negative });
+                    }
+                }
+            }
+        }
+        assert!(certified > 1800, "{certified}");
     }
 
     #[test]
