@@ -56,6 +56,14 @@ pub enum NumberError {
 /// A finite spelling that overflows to infinity is an error of its own, so that `1e400`
 /// is not reported as if the file said `inf`.
 pub fn parse_number(text: &[u8]) -> Result<f64, NumberError> {
+    // The common case: a plain number in ASCII, parsed with the same algorithm as std's
+    // and the same answer (a differential test holds them to it); an infinity from it
+    // needs the spelling check below.
+    if let Ok(v) = fast_float2::parse::<f64, _>(text.trim_ascii()) {
+        if v.is_finite() {
+            return Ok(v);
+        }
+    }
     let t = std::str::from_utf8(text)
         .map_err(|_| NumberError::Invalid)?
         .trim();
@@ -172,7 +180,13 @@ impl CsvLayout {
         })
     }
 
-    fn record(&self, rec: &csv::ByteRecord, names: &csv::StringRecord, line: u64) -> Record {
+    fn record(
+        &self,
+        rec: &impl Fields,
+        names: &csv::StringRecord,
+        line: u64,
+        scratch: &mut Scratch,
+    ) -> Record {
         let id = self
             .id
             .and_then(|i| rec.get(i))
@@ -192,8 +206,9 @@ impl CsvLayout {
                     number_message(line, names.get(col).unwrap_or("?").trim(), text, e)
                 })
             };
-            let mut contacts = Vec::with_capacity(self.contacts.len());
-            let mut mus = Vec::with_capacity(self.contacts.len());
+            let Scratch { contacts, mus } = scratch;
+            contacts.clear();
+            mus.clear();
             for (cols, own_mu) in &self.contacts {
                 contacts.push([num(cols[0])?, num(cols[1])?, num(cols[2])?, num(cols[3])?]);
                 if let Some(m) = own_mu {
@@ -203,11 +218,43 @@ impl CsvLayout {
             if mus.len() != contacts.len() {
                 // Some contacts lack their own mu: the shared one applies to all.
                 let shared = num(self.mu.unwrap_or(0))?;
-                mus = vec![shared];
+                mus.clear();
+                mus.push(shared);
             }
-            validate(&contacts, &mus).map_err(|e| format!("line {line}: {e}"))
+            validate(contacts, mus).map_err(|e| format!("line {line}: {e}"))
         })();
         Record { id, cones }
+    }
+}
+
+/// Buffers a record's numbers are gathered in, reused from record to record.
+#[derive(Default)]
+struct Scratch {
+    contacts: Vec<[f64; 4]>,
+    mus: Vec<f64>,
+}
+
+/// The fields of one CSV record, however it was split.
+trait Fields {
+    fn len(&self) -> usize;
+    fn get(&self, i: usize) -> Option<&[u8]>;
+}
+
+impl Fields for csv::ByteRecord {
+    fn len(&self) -> usize {
+        csv::ByteRecord::len(self)
+    }
+    fn get(&self, i: usize) -> Option<&[u8]> {
+        csv::ByteRecord::get(self, i)
+    }
+}
+
+impl Fields for Vec<&[u8]> {
+    fn len(&self) -> usize {
+        <[&[u8]]>::len(self)
+    }
+    fn get(&self, i: usize) -> Option<&[u8]> {
+        <[&[u8]]>::get(self, i).copied()
     }
 }
 
@@ -292,6 +339,7 @@ enum Source<R: Read> {
         header: csv::StringRecord,
         record: csv::ByteRecord,
         lines: Lines,
+        scratch: Scratch,
     },
     Jsonl {
         reader: std::io::BufReader<R>,
@@ -317,6 +365,7 @@ impl<R: Read> Records<R> {
                         header,
                         record: csv::ByteRecord::new(),
                         lines,
+                        scratch: Scratch::default(),
                     },
                 })
             }
@@ -347,6 +396,7 @@ impl<R: Read> Records<R> {
                 header,
                 record: csv::ByteRecord::new(),
                 lines,
+                scratch: Scratch::default(),
             },
         }
     }
@@ -368,13 +418,14 @@ impl<R: Read> Records<R> {
                 header,
                 record,
                 lines,
+                scratch,
             } => {
                 let at = reader.position().byte();
                 match reader.read_byte_record(record) {
                     Ok(false) => Ok(None),
                     Ok(true) => {
                         let line = lines.line_of(record.position().map_or(at, |p| p.byte()));
-                        Ok(Some(layout.record(record, header, line)))
+                        Ok(Some(layout.record(record, header, line, scratch)))
                     }
                     Err(e) => {
                         if let csv::ErrorKind::Io(_) = e.kind() {
@@ -623,42 +674,41 @@ impl<R: Read> CsvBlocks<R> {
 }
 
 /// The records of a piece of CSV without quotes that starts at line `first`.
+///
+/// Without a quote the `csv` crate's grammar is small enough to split by hand, as it
+/// would (the block and the sequential readers are held to the same output by a test
+/// and a fuzz target): a record ends at `\n`, `\r\n` or a lone `\r`, empty records are
+/// skipped, and fields are the bytes between commas. Line numbers count the `\n` before
+/// a record's first byte.
 fn parse_piece(
     piece: &[u8],
     first: u64,
     layout: &CsvLayout,
     header: &csv::StringRecord,
 ) -> Vec<Record> {
-    let mut rd = csv::ReaderBuilder::new()
-        .flexible(true)
-        .has_headers(false)
-        .from_reader(piece);
-    let mut rec = csv::ByteRecord::new();
     let mut out = Vec::new();
-    // Physical line numbers: skip the line ends at the reader's position and count those
-    // before the record's first byte.
-    let (mut seen, mut line) = (0usize, first);
-    let mut line_at = |byte: Option<u64>| {
-        let at = byte.map_or(seen, |b| b as usize).clamp(seen, piece.len());
-        let start = skip_line_ends(|i| piece.get(i).copied(), at).min(piece.len());
-        line += memchr::memchr_iter(b'\n', &piece[seen..start]).count() as u64;
-        seen = start;
-        line
-    };
-    loop {
-        match rd.read_byte_record(&mut rec) {
-            Ok(false) => break,
-            Ok(true) => {
-                let l = line_at(rec.position().map(|p| p.byte()));
-                out.push(layout.record(&rec, header, l));
+    let mut scratch = Scratch::default();
+    let mut fields: Vec<&[u8]> = Vec::with_capacity(layout.width);
+    let (mut at, mut line) = (0usize, first);
+    while at < piece.len() {
+        let end = memchr::memchr2(b'\n', b'\r', &piece[at..]).map_or(piece.len(), |i| at + i);
+        if end > at {
+            let text = &piece[at..end];
+            fields.clear();
+            let mut from = 0;
+            for comma in memchr::memchr_iter(b',', text) {
+                fields.push(&text[from..comma]);
+                from = comma + 1;
             }
-            Err(e) => {
-                let l = line_at(e.position().map(|p| p.byte()));
-                out.push(Record {
-                    id: format!("line-{l}"),
-                    cones: Err(format!("line {l}: {}", csv_error_text(&e))),
-                });
-            }
+            fields.push(&text[from..]);
+            out.push(layout.record(&fields, header, line, &mut scratch));
+        }
+        at = end + 1;
+        if piece.get(end) == Some(&b'\r') && piece.get(at) == Some(&b'\n') {
+            at += 1;
+        }
+        if at > end + 1 || piece.get(end) == Some(&b'\n') {
+            line += 1;
         }
     }
     out

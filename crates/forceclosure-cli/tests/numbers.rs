@@ -1,0 +1,100 @@
+//! `parse_number` takes a fast path (fast-float2 on the bytes) before std's parser; it must
+//! give exactly what std gives, bit for bit and error for error, on any text.
+
+use forceclosure_cli::input::{parse_number, NumberError};
+use proptest::prelude::*;
+
+/// std alone: UTF-8, Unicode trim, `str::parse`, and a finite spelling that overflows is
+/// out of range.
+fn by_std(text: &[u8]) -> Result<f64, NumberError> {
+    let t = std::str::from_utf8(text)
+        .map_err(|_| NumberError::Invalid)?
+        .trim();
+    if t.is_empty() {
+        return Err(NumberError::Empty);
+    }
+    let v: f64 = t.parse().map_err(|_| NumberError::Invalid)?;
+    if v.is_infinite() && !t.to_ascii_lowercase().contains("inf") {
+        return Err(NumberError::OutOfRange);
+    }
+    Ok(v)
+}
+
+fn same(text: &[u8]) -> Result<(), TestCaseError> {
+    let (fast, slow) = (parse_number(text), by_std(text));
+    match (fast, slow) {
+        (Ok(a), Ok(b)) => prop_assert!(
+            a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+            "{:?}: {a:?} vs {b:?}",
+            String::from_utf8_lossy(text)
+        ),
+        (a, b) => prop_assert_eq!(a.is_ok(), b.is_ok(), "{:?}", String::from_utf8_lossy(text)),
+    }
+    if let (Err(a), Err(b)) = (parse_number(text), by_std(text)) {
+        prop_assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+    #[test]
+    fn number_shaped_text(text in "[ \t]{0,2}[+-]{0,2}[0-9]{0,30}(\\.[0-9]{0,30})?([eE][+-]{0,2}[0-9]{0,5})?[ \t\r]{0,2}") {
+        same(text.as_bytes())?;
+    }
+
+    #[test]
+    fn text_near_numbers(text in "[0-9a-zA-Z.+\\-_, \u{a0}\u{2003}]{0,24}") {
+        same(text.as_bytes())?;
+    }
+
+    #[test]
+    fn any_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..24)) {
+        same(&bytes)?;
+    }
+
+    #[test]
+    fn every_f64_printed_both_ways(bits in any::<u64>()) {
+        let x = f64::from_bits(bits);
+        same(format!("{x:?}").as_bytes())?;
+        same(format!("{x:e}").as_bytes())?;
+    }
+}
+
+#[test]
+fn spellings_std_accepts_or_rejects() {
+    for s in [
+        "nan",
+        "NaN",
+        "inf",
+        "-inf",
+        "+Infinity",
+        "infinity",
+        "1e400",
+        "-1e309",
+        "1e-400",
+        "0x10",
+        "1_000",
+        "1,5",
+        "+-1",
+        ".",
+        "e5",
+        "1e",
+        " 1 ",
+        "\u{a0}1",
+        "-0",
+        "1E+5",
+        "infinit",
+        "nan(1)",
+        "",
+        " ",
+        "4.9e-324",
+        "2.4703282292062328e-324",
+        "1.7976931348623158e308",
+        "1.7976931348623159e308",
+        "00000000000000000000000001.5",
+    ] {
+        same(s.as_bytes()).unwrap();
+    }
+}
