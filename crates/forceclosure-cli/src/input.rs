@@ -330,6 +330,7 @@ fn counted<R: Read>(input: R, first_line: u64) -> (LineCounter<R>, Lines) {
 /// A stream of records from a reader.
 pub struct Records<R: Read> {
     source: Source<R>,
+    scratch: Scratch,
 }
 
 enum Source<R: Read> {
@@ -339,7 +340,6 @@ enum Source<R: Read> {
         header: csv::StringRecord,
         record: csv::ByteRecord,
         lines: Lines,
-        scratch: Scratch,
     },
     Jsonl {
         reader: std::io::BufReader<R>,
@@ -365,8 +365,8 @@ impl<R: Read> Records<R> {
                         header,
                         record: csv::ByteRecord::new(),
                         lines,
-                        scratch: Scratch::default(),
                     },
+                    scratch: Scratch::default(),
                 })
             }
             Format::Jsonl => Ok(Records {
@@ -374,6 +374,7 @@ impl<R: Read> Records<R> {
                     reader: std::io::BufReader::new(input),
                     line: 0,
                 },
+                scratch: Scratch::default(),
             }),
         }
     }
@@ -396,8 +397,8 @@ impl<R: Read> Records<R> {
                 header,
                 record: csv::ByteRecord::new(),
                 lines,
-                scratch: Scratch::default(),
             },
+            scratch: Scratch::default(),
         }
     }
 
@@ -418,14 +419,13 @@ impl<R: Read> Records<R> {
                 header,
                 record,
                 lines,
-                scratch,
             } => {
                 let at = reader.position().byte();
                 match reader.read_byte_record(record) {
                     Ok(false) => Ok(None),
                     Ok(true) => {
                         let line = lines.line_of(record.position().map_or(at, |p| p.byte()));
-                        Ok(Some(layout.record(record, header, line, scratch)))
+                        Ok(Some(layout.record(record, header, line, &mut self.scratch)))
                     }
                     Err(e) => {
                         if let csv::ErrorKind::Io(_) = e.kind() {
