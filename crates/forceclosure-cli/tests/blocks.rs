@@ -15,19 +15,26 @@ fn file(rows: usize, quote_at: Option<usize>, seed: u64) -> Vec<u8> {
             .map(|_| format!("{}", rng.random_range(-3.0..3.0f64)))
             .collect();
         let mut line = format!("r{i},{}", v.join(","));
+        let mut end = '\n';
         match rng.random_range(0..40) {
             0 => line = format!("r{i},0.5,1,2"),        // too few fields
             1 => line = line.replacen(',', ",abc,", 1), // too many fields
             2 => line = format!("r{i},nan{}", &line[line.find(',').unwrap_or(0)..]),
             3 => s.push('\n'),    // a blank line
             4 => line.push('\r'), // CRLF
+            5 => end = '\r',      // a lone CR ends the record, not the line
+            6 => line.push_str("\r\r"),
+            7 => line = "   ".into(),             // one field of spaces
+            8 => line.push(','),                  // a trailing comma
+            9 => line = line.replacen(',', ",,", 2), // an empty field
+            10 => line = format!(" {line} "),        // spaces around the first and last fields
             _ => {}
         }
         if Some(i) == quote_at {
             line = format!("\"r{i}\nwith a line break\",{}", v.join(","));
         }
         s.push_str(&line);
-        s.push('\n');
+        s.push(end);
     }
     s.into_bytes()
 }
