@@ -24,8 +24,8 @@ fn file(rows: usize, quote_at: Option<usize>, seed: u64) -> Vec<u8> {
             4 => line.push('\r'), // CRLF
             5 => end = '\r',      // a lone CR ends the record, not the line
             6 => line.push_str("\r\r"),
-            7 => line = "   ".into(),             // one field of spaces
-            8 => line.push(','),                  // a trailing comma
+            7 => line = "   ".into(),                // one field of spaces
+            8 => line.push(','),                     // a trailing comma
             9 => line = line.replacen(',', ",,", 2), // an empty field
             10 => line = format!(" {line} "),        // spaces around the first and last fields
             _ => {}

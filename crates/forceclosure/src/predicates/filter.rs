@@ -8,19 +8,26 @@
 //! absolute values of the leaves with every `-` replaced by `+`. If no operation
 //! underflows or overflows, each operation rounds with a relative error of at most
 //! `u = 2^-53`, and expanding the tree into monomials shows that each monomial picks up at
-//! most `k` rounding factors, `k` being the depth of the tree. Hence (Higham, *Accuracy and
-//! Stability of Numerical Algorithms*, 2nd ed., Lemma 3.1 and section 3.1; the same argument
-//! as Shewchuk's static filters in *Adaptive Precision Floating-Point Arithmetic and Fast
-//! Robust Geometric Predicates*, 1997):
+//! most `k` rounding factors, where `k` counts the rounded operations a monomial passes
+//! through: a leaf has none, a sum or difference has one more than the larger count of its
+//! operands (each monomial comes from one of them), and a product has one more than the
+//! two counts *added* (each monomial is a product of one from each side, and brings the
+//! factors of both). Hence (Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd
+//! ed., Lemma 3.1 and section 3.1; the same argument as Shewchuk's static filters in
+//! *Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates*,
+//! 1997):
 //!
 //! ```text
 //! |v_computed - v_exact| <= gamma_k * m_exact,   gamma_k = k u / (1 - k u),
 //! m_exact <= m_computed / (1 - u)^k.
 //! ```
 //!
-//! So `|v| > (k + 1) u m` (the product rounded too) certifies the sign for `k <= 16`, and
-//! `v = m = 0` certifies an exact zero (every monomial is zero). Anything else is left to
-//! exact arithmetic.
+//! So `|v| > (k + 1) u m` (the product rounded too) certifies the sign, since
+//! `(k + 1)(1 - u)(1 - k u)(1 - u)^k >= k` for every `k` up to far beyond the
+//! [`MAX_CERTIFIED_ROUNDINGS`] accepted here, and `v = m = 0` certifies an exact zero (every
+//! monomial is zero). Anything else is left to exact arithmetic. For the predicates here:
+//! an edge component has `k = 2`, a moment `4` (`5` about an origin other than the
+//! coordinate origin), a wrench determinant `13`, and [`super::dual_turn`] `20`.
 //!
 //! # Underflow and overflow
 //!
@@ -50,19 +57,21 @@ use super::Ring;
 
 /// Largest exponent magnitude of a leaf the filter accepts.
 const LEAF_EXPONENT_LIMIT: i32 = 64;
-/// Depth marking an evaluation the filter must not decide.
+/// Rounding count marking an evaluation the filter must not decide.
 const POISONED: u32 = 1 << 20;
-/// Deepest tree whose bound `(k + 1) u` is proven above.
-const MAX_CERTIFIED_DEPTH: u32 = 16;
+/// Largest rounding count the filter certifies: well inside the proof above (and far above
+/// the predicates' counts).
+const MAX_CERTIFIED_ROUNDINGS: u32 = 64;
 /// Unit roundoff of `f64`.
 const U: f64 = f64::EPSILON / 2.0;
 
-/// An `f64` value with its magnitude and the depth of the tree that produced it.
+/// An `f64` value with its magnitude and the rounding count `k` of the tree that produced
+/// it (see the module docs).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Bounded {
     value: f64,
     magnitude: f64,
-    depth: u32,
+    roundings: u32,
 }
 
 impl Bounded {
@@ -70,13 +79,13 @@ impl Bounded {
     #[inline]
     pub(crate) fn certified_sign(self) -> Option<super::Sign> {
         use super::Sign;
-        if self.depth > MAX_CERTIFIED_DEPTH || !self.magnitude.is_finite() {
+        if self.roundings > MAX_CERTIFIED_ROUNDINGS || !self.magnitude.is_finite() {
             return None;
         }
         if self.magnitude == 0.0 {
             return Some(Sign::Zero);
         }
-        let bound = (self.depth as f64 + 1.0) * U * self.magnitude;
+        let bound = (self.roundings as f64 + 1.0) * U * self.magnitude;
         if self.value > bound {
             Some(Sign::Positive)
         } else if self.value < -bound {
@@ -90,6 +99,12 @@ impl Bounded {
     #[inline]
     pub(crate) fn value(self) -> f64 {
         self.value
+    }
+
+    /// The rounding count `k` of the evaluation.
+    #[cfg(test)]
+    pub(crate) fn roundings(self) -> u32 {
+        self.roundings
     }
 }
 
@@ -108,7 +123,7 @@ impl Ring for Bounded {
         Bounded {
             value: x,
             magnitude: x.abs(),
-            depth: if leaf_in_range(x) { 0 } else { POISONED },
+            roundings: if leaf_in_range(x) { 0 } else { POISONED },
         }
     }
 
@@ -117,7 +132,7 @@ impl Ring for Bounded {
         Bounded {
             value: self.value + o.value,
             magnitude: self.magnitude + o.magnitude,
-            depth: self.depth.max(o.depth) + 1,
+            roundings: self.roundings.max(o.roundings) + 1,
         }
     }
 
@@ -126,7 +141,7 @@ impl Ring for Bounded {
         Bounded {
             value: self.value - o.value,
             magnitude: self.magnitude + o.magnitude,
-            depth: self.depth.max(o.depth) + 1,
+            roundings: self.roundings.max(o.roundings) + 1,
         }
     }
 
@@ -137,10 +152,10 @@ impl Ring for Bounded {
         Bounded {
             value,
             magnitude: self.magnitude * o.magnitude,
-            depth: if underflow {
+            roundings: if underflow {
                 POISONED
             } else {
-                self.depth.max(o.depth) + 1
+                self.roundings.saturating_add(o.roundings).saturating_add(1)
             },
         }
     }
@@ -258,10 +273,10 @@ pub(crate) fn inverse_power_of_two(x: f64) -> Option<f64> {
         .then(|| f64::from_bits((e as u64) << 52))
 }
 
-/// `(k + 1) u`: the certified-sign threshold factor for a tree of depth `k <= 16`.
+/// `(k + 1) u`: the certified-sign threshold factor for a tree of rounding count `k`.
 #[inline]
-pub(crate) const fn threshold(depth: u32) -> f64 {
-    (depth as f64 + 1.0) * U
+pub(crate) const fn threshold(roundings: u32) -> f64 {
+    (roundings as f64 + 1.0) * U
 }
 
 /// Sign of `value` if `|value| > factor * magnitude` certifies it (or both are zero).

@@ -304,13 +304,22 @@ pub fn dual_turn(edges: [ConeEdge<'_>; 4], origin: Point) -> Sign {
     exact_sign!(dual_turn_numerator(edges, origin))
 }
 
+/// Rounding count of a moment about the coordinate origin, `x ey - y ex`.
+const MOMENT_ROUNDINGS: u32 = 4;
+/// Rounding count of a moment about another point, `(x - ox) ey - (y - oy) ex`.
+const MOMENT_ABOUT_ROUNDINGS: u32 = 5;
+/// Rounding count of a wrench determinant by cofactors.
+const DET_ROUNDINGS: u32 = 13;
+
 /// The six primitive wrenches of a three-finger grasp about the coordinate origin, in `f64`
 /// with the magnitudes of their expression trees: the filter's inputs, computed once per
 /// grasp so that each determinant costs only its own cofactor expansion.
 ///
 /// The trees are exactly those of [`moment_sign`] and [`wrench_orientation`] (shared
 /// subexpressions evaluated once give the same rounded values), so the same error bounds
-/// hold: depth 4 for a moment, 9 for a determinant. `None` from a sign means "not
+/// hold: [`MOMENT_ROUNDINGS`] for a moment, [`DET_ROUNDINGS`] for a determinant (rounding
+/// counts, see the `filter` module docs; a test holds them to the generic polynomials'
+/// own counts). `None` from a sign means "not
 /// certified": ask the exact predicate.
 pub(crate) struct FilteredWrenches {
     value: [[f64; 3]; 6],
@@ -367,7 +376,9 @@ impl FilteredWrenches {
     }
 
     /// Certified sign of the moment of edge `i` about the point `o` (scaled coordinates):
-    /// `(c - o) x e`, depth 4 like [`moment_sign`].
+    /// `(c - o) x e`, with [`MOMENT_ABOUT_ROUNDINGS`] like [`moment_sign`] about `o`. The
+    /// magnitude takes `|x - ox|` for the difference: two inputs subtracted with one
+    /// rounding are the exact difference times `(1 + d)`, a leaf carrying one rounding.
     #[inline]
     pub(crate) fn moment_sign_about(&self, i: usize, o: [f64; 2]) -> Option<Sign> {
         let [x, y] = self.points[i / 2];
@@ -377,14 +388,18 @@ impl FilteredWrenches {
         filter::sign_if_certified(
             rx * ey - ry * ex,
             rx.abs() * my + ry.abs() * mx,
-            filter::threshold(4),
+            filter::threshold(MOMENT_ABOUT_ROUNDINGS),
         )
     }
 
     /// Certified sign of the moment of edge `i` about the coordinate origin.
     #[inline]
     pub(crate) fn moment_sign(&self, i: usize) -> Option<Sign> {
-        filter::sign_if_certified(self.value[i][2], self.magnitude[i][2], filter::threshold(4))
+        filter::sign_if_certified(
+            self.value[i][2],
+            self.magnitude[i][2],
+            filter::threshold(MOMENT_ROUNDINGS),
+        )
     }
 
     /// Certified sign of `det[w_i; w_j; w_k]`.
@@ -397,7 +412,7 @@ impl FilteredWrenches {
         let m = a[0] * (b[1] * c[2] + b[2] * c[1])
             + a[1] * (b[0] * c[2] + b[2] * c[0])
             + a[2] * (b[0] * c[1] + b[1] * c[0]);
-        filter::sign_if_certified(v, m, filter::threshold(9))
+        filter::sign_if_certified(v, m, filter::threshold(DET_ROUNDINGS))
     }
 }
 
@@ -457,52 +472,110 @@ fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) 
 /// set when triple number `t` (see [`triple_bit`]) is positive. `None` unless every one of
 /// them is certified nonzero (or an input is outside the filter's range).
 ///
-/// One bound serves all twenty (a *static* filter in Shewchuk's sense): with `X`, `Y`, `T`
-/// the largest computed magnitudes of the three wrench components, the exact magnitude of
-/// any determinant is at most `6 X Y T / (1 - u)^12` (six products of one entry from each
-/// column, each entry's magnitude computed with depth at most 4), and its error at most
-/// `gamma_9` times that, below `54.1 u X Y T`. `60 u X Y T`, rounded in three products,
-/// stays above it. Determinants that are small next to the grasp's scale fail this test
-/// and are left to the per-determinant bound of [`FilteredWrenches::det_sign`].
+/// Twelve of the twenty hold both edges of one contact `c`, and for those the wrench
+/// geometry gives a shorter polynomial: the wrenches of forces through `c` are the plane
+/// `(y_c, -x_c, 1) . w = 0`, so `w_c+ x w_c- = (e_c+ x e_c-) (y_c, -x_c, 1)` and
+///
+/// ```text
+/// det[w_c+; w_c-; w_k] = (e_c+ x e_c-) ((c_k - c) x e_k) = -2 mu_c |n_c|^2 m_k(c),
+/// ```
+///
+/// `m_k(c)` being the moment of edge `k` about the contact point `c` (degree 3, the
+/// filter of [`moment_sign`] about `c`, [`MOMENT_ABOUT_ROUNDINGS`]): its sign, flipped, is
+/// the determinant's, when `mu_c > 0`.
+///
+/// The other eight take one edge of each contact and are full determinants, under one
+/// bound (a *static* filter in Shewchuk's sense): with `X`, `Y`, `T` the largest computed
+/// magnitudes of the three wrench components, the exact magnitude of such a determinant
+/// is at most `6 X Y T / (1 - u)^8` (six products of one entry from each column; the
+/// entries' magnitudes carry 2, 2 and 4 roundings), and its error at most `gamma_13` times
+/// that ([`DET_ROUNDINGS`]), below `78.1 u X Y T`. `80 u X Y T`, rounded in three products,
+/// stays above it.
+/// Determinants that are small next to the grasp's scale fail this test and are left to
+/// the per-determinant bound of [`FilteredWrenches::det_sign`].
 #[inline]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
     let scaled = scaled_inputs(cones)?;
+    if scaled.iter().any(|c| c[4] == 0.0) {
+        // A frictionless contact's two edges coincide: four determinants vanish.
+        return None;
+    }
     let mut v = [[0.0f64; 3]; 6];
-    let mut largest = [0.0f64; 3];
+    let mut magnitude = [[0.0f64; 3]; 3];
     for (i, c) in scaled.iter().enumerate() {
         let (edges, m) = scaled_wrenches(c);
         v[2 * i..2 * i + 2].copy_from_slice(&edges);
-        for (l, m) in largest.iter_mut().zip(m) {
-            *l = l.max(m);
+        magnitude[i] = m;
+    }
+    let largest = |k: usize| magnitude.iter().fold(0.0f64, |l, m| l.max(m[k]));
+    let static_bound = 80.0 * filter::threshold(0) * largest(0) * largest(1) * largest(2);
+    let (mut values, mut bounds) = ([0.0f64; 20], [static_bound; 20]);
+    for (i, a) in v[..2].iter().enumerate() {
+        for j in 2..4 {
+            let b = &v[j];
+            for k in 4..6 {
+                let c = &v[k];
+                values[MIXED_BITS[i][j - 2][k - 4] as usize] = a[0] * (b[1] * c[2] - b[2] * c[1])
+                    + a[1] * (b[2] * c[0] - b[0] * c[2])
+                    + a[2] * (b[0] * c[1] - b[1] * c[0]);
+            }
         }
     }
-    let bound = 60.0 * filter::threshold(0) * largest[0] * largest[1] * largest[2];
-    let cross = |b: &[f64; 3], c: &[f64; 3]| {
-        [
-            b[1] * c[2] - b[2] * c[1],
-            b[2] * c[0] - b[0] * c[2],
-            b[0] * c[1] - b[1] * c[0],
-        ]
-    };
-    // The triples in the order of `triple_bit`: by (j, k), then i.
-    let mut values = [0.0f64; 20];
-    let mut t = 0;
-    for j in 1..5 {
-        for k in j + 1..6 {
-            let c = cross(&v[j], &v[k]);
-            for a in &v[..j] {
-                values[t] = a[0] * c[0] + a[1] * c[1] + a[2] * c[2];
-                t += 1;
+    let factor = filter::threshold(MOMENT_ABOUT_ROUNDINGS);
+    for (c, p) in scaled.iter().enumerate() {
+        for d in (0..3).filter(|&d| d != c) {
+            let q = &scaled[d];
+            let (rx, ry) = (q[0] - p[0], q[1] - p[1]);
+            let [mx, my, _] = magnitude[d];
+            let bound = factor * (rx.abs() * my + ry.abs() * mx);
+            for k in [2 * d, 2 * d + 1] {
+                let t = PAIRED_BITS[c][k] as usize;
+                values[t] = -(rx * v[k][1] - ry * v[k][0]);
+                bounds[t] = bound;
             }
         }
     }
     let (mut positive, mut certain) = (0u32, true);
-    for (t, &x) in values.iter().enumerate() {
+    for (t, (&x, &b)) in values.iter().zip(&bounds).enumerate() {
         positive |= u32::from(x > 0.0) << t;
-        certain &= x.abs() > bound;
+        certain &= x.abs() > b;
     }
     certain.then_some(positive)
 }
+
+/// [`triple_bit`] of `(i, j, k)`, `i` in `0..2`, `j` in `2..4`, `k` in `4..6`.
+const MIXED_BITS: [[[u32; 2]; 2]; 2] = {
+    let mut t = [[[0; 2]; 2]; 2];
+    let mut i = 0;
+    while i < 2 {
+        let mut j = 0;
+        while j < 2 {
+            t[i][j] = [triple_bit(i, j + 2, 4), triple_bit(i, j + 2, 5)];
+            j += 1;
+        }
+        i += 1;
+    }
+    t
+};
+
+/// [`triple_bit`] of the sorted `{2c, 2c + 1, k}`, for `k` an edge of another contact.
+const PAIRED_BITS: [[u32; 6]; 3] = {
+    let mut t = [[0; 6]; 3];
+    let mut c = 0;
+    while c < 3 {
+        let mut k = 0;
+        while k < 6 {
+            if k < 2 * c {
+                t[c][k] = triple_bit(k, 2 * c, 2 * c + 1);
+            } else if k > 2 * c + 1 {
+                t[c][k] = triple_bit(2 * c, 2 * c + 1, k);
+            }
+            k += 1;
+        }
+        c += 1;
+    }
+    t
+};
 
 /// The bit of triple `i < j < k` of six edges in [`three_finger_det_signs`]: the
 /// triples ordered by `(j, k)` lexicographically, then by `i` (so that each cross product
@@ -600,6 +673,25 @@ mod tests {
         let before = exact_evaluations();
         assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
         assert_eq!(exact_evaluations(), before);
+    }
+
+    #[test]
+    fn hand_written_filters_use_the_generic_polynomials_rounding_counts() {
+        let k = cone(1.5, -2.0, 0.3, 1.0, 0.7);
+        let e = |side| ConeEdge { cone: &k, side };
+        let (p, m) = (e(Side::Plus), e(Side::Minus));
+        assert_eq!(wrench::<Bounded>(p)[2].roundings(), MOMENT_ROUNDINGS);
+        let o = Point::new(0.25, 3.0);
+        assert_eq!(moment::<Bounded>(p, o).roundings(), MOMENT_ABOUT_ROUNDINGS);
+        assert_eq!(wrench_det::<Bounded>(p, m, p).roundings(), DET_ROUNDINGS);
+        assert_eq!(
+            dual_turn_numerator::<Bounded>([p, m, p, m], o).roundings(),
+            20
+        );
+        assert_eq!(
+            dual_coordinate_difference::<Bounded>(p, m, o, Axis::X).roundings(),
+            9
+        );
     }
 
     #[test]
