@@ -509,36 +509,32 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
     }
     let largest = |k: usize| magnitude.iter().fold(0.0f64, |l, m| l.max(m[k]));
     let static_bound = 80.0 * filter::threshold(0) * largest(0) * largest(1) * largest(2);
-    let (mut values, mut bounds) = ([0.0f64; 20], [static_bound; 20]);
+    let (mut positive, mut certain) = (0u32, true);
+    let mut record = |bit: u32, value: f64, bound: f64| {
+        positive |= u32::from(value > 0.0) << bit;
+        certain &= value.abs() > bound;
+    };
     for (i, a) in v[..2].iter().enumerate() {
         for j in 2..4 {
             let b = &v[j];
             for k in 4..6 {
                 let c = &v[k];
-                values[MIXED_BITS[i][j - 2][k - 4] as usize] = a[0] * (b[1] * c[2] - b[2] * c[1])
+                let det = a[0] * (b[1] * c[2] - b[2] * c[1])
                     + a[1] * (b[2] * c[0] - b[0] * c[2])
                     + a[2] * (b[0] * c[1] - b[1] * c[0]);
+                record(MIXED_BITS[i][j - 2][k - 4], det, static_bound);
             }
         }
     }
     let factor = filter::threshold(MOMENT_ABOUT_ROUNDINGS);
-    for (c, p) in scaled.iter().enumerate() {
-        for d in (0..3).filter(|&d| d != c) {
-            let q = &scaled[d];
-            let (rx, ry) = (q[0] - p[0], q[1] - p[1]);
-            let [mx, my, _] = magnitude[d];
-            let bound = factor * (rx.abs() * my + ry.abs() * mx);
-            for k in [2 * d, 2 * d + 1] {
-                let t = PAIRED_BITS[c][k] as usize;
-                values[t] = -(rx * v[k][1] - ry * v[k][0]);
-                bounds[t] = bound;
-            }
+    for (c, d) in [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)] {
+        let (p, q) = (&scaled[c], &scaled[d]);
+        let (rx, ry) = (q[0] - p[0], q[1] - p[1]);
+        let [mx, my, _] = magnitude[d];
+        let bound = factor * (rx.abs() * my + ry.abs() * mx);
+        for k in [2 * d, 2 * d + 1] {
+            record(PAIRED_BITS[c][k], ry * v[k][0] - rx * v[k][1], bound);
         }
-    }
-    let (mut positive, mut certain) = (0u32, true);
-    for (t, (&x, &b)) in values.iter().zip(&bounds).enumerate() {
-        positive |= u32::from(x > 0.0) << t;
-        certain &= x.abs() > b;
     }
     certain.then_some(positive)
 }
