@@ -121,17 +121,28 @@ impl<W: Write> VerdictWriter<W> {
 
     /// A writer with extra columns.
     pub fn with_extras(out: W, format: Format, extras: Extras) -> Result<Self> {
+        Self::build(out, format, extras, true)
+    }
+
+    /// A writer of rows only, no CSV header: for formatting parts of the output apart.
+    pub fn rows_only(out: W, format: Format, extras: Extras) -> Result<Self> {
+        Self::build(out, format, extras, false)
+    }
+
+    fn build(out: W, format: Format, extras: Extras, header: bool) -> Result<Self> {
         Ok(match format {
             Format::Csv => {
                 let mut w = csv::Writer::from_writer(out);
-                let mut header = vec!["id", "force_closure", "message"];
+                let mut names = vec!["id", "force_closure", "message"];
                 if extras.min_mu {
-                    header.extend(["mu_star_lower", "mu_star_upper"]);
+                    names.extend(["mu_star_lower", "mu_star_upper"]);
                 }
                 if extras.quality {
-                    header.extend(["epsilon_l1", "epsilon_linf", "l1_volume"]);
+                    names.extend(["epsilon_l1", "epsilon_linf", "l1_volume"]);
                 }
-                w.write_record(&header)?;
+                if header {
+                    w.write_record(&names)?;
+                }
                 VerdictWriter {
                     format,
                     extras,
@@ -206,15 +217,43 @@ impl<W: Write> VerdictWriter<W> {
 
     /// Flushes everything.
     pub fn finish(self) -> Result<()> {
-        if let Some(mut w) = self.csv {
-            w.flush()?;
-        }
-        if let Some(mut w) = self.raw {
-            w.flush()?;
-        }
+        self.into_inner()?.flush()?;
         Ok(())
     }
+
+    /// The output, with everything written so far handed to it.
+    pub fn into_inner(self) -> Result<W> {
+        match (self.csv, self.raw) {
+            (Some(w), _) => w.into_inner().map_err(|e| anyhow::anyhow!("{}", e.error())),
+            (_, Some(w)) => Ok(w),
+            _ => unreachable!("writer built for its format"),
+        }
+    }
 }
+
+/// Decides a run of records and formats their rows, on one thread: the parallel part of
+/// `check`, so that the thread that writes only copies bytes.
+fn decide_and_format(
+    records: Vec<Record>,
+    format: Format,
+    extras: Extras,
+) -> Result<(Vec<u8>, Summary)> {
+    let mut w = VerdictWriter::rows_only(Vec::new(), format, extras)?;
+    let mut summary = Summary::default();
+    for r in records {
+        let v = evaluate_with(r, extras);
+        match v.outcome {
+            Ok(true) => summary.force_closure += 1,
+            Ok(false) => summary.not_force_closure += 1,
+            Err(_) => summary.errors += 1,
+        }
+        w.write(&v)?;
+    }
+    Ok((w.into_inner()?, summary))
+}
+
+/// Records per task: enough to amortise a task, few enough to spread a block over threads.
+const ROWS_PER_TASK: usize = 1024;
 
 /// Where the records come from: CSV blocks parsed on all threads, or a sequential reader.
 enum Chunks<R: Read> {
@@ -272,7 +311,9 @@ pub fn run<R: Read, W: Write>(
         Format::Csv => Chunks::Blocks(CsvBlocks::new(input)?),
         Format::Jsonl => Chunks::Records(Records::new(input, in_format)?),
     };
-    let mut writer = VerdictWriter::with_extras(output, out_format, extras)?;
+    let mut out = VerdictWriter::with_extras(output, out_format, extras)?
+        .into_inner()
+        .context("cannot write the output")?;
     let progress = (std::io::stderr().is_terminal() && size.is_some()).then(|| {
         let bar = indicatif::ProgressBar::new(size.unwrap_or(0));
         bar.set_style(
@@ -283,29 +324,29 @@ pub fn run<R: Read, W: Write>(
     });
     let mut summary = Summary::default();
     let started = Instant::now();
-    while let Some(mut chunk) = source.next_chunk()? {
-        let verdicts: Vec<Verdict> = chunk
-            .par_drain(..)
-            .map(|r| evaluate_with(r, extras))
+    while let Some(chunk) = source.next_chunk()? {
+        let parts: Vec<Result<(Vec<u8>, Summary)>> = chunk
+            .into_par_iter()
+            .chunks(ROWS_PER_TASK)
+            .map(|records| decide_and_format(records, out_format, extras))
             .collect();
-        for v in &verdicts {
-            match v.outcome {
-                Ok(true) => summary.force_closure += 1,
-                Ok(false) => summary.not_force_closure += 1,
-                Err(_) => summary.errors += 1,
-            }
-            writer.write(v).context("cannot write the output")?;
+        for part in parts {
+            let (bytes, counts) = part?;
+            out.write_all(&bytes).context("cannot write the output")?;
+            summary.force_closure += counts.force_closure;
+            summary.not_force_closure += counts.not_force_closure;
+            summary.errors += counts.errors;
         }
         if let Some(bar) = &progress {
             bar.set_position(source.position());
         }
         if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
-            writer.finish().context("cannot write the output")?;
+            out.flush().context("cannot write the output")?;
             let rows = summary.force_closure + summary.not_force_closure + summary.errors;
             return Err(Interrupted { rows }.into());
         }
     }
-    writer.finish().context("cannot write the output")?;
+    out.flush().context("cannot write the output")?;
     if let Some(bar) = progress {
         bar.finish_and_clear();
     }
