@@ -3,7 +3,7 @@
 #![no_main]
 
 use forceclosure_cli::check::{self, VerdictWriter};
-use forceclosure_cli::input::{CsvBlocks, Format, Records};
+use forceclosure_cli::input::{CsvBlocks, Format, JsonlBlocks, Records};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -15,22 +15,27 @@ fuzz_target!(|data: &[u8]| {
         assert!(CsvBlocks::new(body).is_err(), "the block reader accepts a header the sequential one rejects");
         return;
     };
-    // The parallel block reader (what `check` uses for CSV) gives exactly the sequential
-    // reader's records: same ids, same validated grasps or messages, same line numbers.
+    // The parallel block readers (what `check` uses) give exactly the sequential reader's
+    // records: same ids, same validated grasps or messages, same line numbers.
+    let key = |r: &forceclosure_cli::input::Record| (r.id.clone(), r.cones.as_ref().map(|c| format!("{c:?}")).map_err(Clone::clone));
+    let mut seq = Records::new(body, format).unwrap();
+    let mut expected = Vec::new();
+    while let Some(r) = seq.next_record().unwrap() {
+        expected.push(key(&r));
+    }
+    let mut got = Vec::new();
     if format == Format::Csv {
-        let key = |r: &forceclosure_cli::input::Record| (r.id.clone(), r.cones.as_ref().map(|c| format!("{c:?}")).map_err(Clone::clone));
-        let mut seq = Records::new(body, format).unwrap();
-        let mut expected = Vec::new();
-        while let Some(r) = seq.next_record().unwrap() {
-            expected.push(key(&r));
-        }
         let mut blocks = CsvBlocks::new(body).expect("the block reader rejects a header the sequential one accepts");
-        let mut got = Vec::new();
         while let Some(b) = blocks.next_block().unwrap() {
             got.extend(b.iter().map(key));
         }
-        assert_eq!(got, expected);
+    } else {
+        let mut blocks = JsonlBlocks::new(body);
+        while let Some(b) = blocks.next_block().unwrap() {
+            got.extend(b.iter().map(key));
+        }
     }
+    assert_eq!(got, expected);
     let mut out = Vec::new();
     let mut writer = VerdictWriter::new(&mut out, Format::Jsonl).unwrap();
     let mut rows = 0usize;

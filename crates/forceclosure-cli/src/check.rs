@@ -1,15 +1,12 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{contacts_of, CsvBlocks, Format, Record, Records};
+use crate::input::{contacts_of, CsvBlocks, Format, JsonlBlocks, Record};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
-
-/// Records evaluated together: bounds memory whatever the file size.
-const CHUNK: usize = 1 << 14;
 
 /// Set by the SIGINT handler; the run stops between chunks.
 pub static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
@@ -255,33 +252,24 @@ fn decide_and_format(
 /// Records per task: enough to amortise a task, few enough to spread a block over threads.
 const ROWS_PER_TASK: usize = 1024;
 
-/// Where the records come from: CSV blocks parsed on all threads, or a sequential reader.
+/// Where the records come from: blocks of CSV or JSON Lines, parsed on all threads.
 enum Chunks<R: Read> {
-    Blocks(CsvBlocks<R>),
-    Records(Records<R>),
+    Csv(CsvBlocks<R>),
+    Jsonl(JsonlBlocks<R>),
 }
 
 impl<R: Read> Chunks<R> {
     fn next_chunk(&mut self) -> Result<Option<Vec<Record>>> {
         match self {
-            Chunks::Blocks(b) => b.next_block(),
-            Chunks::Records(r) => {
-                let mut chunk = Vec::with_capacity(CHUNK);
-                while chunk.len() < CHUNK {
-                    match r.next_record()? {
-                        Some(x) => chunk.push(x),
-                        None => break,
-                    }
-                }
-                Ok((!chunk.is_empty()).then_some(chunk))
-            }
+            Chunks::Csv(b) => b.next_block(),
+            Chunks::Jsonl(b) => b.next_block(),
         }
     }
 
     fn position(&self) -> u64 {
         match self {
-            Chunks::Blocks(b) => b.position(),
-            Chunks::Records(r) => r.position(),
+            Chunks::Csv(b) => b.position(),
+            Chunks::Jsonl(b) => b.position(),
         }
     }
 }
@@ -308,8 +296,8 @@ pub fn run<R: Read, W: Write>(
     extras: Extras,
 ) -> Result<Summary> {
     let mut source = match in_format {
-        Format::Csv => Chunks::Blocks(CsvBlocks::new(input)?),
-        Format::Jsonl => Chunks::Records(Records::new(input, in_format)?),
+        Format::Csv => Chunks::Csv(CsvBlocks::new(input)?),
+        Format::Jsonl => Chunks::Jsonl(JsonlBlocks::new(input)),
     };
     let mut out = VerdictWriter::with_extras(output, out_format, extras)?
         .into_inner()

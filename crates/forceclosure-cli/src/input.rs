@@ -650,27 +650,111 @@ impl<R: Read> CsvBlocks<R> {
         };
         let block: Vec<u8> = self.carry.drain(..cut).collect();
         self.consumed += cut as u64;
-        // Pieces cut after a line end, each with its first line number.
-        let mut pieces = Vec::new();
-        let (mut start, mut line) = (0usize, self.line);
-        while start < block.len() {
-            let end = if block.len() - start <= PIECE {
-                block.len()
-            } else {
-                memchr::memchr(b'\n', &block[start + PIECE..])
-                    .map_or(block.len(), |i| start + PIECE + i + 1)
-            };
-            pieces.push((&block[start..end], line));
-            line += memchr::memchr_iter(b'\n', &block[start..end]).count() as u64;
-            start = end;
-        }
-        self.line = line;
+        let (pieces, next_line) = pieces_of(&block, self.line);
+        self.line = next_line;
         let parsed: Vec<Vec<Record>> = pieces
             .par_iter()
             .map(|&(piece, first)| parse_piece(piece, first, layout, header))
             .collect();
         Ok(Some(parsed.into_iter().flatten().collect()))
     }
+}
+
+/// A block of whole lines cut into pieces of about [`PIECE`] bytes after a `\n`, each
+/// with the number of its first line; and the number of the line after the block.
+fn pieces_of(block: &[u8], first_line: u64) -> (Vec<(&[u8], u64)>, u64) {
+    let mut pieces = Vec::new();
+    let (mut start, mut line) = (0usize, first_line);
+    while start < block.len() {
+        let end = if block.len() - start <= PIECE {
+            block.len()
+        } else {
+            memchr::memchr(b'\n', &block[start + PIECE..])
+                .map_or(block.len(), |i| start + PIECE + i + 1)
+        };
+        pieces.push((&block[start..end], line));
+        line += memchr::memchr_iter(b'\n', &block[start..end]).count() as u64;
+        start = end;
+    }
+    (pieces, line)
+}
+
+/// JSON Lines read in blocks of whole lines, each block's lines parsed on all threads:
+/// lines are independent (a JSON string cannot hold a raw line break), so the records,
+/// messages and line numbers are those of the sequential reader.
+pub struct JsonlBlocks<R: Read> {
+    raw: Option<R>,
+    carry: Vec<u8>,
+    line: u64,
+    consumed: u64,
+}
+
+impl<R: Read> JsonlBlocks<R> {
+    /// A reader of `input`.
+    pub fn new(input: R) -> Self {
+        JsonlBlocks {
+            raw: Some(input),
+            carry: Vec::new(),
+            line: 1,
+            consumed: 0,
+        }
+    }
+
+    /// Bytes consumed so far, for progress.
+    pub fn position(&self) -> u64 {
+        self.consumed
+    }
+
+    /// The records of the next block, in order; `None` at the end.
+    pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
+        loop {
+            if self.carry.len() < BLOCK {
+                let want = BLOCK - self.carry.len();
+                fill(&mut self.raw, &mut self.carry, want)?;
+            }
+            if self.carry.is_empty() {
+                return Ok(None);
+            }
+            // A block ends after its last line end; a line longer than a block is read
+            // whole, as the sequential reader would.
+            let cut = match (&self.raw, memchr::memrchr(b'\n', &self.carry)) {
+                (None, _) => self.carry.len(),
+                (Some(_), Some(i)) => i + 1,
+                (Some(_), None) => {
+                    fill(&mut self.raw, &mut self.carry, BLOCK)?;
+                    continue;
+                }
+            };
+            let block: Vec<u8> = self.carry.drain(..cut).collect();
+            self.consumed += cut as u64;
+            let (pieces, next_line) = pieces_of(&block, self.line);
+            self.line = next_line;
+            let parsed: Vec<Vec<Record>> = pieces
+                .par_iter()
+                .map(|&(piece, first)| parse_jsonl_piece(piece, first))
+                .collect();
+            let records: Vec<Record> = parsed.into_iter().flatten().collect();
+            if !records.is_empty() {
+                return Ok(Some(records));
+            }
+        }
+    }
+}
+
+/// The records of the JSON Lines in `piece`, whose first line is number `first`.
+fn parse_jsonl_piece(piece: &[u8], first: u64) -> Vec<Record> {
+    let mut out = Vec::new();
+    for (line, bytes) in (first..).zip(piece.split(|&b| b == b'\n')) {
+        match std::str::from_utf8(bytes) {
+            Err(_) => out.push(Record {
+                id: format!("line-{line}"),
+                cones: Err(format!("line {line}: not valid UTF-8")),
+            }),
+            Ok(text) if !text.trim().is_empty() => out.push(json_record(text.trim(), line)),
+            Ok(_) => {}
+        }
+    }
+    out
 }
 
 /// The records of a piece of CSV without quotes that starts at line `first`.

@@ -100,3 +100,76 @@ fn regression_blank_lines_before_the_header() {
     let data = b"\n\r\nid,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\na,0.3,10,2,0,1,11,4,-1,-1,9,4,1,-1\n";
     assert_eq!(compare(data), 1);
 }
+
+/// JSON Lines with every kind of line the sequential reader meets: grasps, blank and
+/// CR-ended lines, bad JSON, non-UTF-8 bytes, missing fields, and a line longer than a
+/// block.
+fn jsonl_file(rows: usize, seed: u64) -> Vec<u8> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::new();
+    for i in 0..rows {
+        let v: Vec<f64> = (0..12).map(|_| rng.random_range(-3.0..3.0f64)).collect();
+        let contacts: Vec<String> = (0..3)
+            .map(|c| {
+                format!(
+                    r#"{{"p": [{}, {}], "n": [{}, {}]}}"#,
+                    v[4 * c],
+                    v[4 * c + 1],
+                    v[4 * c + 2],
+                    v[4 * c + 3]
+                )
+            })
+            .collect();
+        let mut line = format!(
+            r#"{{"id": "j{i}", "mu": 0.4, "contacts": [{}]}}"#,
+            contacts.join(", ")
+        )
+        .into_bytes();
+        match rng.random_range(0..60) {
+            0 => line.clear(),                         // blank
+            1 => line.push(b'\r'),                     // CRLF
+            2 => line = b"{not json".to_vec(),         // bad JSON
+            3 => line.extend_from_slice(b" \xff\xfe"), // not UTF-8
+            4 => line = format!(r#"{{"id": "j{i}", "contacts": []}}"#).into_bytes(),
+            5 => line = b"   \t ".to_vec(), // spaces only
+            _ => {}
+        }
+        if i == rows / 2 {
+            // Longer than a block: read whole, as the sequential reader does.
+            line = format!(
+                r#"{{"id": "long", "pad": "{}", "mu": 1}}"#,
+                "x".repeat(5 << 20)
+            )
+            .into_bytes();
+        }
+        out.extend_from_slice(&line);
+        out.push(b'\n');
+    }
+    out
+}
+
+#[test]
+fn jsonl_blocks_match_one_pass() {
+    use forceclosure_cli::input::JsonlBlocks;
+    for (rows, seed, trailing_newline) in [(30_000, 1, true), (2_000, 2, false), (0, 3, true)] {
+        let mut data = jsonl_file(rows, seed);
+        if !trailing_newline {
+            data.pop();
+        }
+        let mut seq = Records::new(&data[..], Format::Jsonl).unwrap();
+        let mut expected = Vec::new();
+        while let Some(r) = seq.next_record().unwrap() {
+            expected.push(key(&r));
+        }
+        let mut blocks = JsonlBlocks::new(&data[..]);
+        let mut got = Vec::new();
+        let mut count = 0;
+        while let Some(b) = blocks.next_block().unwrap() {
+            got.extend(b.iter().map(key));
+            count += 1;
+        }
+        assert_eq!(got, expected, "{rows} rows");
+        assert!(rows < 20_000 || count >= 3, "{count} blocks");
+        assert!(expected.iter().any(|(_, r)| r.is_err()) || rows == 0);
+    }
+}
