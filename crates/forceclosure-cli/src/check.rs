@@ -254,7 +254,7 @@ const ROWS_PER_TASK: usize = 1024;
 
 /// Where the records come from: blocks of CSV or JSON Lines, parsed on all threads.
 enum Chunks<R: Read> {
-    Csv(CsvBlocks<R>),
+    Csv(Box<CsvBlocks<R>>),
     Jsonl(JsonlBlocks<R>),
 }
 
@@ -296,7 +296,7 @@ pub fn run<R: Read, W: Write>(
     extras: Extras,
 ) -> Result<Summary> {
     let mut source = match in_format {
-        Format::Csv => Chunks::Csv(CsvBlocks::new(input)?),
+        Format::Csv => Chunks::Csv(Box::new(CsvBlocks::new(input)?)),
         Format::Jsonl => Chunks::Jsonl(JsonlBlocks::new(input)),
     };
     let mut out = VerdictWriter::with_extras(output, out_format, extras)?
