@@ -131,7 +131,37 @@ pub fn is_force_closure(grasp: &Grasp) -> bool {
     is_force_closure_cones(grasp.cones())
 }
 
-/// [`is_force_closure`] for any number of friction cones.
+/// [`is_force_closure`] for any number of friction cones, each with its own `mu`.
+///
+/// Three cones take the straight-line three-finger kernel first. Any other number (and
+/// three when the kernel's filter cannot certify every sign) runs the sign-split test of
+/// the notes (section 5) about an origin on no edge line: the convex hulls of the two
+/// signs' dual points by monotone chain, then rotating calipers over their edges, in
+/// `O(d log d)` exact predicates. (Finding that origin is `O(d)` when the coordinate origin
+/// qualifies, as it does unless an edge line passes through it; each further candidate
+/// costs `O(d)` more, and at most `4d` are needed.) Two contacts reduce to Nguyen's
+/// condition: the segment between them strictly inside both cones.
+///
+/// ```
+/// use forceclosure::{is_force_closure_cones, Contact, Friction, FrictionCone};
+/// let cone = |p: [f64; 2], n: [f64; 2], mu: f64| -> Result<FrictionCone, forceclosure::InputError> {
+///     Ok(FrictionCone::new(Contact::new(p, n)?, Friction::new(mu)?))
+/// };
+/// // A pinch: two opposed fingers along their common normal hold with any friction.
+/// let pinch = [cone([-1.0, 0.0], [1.0, 0.0], 0.2)?, cone([1.0, 0.0], [-1.0, 0.0], 0.2)?];
+/// assert!(is_force_closure_cones(&pinch));
+/// // Four frictionless fingers on a square's sides, off-centre like a pinwheel, hold;
+/// // three frictionless fingers never do.
+/// let square = [
+///     cone([0.5, -1.0], [0.0, 1.0], 0.0)?,
+///     cone([-0.5, 1.0], [0.0, -1.0], 0.0)?,
+///     cone([-1.0, 0.5], [1.0, 0.0], 0.0)?,
+///     cone([1.0, -0.5], [-1.0, 0.0], 0.0)?,
+/// ];
+/// assert!(is_force_closure_cones(&square));
+/// assert!(!is_force_closure_cones(&square[..3]));
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
 pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
     if let Ok(three) = <&[FrictionCone; 3]>::try_from(cones) {
         if let Some(v) = closure::three_fingers_filtered(three) {

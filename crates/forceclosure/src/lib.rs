@@ -20,9 +20,9 @@
 //!
 //! Inputs are `f64` values; the verdict is the one exact real arithmetic gives on those
 //! exact values. No epsilon or tolerance enters any decision. Every sign is that of a
-//! polynomial in the inputs (degree at most 7, see [`predicates`]), evaluated in floating
-//! point with a proven error bound and, when the bound cannot certify it, in exact dyadic
-//! arithmetic. Subnormal, huge and exactly degenerate inputs all get exact verdicts.
+//! polynomial in the inputs (degree 3 to 10, see [`predicates`]), evaluated in floating
+//! point with a proven error bound and, when the bound cannot certify it, in `f64` that
+//! proves it did not round or else in exact dyadic arithmetic. Subnormal, huge and exactly degenerate inputs all get exact verdicts.
 //! NaN, infinities, zero normals and negative `mu` are rejected by the constructors with an
 //! [`InputError`] naming the contact and the field; nothing panics.
 //!
@@ -51,10 +51,12 @@
 //!
 //! * [`is_force_closure_cones`] and [`analyze_cones`] take any number of
 //!   [`FrictionCone`]s, each with its own `mu` (the sign-split statement holds for any
-//!   number of edge wrenches).
+//!   number of edge wrenches), decided in `O(d log d)` predicates: monotone-chain hulls of
+//!   the two signs' dual points and rotating calipers over their edges.
 //! * [`friction::min_friction`]: the infimum of the friction coefficients that give force
 //!   closure, as two adjacent `f64` values both checked exactly.
-//! * [`quality::quality`]: the Ferrari-Canny epsilon measures (L1 and L-infinity).
+//! * [`quality::quality`]: the Ferrari-Canny epsilon measures (L1 and L-infinity) and the
+//!   volume of the L1 wrench hull.
 //! * [`batch`]: slices of grasps, in order, optionally on all cores.
 //!
 //! ## References
