@@ -427,8 +427,16 @@ fn scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
         [c.x, c.y, n.x, n.y, k.mu()]
     });
     if all_in_range(&raw) {
-        return Some(raw);
+        Some(raw)
+    } else {
+        rescaled_inputs(cones, raw)
     }
+}
+
+/// [`scaled_inputs`] for inputs out of the filter's range: rare, kept out of line.
+#[cold]
+#[inline(never)]
+fn rescaled_inputs(cones: &[FrictionCone; 3], raw: [[f64; 5]; 3]) -> Option<[[f64; 5]; 3]> {
     let point_scale = filter::inverse_power_of_two(crate::contact::extent(cones))?;
     let mut out = raw;
     for c in &mut out {
