@@ -186,12 +186,20 @@ fn hull_volume(points: &[W]) -> f64 {
         .fold([0.0; 3], |s, p| [0, 1, 2].map(|k| s[k] + p[k] / n as f64));
     let mut facets: HashSet<Vec<usize>> = HashSet::new();
     let mut volume = 0.0;
+    let mut side = Vec::with_capacity(n);
     for i in 0..n {
         for j in i + 1..n {
             for k in j + 1..n {
-                let side: Vec<f64> = (0..n)
-                    .map(|m| orient3d(at(i), at(j), at(k), at(m)))
-                    .collect();
+                side.clear();
+                // The triple's own points lie on its plane; asking would send the exact
+                // predicate down its slowest (zero) path.
+                side.extend((0..n).map(|m| {
+                    if m == i || m == j || m == k {
+                        0.0
+                    } else {
+                        orient3d(at(i), at(j), at(k), at(m))
+                    }
+                }));
                 let (above, below) = (side.iter().any(|&s| s > 0.0), side.iter().any(|&s| s < 0.0));
                 // Both: not a supporting plane. Neither: i, j, k collinear, or all points
                 // in one plane.
