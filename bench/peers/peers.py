@@ -5,7 +5,9 @@ Generates grasps with the public data set's `random` distribution, then times pe
   * qhull: scipy.spatial.ConvexHull of the six primitive wrenches, origin strictly inside;
   * highs: an LP with scipy's HiGHS (rank 3 and W lambda = 0 with every lambda >= 1);
   * forceclosure: `forceclosure check --threads 1` on the same grasps as CSV, end to end
-    (process start and CSV parsing included).
+    (process start and CSV parsing included);
+  * and, in the same run, `forceclosure bench --json` (1,000,000 grasps of the same
+    distribution): the test itself per grasp, one thread and all cores.
 Run by hand (not by CI):  python3 bench/peers/peers.py [--grasps N] [--bin PATH]
 It makes its own virtualenv with numpy and scipy under bench/peers/.venv on first use.
 """
@@ -112,6 +114,12 @@ def main():
     print(f"  forceclosure check       {ours_us:10.3f} us/grasp   (one thread, process start and CSV parsing included)")
     print(f"  qhull / forceclosure     {qhull_us / ours_us:10.0f}x")
     print(f"  HiGHS / forceclosure     {lp_us / ours_us:10.0f}x")
+    import json
+
+    bench = json.loads(subprocess.run([a.bin, "bench", "--json"], capture_output=True, text=True, check=True).stdout)
+    for name, key in (("dual_plane (one thread)", "dual_plane_ns"), ("batch_parallel (all cores)", "batch_parallel_ns")):
+        ns = bench[key]
+        print(f"  {name:26} {ns:8.1f} ns/grasp: qhull {qhull_us * 1e3 / ns:8.0f}x, HiGHS {lp_us * 1e3 / ns:8.0f}x")
 
 
 if __name__ == "__main__":
