@@ -2,7 +2,7 @@
 //! sequential reader, JSON Lines, and `check` end to end into a sink.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use forceclosure_cli::check::{self, Extras};
-use forceclosure_cli::input::{parse_number, CsvBlocks, Format, Records};
+use forceclosure_cli::input::{parse_number, CsvBlocks, Format, JsonlBlocks, Records};
 use std::hint::black_box;
 
 const ROWS: usize = 50_000;
@@ -71,6 +71,16 @@ fn bench(c: &mut Criterion) {
     g.bench_function("csv_blocks_parallel", |b| {
         b.iter(|| {
             let mut blocks = CsvBlocks::new(black_box(&csv_bytes[..])).expect("header");
+            let mut n = 0;
+            while let Some(block) = blocks.next_block().expect("in memory") {
+                n += block.len();
+            }
+            n
+        })
+    });
+    g.bench_function("jsonl_blocks_parallel", |b| {
+        b.iter(|| {
+            let mut blocks = JsonlBlocks::new(black_box(&jsonl_bytes[..]));
             let mut n = 0;
             while let Some(block) = blocks.next_block().expect("in memory") {
                 n += block.len();
