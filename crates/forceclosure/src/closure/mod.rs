@@ -119,10 +119,12 @@ pub(crate) trait DualOracle {
 }
 
 /// The cone edges of a grasp with their exact signs of moment about a reference origin.
+/// Each sign is asked of the precomputed filter first, then of the exact predicate.
 pub(crate) struct DualConfiguration<'a> {
     edges: Vec<ConeEdge<'a>>,
     origin: Point,
     moments: Vec<Sign>,
+    filtered: Option<predicates::FilteredEdges>,
 }
 
 impl<'a> DualConfiguration<'a> {
@@ -132,14 +134,22 @@ impl<'a> DualConfiguration<'a> {
             .iter()
             .flat_map(|cone| Side::BOTH.map(|side| ConeEdge { cone, side }))
             .collect();
+        let filtered = predicates::FilteredEdges::new(cones, origin);
         let moments = edges
             .iter()
-            .map(|&e| predicates::moment_sign(e, origin))
+            .enumerate()
+            .map(|(i, &e)| {
+                filtered
+                    .as_ref()
+                    .and_then(|f| f.moment_sign(i))
+                    .unwrap_or_else(|| predicates::moment_sign(e, origin))
+            })
             .collect();
         DualConfiguration {
             edges,
             origin,
             moments,
+            filtered,
         }
     }
 
@@ -164,7 +174,17 @@ impl<'a> DualConfiguration<'a> {
     pub(crate) fn lexicographic(&self, i: usize, j: usize) -> Ordering {
         let sign = self.moments[i].times(self.moments[j]);
         let coordinate = |axis| {
-            predicates::dual_coordinate_order(self.edges[i], self.edges[j], self.origin, axis)
+            self.filtered
+                .as_ref()
+                .and_then(|f| f.coordinate_order(i, j, axis))
+                .unwrap_or_else(|| {
+                    predicates::dual_coordinate_order(
+                        self.edges[i],
+                        self.edges[j],
+                        self.origin,
+                        axis,
+                    )
+                })
                 .times(sign)
         };
         match coordinate(Axis::X) {
@@ -189,7 +209,11 @@ impl<'a> DualConfiguration<'a> {
         let sign = d
             .iter()
             .fold(Sign::Positive, |s, &i| s.times(self.moments[i]));
-        predicates::dual_turn(d.map(|i| self.edges[i]), self.origin).times(sign)
+        self.filtered
+            .as_ref()
+            .and_then(|f| f.turn(d))
+            .unwrap_or_else(|| predicates::dual_turn(d.map(|i| self.edges[i]), self.origin))
+            .times(sign)
     }
 }
 
@@ -206,7 +230,11 @@ impl DualOracle for DualConfiguration<'_> {
 
     fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
         let e = &self.edges;
-        Ok(predicates::wrench_orientation(e[a], e[b], e[c]))
+        Ok(self
+            .filtered
+            .as_ref()
+            .and_then(|f| f.det_sign(a, b, c))
+            .unwrap_or_else(|| predicates::wrench_orientation(e[a], e[b], e[c])))
     }
 
     /// The convex hulls of both sets and rotating calipers over their edges:

@@ -601,6 +601,110 @@ pub(crate) const fn triple_bit(i: usize, j: usize, k: usize) -> u32 {
     t as u32
 }
 
+/// Rounding counts of the d-finger filter, whose moments are taken about a reference
+/// origin (`(x - ox) ey - (y - oy) ex`, 5 roundings with the difference as a leaf):
+/// a wrench determinant on those entries, a dual coordinate difference, a dual turn.
+const ABOUT_DET_ROUNDINGS: u32 = 14;
+const ABOUT_ORDER_ROUNDINGS: u32 = 9;
+const ABOUT_TURN_ROUNDINGS: u32 = 21;
+
+/// The edge wrenches of any number of cones about a reference origin `o`, in `f64` with
+/// their magnitudes: computed once, so that each sign the d-finger test asks for costs
+/// only its own few products. The wrench about `o` is the wrench about the coordinate
+/// origin mapped by a unimodular matrix (notes, section 3), so its determinants are the
+/// same real numbers as [`wrench_orientation`]'s. `None` from a sign means "not
+/// certified": ask the exact predicate.
+pub(crate) struct FilteredEdges {
+    value: Vec<[f64; 3]>,
+    magnitude: Vec<[f64; 3]>,
+}
+
+impl FilteredEdges {
+    /// The filtered edges (`e+` then `e-` per cone), or `None` when an input or the origin
+    /// lies outside the filter's range.
+    pub(crate) fn new(cones: &[FrictionCone], o: Point) -> Option<FilteredEdges> {
+        if !(filter::in_range(o.x) && filter::in_range(o.y)) {
+            return None;
+        }
+        let mut value = Vec::with_capacity(2 * cones.len());
+        let mut magnitude = Vec::with_capacity(2 * cones.len());
+        for k in cones {
+            let (c, n) = (k.contact().point(), k.contact().normal());
+            let inputs = [c.x, c.y, n.x, n.y, k.mu()];
+            if !inputs.iter().all(|&v| filter::in_range(v)) {
+                return None;
+            }
+            let (rx, ry) = (c.x - o.x, c.y - o.y);
+            let (edges, [mx, my, _]) = scaled_wrenches(&[rx, ry, n.x, n.y, k.mu()]);
+            let m = [mx, my, rx.abs() * my + ry.abs() * mx];
+            value.extend(edges);
+            magnitude.extend([m, m]);
+        }
+        Some(FilteredEdges { value, magnitude })
+    }
+
+    /// Certified sign of the moment of edge `i` about `o`.
+    pub(crate) fn moment_sign(&self, i: usize) -> Option<Sign> {
+        filter::sign_if_certified(
+            self.value[i][2],
+            self.magnitude[i][2],
+            filter::threshold(MOMENT_ABOUT_ROUNDINGS),
+        )
+    }
+
+    /// `det[w_i; w_j; w_k]` and its magnitude.
+    fn det(&self, i: usize, j: usize, k: usize) -> (f64, f64) {
+        let (a, b, c) = (&self.value[i], &self.value[j], &self.value[k]);
+        let v = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        let (a, b, c) = (&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]);
+        let m = a[0] * (b[1] * c[2] + b[2] * c[1])
+            + a[1] * (b[0] * c[2] + b[2] * c[0])
+            + a[2] * (b[0] * c[1] + b[1] * c[0]);
+        (v, m)
+    }
+
+    /// Certified sign of `det[w_i; w_j; w_k]` ([`wrench_orientation`]).
+    pub(crate) fn det_sign(&self, i: usize, j: usize, k: usize) -> Option<Sign> {
+        let (v, m) = self.det(i, j, k);
+        filter::sign_if_certified(v, m, filter::threshold(ABOUT_DET_ROUNDINGS))
+    }
+
+    /// Certified [`dual_coordinate_order`] of edges `a` and `b`.
+    pub(crate) fn coordinate_order(&self, a: usize, b: usize, axis: Axis) -> Option<Sign> {
+        let (va, vb, ma, mb) = (
+            &self.value[a],
+            &self.value[b],
+            &self.magnitude[a],
+            &self.magnitude[b],
+        );
+        let c = match axis {
+            Axis::X => 1,
+            Axis::Y => 0,
+        };
+        let v = va[c] * vb[2] - vb[c] * va[2];
+        let v = if axis == Axis::X { v } else { -v };
+        let m = ma[c] * mb[2] + mb[c] * ma[2];
+        filter::sign_if_certified(v, m, filter::threshold(ABOUT_ORDER_ROUNDINGS))
+    }
+
+    /// Certified [`dual_turn`] of four edges: `det[w1; w2; w4] tau3 - det[w1; w2; w3] tau4`.
+    /// Degree 10 can underflow from in-range leaves, so a product that does is refused.
+    pub(crate) fn turn(&self, e: [usize; 4]) -> Option<Sign> {
+        let (d124, m124) = self.det(e[0], e[1], e[3]);
+        let (d123, m123) = self.det(e[0], e[1], e[2]);
+        let (t3, t4) = (self.value[e[2]][2], self.value[e[3]][2]);
+        let (p, q) = (d124 * t3, d123 * t4);
+        let underflow =
+            |x: f64, a: f64, b: f64| x.abs() < f64::MIN_POSITIVE && a != 0.0 && b != 0.0;
+        if underflow(p, d124, t3) || underflow(q, d123, t4) {
+            return None;
+        }
+        let m = m124 * self.magnitude[e[2]][2] + m123 * self.magnitude[e[3]][2];
+        filter::sign_if_certified(p - q, m, filter::threshold(ABOUT_TURN_ROUNDINGS))
+    }
+}
+
 /// The primitive wrench of an edge about the coordinate origin, exactly.
 pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
     wrench::<Dyadic>(edge)
@@ -696,6 +800,60 @@ mod tests {
             dual_coordinate_difference::<Bounded>(p, m, o, Axis::X).roundings(),
             9
         );
+    }
+
+    #[test]
+    fn d_finger_filter_agrees_with_the_exact_predicates() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut certified = [0usize; 4];
+        for round in 0..400 {
+            // Random reals, and small integers for exact zeros (never certified, never wrong).
+            let mut r = |grid: bool| {
+                if grid {
+                    f64::from(rng.random_range(-3i8..=3))
+                } else {
+                    rng.random_range(-3.0..3.0)
+                }
+            };
+            let grid = round % 2 == 1;
+            let cones: Vec<FrictionCone> = (0..4)
+                .map(|_| cone(r(grid), r(grid), r(grid) + 0.5, r(grid), r(grid).abs()))
+                .collect();
+            let o = Point::new(r(grid) + 0.25, r(grid) - 0.25);
+            let Some(f) = FilteredEdges::new(&cones, o) else {
+                continue;
+            };
+            let e = |x: usize| ConeEdge {
+                cone: &cones[x / 2],
+                side: Side::BOTH[x % 2],
+            };
+            for i in 0..8 {
+                if let Some(s) = f.moment_sign(i) {
+                    assert_eq!(s, moment_sign(e(i), o));
+                    certified[0] += 1;
+                }
+                for j in 0..8 {
+                    for axis in [Axis::X, Axis::Y] {
+                        if let Some(s) = f.coordinate_order(i, j, axis) {
+                            assert_eq!(s, dual_coordinate_order(e(i), e(j), o, axis));
+                            certified[1] += 1;
+                        }
+                    }
+                    let k = (i + j + 3) % 8;
+                    if let Some(s) = f.det_sign(i, j, k) {
+                        assert_eq!(s, wrench_orientation(e(i), e(j), e(k)));
+                        certified[2] += 1;
+                    }
+                    let l = (i * 3 + j) % 8;
+                    if let Some(s) = f.turn([i, j, k, l]) {
+                        assert_eq!(s, dual_turn([e(i), e(j), e(k), e(l)], o));
+                        certified[3] += 1;
+                    }
+                }
+            }
+        }
+        assert!(certified.iter().all(|&c| c > 1000), "{certified:?}");
     }
 
     #[test]
