@@ -650,19 +650,22 @@ impl<R: Read> CsvBlocks<R> {
         };
         let block: Vec<u8> = self.carry.drain(..cut).collect();
         self.consumed += cut as u64;
-        let (pieces, next_line) = pieces_of(&block, self.line);
+        let (records, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
+            parse_piece(piece, first, layout, header)
+        });
         self.line = next_line;
-        let parsed: Vec<Vec<Record>> = pieces
-            .par_iter()
-            .map(|&(piece, first)| parse_piece(piece, first, layout, header))
-            .collect();
-        Ok(Some(parsed.into_iter().flatten().collect()))
+        Ok(Some(records))
     }
 }
 
-/// A block of whole lines cut into pieces of about [`PIECE`] bytes after a `\n`, each
-/// with the number of its first line; and the number of the line after the block.
-fn pieces_of(block: &[u8], first_line: u64) -> (Vec<(&[u8], u64)>, u64) {
+/// The records of a block of whole lines starting at line `first_line`, parsed on all
+/// threads in pieces of about [`PIECE`] bytes cut after a `\n`; and the number of the line
+/// after the block.
+fn parse_in_pieces(
+    block: &[u8],
+    first_line: u64,
+    parse: impl Fn(&[u8], u64) -> Vec<Record> + Sync,
+) -> (Vec<Record>, u64) {
     let mut pieces = Vec::new();
     let (mut start, mut line) = (0usize, first_line);
     while start < block.len() {
@@ -676,7 +679,11 @@ fn pieces_of(block: &[u8], first_line: u64) -> (Vec<(&[u8], u64)>, u64) {
         line += memchr::memchr_iter(b'\n', &block[start..end]).count() as u64;
         start = end;
     }
-    (pieces, line)
+    let parsed: Vec<Vec<Record>> = pieces
+        .par_iter()
+        .map(|&(piece, first)| parse(piece, first))
+        .collect();
+    (parsed.into_iter().flatten().collect(), line)
 }
 
 /// JSON Lines read in blocks of whole lines, each block's lines parsed on all threads:
@@ -727,13 +734,8 @@ impl<R: Read> JsonlBlocks<R> {
             };
             let block: Vec<u8> = self.carry.drain(..cut).collect();
             self.consumed += cut as u64;
-            let (pieces, next_line) = pieces_of(&block, self.line);
+            let (records, next_line) = parse_in_pieces(&block, self.line, parse_jsonl_piece);
             self.line = next_line;
-            let parsed: Vec<Vec<Record>> = pieces
-                .par_iter()
-                .map(|&(piece, first)| parse_jsonl_piece(piece, first))
-                .collect();
-            let records: Vec<Record> = parsed.into_iter().flatten().collect();
             if !records.is_empty() {
                 return Ok(Some(records));
             }

@@ -304,6 +304,20 @@ pub fn dual_turn(edges: [ConeEdge<'_>; 4], origin: Point) -> Sign {
     exact_sign!(dual_turn_numerator(edges, origin))
 }
 
+/// A 3x3 determinant by cofactors along the first row, in `f64`, with the same tree on the
+/// magnitudes: the filter's value and magnitude for rows `v` of magnitudes `m`.
+#[inline]
+fn det_and_magnitude(v: [&[f64; 3]; 3], m: [&[f64; 3]; 3]) -> (f64, f64) {
+    let [a, b, c] = v;
+    let value = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    let [a, b, c] = m;
+    let magnitude = a[0] * (b[1] * c[2] + b[2] * c[1])
+        + a[1] * (b[0] * c[2] + b[2] * c[0])
+        + a[2] * (b[0] * c[1] + b[1] * c[0]);
+    (value, magnitude)
+}
+
 /// Rounding count of a moment about the coordinate origin, `x ey - y ex`.
 const MOMENT_ROUNDINGS: u32 = 4;
 /// Rounding count of a moment about another point, `(x - ox) ey - (y - oy) ex`.
@@ -405,13 +419,10 @@ impl FilteredWrenches {
     /// Certified sign of `det[w_i; w_j; w_k]`.
     #[inline]
     pub(crate) fn det_sign(&self, i: usize, j: usize, k: usize) -> Option<Sign> {
-        let (a, b, c) = (&self.value[i], &self.value[j], &self.value[k]);
-        let v = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0]);
-        let (a, b, c) = (&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]);
-        let m = a[0] * (b[1] * c[2] + b[2] * c[1])
-            + a[1] * (b[0] * c[2] + b[2] * c[0])
-            + a[2] * (b[0] * c[1] + b[1] * c[0]);
+        let (v, m) = det_and_magnitude(
+            [&self.value[i], &self.value[j], &self.value[k]],
+            [&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]],
+        );
         filter::sign_if_certified(v, m, filter::threshold(DET_ROUNDINGS))
     }
 }
@@ -654,14 +665,10 @@ impl FilteredEdges {
 
     /// `det[w_i; w_j; w_k]` and its magnitude.
     fn det(&self, i: usize, j: usize, k: usize) -> (f64, f64) {
-        let (a, b, c) = (&self.value[i], &self.value[j], &self.value[k]);
-        let v = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0]);
-        let (a, b, c) = (&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]);
-        let m = a[0] * (b[1] * c[2] + b[2] * c[1])
-            + a[1] * (b[0] * c[2] + b[2] * c[0])
-            + a[2] * (b[0] * c[1] + b[1] * c[0]);
-        (v, m)
+        det_and_magnitude(
+            [&self.value[i], &self.value[j], &self.value[k]],
+            [&self.magnitude[i], &self.magnitude[j], &self.magnitude[k]],
+        )
     }
 
     /// Certified sign of `det[w_i; w_j; w_k]` ([`wrench_orientation`]).
