@@ -357,6 +357,19 @@ fn stdin_with_explicit_jsonl_format() {
     assert!(r[2].2.contains("no mu"), "{}", r[2].2);
 }
 
+/// The grasp of a row of the bundled examples, with friction `mu`.
+fn example_grasp(rec: &csv::StringRecord, mu: f64) -> Result<Grasp, forceclosure::InputError> {
+    let v: Vec<f64> = (2..14).map(|i| rec[i].parse().unwrap()).collect();
+    Grasp::from_values(
+        mu,
+        [
+            [v[0], v[1], v[2], v[3]],
+            [v[4], v[5], v[6], v[7]],
+            [v[8], v[9], v[10], v[11]],
+        ],
+    )
+}
+
 #[test]
 fn min_mu_columns_are_certified_by_the_reference() {
     let text = stdout_of(bin().args(["check", EXAMPLES, "--min-mu"]));
@@ -375,18 +388,7 @@ fn min_mu_columns_are_certified_by_the_reference() {
     let mut brackets = 0;
     for (rec, row) in rd.records().zip(out.records()) {
         let (rec, row) = (rec.unwrap(), row.unwrap());
-        let v: Vec<f64> = (1..14).map(|i| rec[i].parse().unwrap()).collect();
-        let at = |mu: f64| {
-            Grasp::from_values(
-                mu,
-                [
-                    [v[1], v[2], v[3], v[4]],
-                    [v[5], v[6], v[7], v[8]],
-                    [v[9], v[10], v[11], v[12]],
-                ],
-            )
-            .map(|g| reference::salisbury_roth(g.cones()))
-        };
+        let at = |mu: f64| example_grasp(&rec, mu).map(|g| reference::salisbury_roth(g.cones()));
         match (&row[3], &row[4]) {
             ("", "") => {
                 if at(0.0).is_ok() {
@@ -424,16 +426,7 @@ fn quality_columns_are_zero_exactly_when_the_reference_says_not_force_closure() 
     let (mut closed, mut open) = (0, 0);
     for (rec, row) in rd.records().zip(out.records()) {
         let (rec, row) = (rec.unwrap(), row.unwrap());
-        let v: Vec<f64> = (0..13).map(|i| rec[i + 1].parse().unwrap_or(0.0)).collect();
-        let grasp = Grasp::from_values(
-            v[0],
-            [
-                [v[1], v[2], v[3], v[4]],
-                [v[5], v[6], v[7], v[8]],
-                [v[9], v[10], v[11], v[12]],
-            ],
-        );
-        let Ok(grasp) = grasp else {
+        let Ok(grasp) = example_grasp(&rec, rec[1].parse().unwrap()) else {
             assert_eq!((&row[1], &row[3], &row[4], &row[5]), ("error", "", "", ""));
             continue;
         };
