@@ -27,10 +27,10 @@
 //! moment.
 //!
 //! The six points of three fingers try every pair ([`DualOracle::separating_line`]'s
-//! default). For any number of fingers the exact configuration takes the lines through
-//! hull edges only, found by rotating calipers (the [`hulls`] module): `O(d log d)`
-//! predicates in all, adding a degree-5 coordinate order and a degree-10 comparison of two
-//! points against one line to the orientations.
+//! default, cheapest at that size). From seven points on, the exact configuration takes
+//! the lines through hull edges only, found by rotating calipers (the [`hulls`] module):
+//! `O(d log d)` predicates in all, adding a degree-5 coordinate order and a degree-10
+//! comparison of two points against one line to the orientations.
 
 pub(crate) mod hulls;
 
