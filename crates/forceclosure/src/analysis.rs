@@ -173,8 +173,12 @@ pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
 
 /// The sign-split test about an origin off every edge line, all signs exact.
 pub(crate) fn exact_sign_split(cones: &[FrictionCone]) -> bool {
-    let origin = origin::origin_off_edge_lines(cones);
-    let mut cfg = DualConfiguration::new(cones, origin);
+    // The coordinate origin almost always qualifies, and the moments about it are then
+    // the configuration's: compute them once.
+    let mut cfg = DualConfiguration::new(cones, Point::ORIGIN);
+    if (0..cfg.len()).any(|i| cfg.moment(i) == Sign::Zero) {
+        cfg = DualConfiguration::new(cones, origin::origin_off_edge_lines(cones));
+    }
     closure::decide_exactly(&mut cfg) == Decision::ForceClosure
 }
 

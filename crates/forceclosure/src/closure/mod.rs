@@ -125,7 +125,15 @@ pub(crate) struct DualConfiguration<'a> {
     origin: Point,
     moments: Vec<Sign>,
     filtered: Option<predicates::FilteredEdges>,
+    /// Determinant signs already decided, for the pair search of up to
+    /// [`PAIR_SEARCH_POINTS`] points (it asks for each one from both ends of a line, and an
+    /// exact one can cost microseconds); empty beyond, where the hulls ask about once.
+    dets: Vec<Option<Sign>>,
 }
+
+/// Up to this many dual points the exact configuration searches pairs (see
+/// `separating_line` below).
+const PAIR_SEARCH_POINTS: usize = 6;
 
 impl<'a> DualConfiguration<'a> {
     /// Edge `2 i` is `e+` of contact `i`, edge `2 i + 1` its `e-`.
@@ -145,11 +153,18 @@ impl<'a> DualConfiguration<'a> {
                     .unwrap_or_else(|| predicates::moment_sign(e, origin))
             })
             .collect();
+        let n = edges.len();
+        let dets = if n <= PAIR_SEARCH_POINTS {
+            vec![None; n * n * n]
+        } else {
+            Vec::new()
+        };
         DualConfiguration {
             edges,
             origin,
             moments,
             filtered,
+            dets,
         }
     }
 
@@ -229,12 +244,21 @@ impl DualOracle for DualConfiguration<'_> {
     }
 
     fn sorted_det(&mut self, a: usize, b: usize, c: usize) -> Result<Sign, Self::Uncertain> {
+        let n = self.edges.len();
+        let slot = (a * n + b) * n + c;
+        if let Some(&Some(s)) = self.dets.get(slot) {
+            return Ok(s);
+        }
         let e = &self.edges;
-        Ok(self
+        let s = self
             .filtered
             .as_ref()
             .and_then(|f| f.det_sign(a, b, c))
-            .unwrap_or_else(|| predicates::wrench_orientation(e[a], e[b], e[c])))
+            .unwrap_or_else(|| predicates::wrench_orientation(e[a], e[b], e[c]));
+        if let Some(cached) = self.dets.get_mut(slot) {
+            *cached = Some(s);
+        }
+        Ok(s)
     }
 
     /// The convex hulls of both sets and rotating calipers over their edges:
@@ -247,7 +271,7 @@ impl DualOracle for DualConfiguration<'_> {
         a: &[usize],
         b: &[usize],
     ) -> Result<Option<(usize, usize, bool)>, Self::Uncertain> {
-        if a.len() + b.len() <= 6 {
+        if a.len() + b.len() <= PAIR_SEARCH_POINTS {
             return pair_search(self, a, b);
         }
         Ok(hulls::separating_edge(self, a, b))
