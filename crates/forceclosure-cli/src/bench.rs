@@ -106,6 +106,31 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         }
     }
     let fallback_rate = fallbacks as f64 / n as f64;
+    let hard = hard_cases(subset);
+    let hard_agree = hard
+        .iter()
+        .all(|g| forceclosure::is_force_closure(g) == reference::salisbury_roth(g.cones()));
+    let agree = agree && hard_agree;
+    let mut hard_us: Vec<f64> = hard
+        .iter()
+        .filter_map(|g| {
+            let before = predicates::exact_evaluations();
+            let mut best = f64::INFINITY;
+            for _ in 0..3 {
+                let t = Instant::now();
+                black_box(forceclosure::is_force_closure(black_box(g)));
+                best = best.min(t.elapsed().as_secs_f64() * 1e6);
+            }
+            (predicates::exact_evaluations() > before).then_some(best)
+        })
+        .collect();
+    hard_us.sort_by(f64::total_cmp);
+    let quantile = |q: f64| {
+        hard_us
+            .get(((hard_us.len() as f64 - 1.0) * q).round() as usize)
+            .copied()
+            .unwrap_or(0.0)
+    };
     // The minimal friction coefficient and the quality measures, on a few grasps.
     let few = &grasps[..n.min(1000)];
     let t = Instant::now();
@@ -163,7 +188,19 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         writeln!(out, "  hull / dual     {:>10.1}", hull_ns / dual_ns)?;
         writeln!(
             out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
-        writeln!(out, "  verdicts agree  {agree:>10}")?;
+        writeln!(
+            out,
+            "  hard cases      {:>10}   grasps (the reference's first grasps on integer grids, and with mu times 2^-1070); {} need big integers: median {:.1} us, p99 {:.1} us, slowest {:.1} us",
+            hard.len(),
+            hard_us.len(),
+            quantile(0.5),
+            quantile(0.99),
+            quantile(1.0)
+        )?;
+        writeln!(
+            out,
+            "  verdicts agree  {agree:>10}   (random and hard cases against the reference)"
+        )?;
         writeln!(
             out,
             "  min_friction    {min_mu_us:>10.1}   us per grasp (first {} grasps)",
@@ -180,6 +217,30 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         bail!("the dual-plane test and the reference disagree");
     }
     Ok(())
+}
+
+/// Grasps where the filter cannot decide: each grasp rounded to an integer grid with
+/// `mu` in quarters (exact degeneracies), and each with `mu` scaled by `2^-1070` (edges that
+/// round in `f64`, signs spanning every exponent).
+fn hard_cases(grasps: &[Grasp]) -> Vec<Grasp> {
+    let remap = |g: &Grasp, f: &dyn Fn([f64; 4]) -> [f64; 4], mu: f64| {
+        let c = g.cones().map(|k| {
+            let (p, n) = (k.contact().point(), k.contact().normal());
+            f([p.x, p.y, n.x, n.y])
+        });
+        Grasp::from_values(mu, c).ok()
+    };
+    let grid = |[x, y, nx, ny]: [f64; 4]| [x.round(), y.round(), nx.round() + 1.0, ny.round()];
+    grasps
+        .iter()
+        .flat_map(|g| {
+            [
+                remap(g, &grid, (g.mu() * 4.0).round() / 4.0),
+                remap(g, &|c| c, g.mu() * 2f64.powi(-1070)),
+            ]
+        })
+        .flatten()
+        .collect()
 }
 
 /// Writes `n` seeded random grasps as CSV in the data-set layout, in chunks so that memory
