@@ -370,20 +370,20 @@ fn example_grasp(rec: &csv::StringRecord, mu: f64) -> Result<Grasp, forceclosure
     )
 }
 
+/// `check` on the bundled examples with `flag`, its header checked to be the three usual
+/// columns followed by `extra`.
+fn examples_with_columns(flag: &str, extra: &[&str]) -> csv::Reader<std::io::Cursor<Vec<u8>>> {
+    let text = stdout_of(bin().args(["check", EXAMPLES, flag]));
+    let mut out = csv::Reader::from_reader(std::io::Cursor::new(text.into_bytes()));
+    let mut expected = vec!["id", "force_closure", "message"];
+    expected.extend_from_slice(extra);
+    assert_eq!(out.headers().unwrap().iter().collect::<Vec<_>>(), expected);
+    out
+}
+
 #[test]
 fn min_mu_columns_are_certified_by_the_reference() {
-    let text = stdout_of(bin().args(["check", EXAMPLES, "--min-mu"]));
-    let mut out = csv::Reader::from_reader(text.as_bytes());
-    assert_eq!(
-        out.headers().unwrap().iter().collect::<Vec<_>>(),
-        [
-            "id",
-            "force_closure",
-            "message",
-            "mu_star_lower",
-            "mu_star_upper"
-        ]
-    );
+    let mut out = examples_with_columns("--min-mu", &["mu_star_lower", "mu_star_upper"]);
     let mut rd = csv::Reader::from_path(EXAMPLES).unwrap();
     let mut brackets = 0;
     for (rec, row) in rd.records().zip(out.records()) {
@@ -409,19 +409,7 @@ fn min_mu_columns_are_certified_by_the_reference() {
 
 #[test]
 fn quality_columns_are_zero_exactly_when_the_reference_says_not_force_closure() {
-    let text = stdout_of(bin().args(["check", EXAMPLES, "--quality"]));
-    let mut out = csv::Reader::from_reader(text.as_bytes());
-    assert_eq!(
-        out.headers().unwrap().iter().collect::<Vec<_>>(),
-        [
-            "id",
-            "force_closure",
-            "message",
-            "epsilon_l1",
-            "epsilon_linf",
-            "l1_volume"
-        ]
-    );
+    let mut out = examples_with_columns("--quality", &["epsilon_l1", "epsilon_linf", "l1_volume"]);
     let mut rd = csv::Reader::from_path(EXAMPLES).unwrap();
     let (mut closed, mut open) = (0, 0);
     for (rec, row) in rd.records().zip(out.records()) {
