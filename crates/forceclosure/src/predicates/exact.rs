@@ -174,6 +174,10 @@ impl Ring for Dyadic {
         self.add(&other.neg())
     }
 
+    fn neg(&self) -> Self {
+        Dyadic::neg(self)
+    }
+
     fn mul(&self, other: &Self) -> Self {
         if self.mantissa == IBig::ZERO || other.mantissa == IBig::ZERO {
             return Dyadic::ZERO;

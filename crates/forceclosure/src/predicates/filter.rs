@@ -27,7 +27,7 @@
 //! [`MAX_CERTIFIED_ROUNDINGS`] accepted here, and `v = m = 0` certifies an exact zero (every
 //! monomial is zero). Anything else is left to exact arithmetic. For the predicates here:
 //! an edge component has `k = 2`, a moment `4` (`5` about an origin other than the
-//! coordinate origin), a wrench determinant `13`, and [`super::dual_turn`] `20`.
+//! coordinate origin), a wrench determinant `13`, and [`super::dual_turn`] `21`.
 //!
 //! # Underflow and overflow
 //!
@@ -101,6 +101,32 @@ impl Bounded {
         self.value
     }
 
+    /// The computed magnitude: the tree on absolute values, every `-` a `+`.
+    #[inline]
+    pub(crate) fn magnitude(self) -> f64 {
+        self.magnitude
+    }
+
+    /// `(k + 1) u m`: a certified value lies farther than this from zero.
+    #[inline]
+    pub(crate) fn error_bound(self) -> f64 {
+        threshold(self.roundings) * self.magnitude
+    }
+
+    /// Whether the error analysis covers this evaluation at all (no leaf out of range, no
+    /// underflow, a rounding count within the proof).
+    #[inline]
+    pub(crate) fn is_certifiable(self) -> bool {
+        self.roundings <= MAX_CERTIFIED_ROUNDINGS && self.magnitude.is_finite()
+    }
+
+    /// A leaf out of range or an underflow, rather than cancellation, stopped the filter:
+    /// the case `super::wide::Wide` is for.
+    #[inline]
+    pub(crate) fn is_poisoned(self) -> bool {
+        self.roundings >= POISONED
+    }
+
     /// The rounding count `k` of the evaluation.
     #[cfg(test)]
     pub(crate) fn roundings(self) -> u32 {
@@ -132,7 +158,7 @@ impl Ring for Bounded {
         Bounded {
             value: self.value + o.value,
             magnitude: self.magnitude + o.magnitude,
-            roundings: self.roundings.max(o.roundings) + 1,
+            roundings: self.roundings.max(o.roundings).saturating_add(1),
         }
     }
 
@@ -141,7 +167,15 @@ impl Ring for Bounded {
         Bounded {
             value: self.value - o.value,
             magnitude: self.magnitude + o.magnitude,
-            roundings: self.roundings.max(o.roundings) + 1,
+            roundings: self.roundings.max(o.roundings).saturating_add(1),
+        }
+    }
+
+    #[inline]
+    fn neg(&self) -> Self {
+        Bounded {
+            value: -self.value,
+            ..*self
         }
     }
 
@@ -182,11 +216,17 @@ impl Unrounded {
         };
         self.exact.then_some(sign)
     }
+
+    /// The computed value (exact when [`Unrounded::exact_sign`] is `Some`).
+    #[inline]
+    pub(crate) fn value(self) -> f64 {
+        self.value
+    }
 }
 
-/// The number of bits from the highest to the lowest set bit of the significand.
+/// The significand of a finite `x` with its trailing zeros removed (odd, or zero).
 #[inline]
-fn significant_bits(x: f64) -> u32 {
+fn odd_significand(x: f64) -> u64 {
     let bits = x.to_bits();
     let fraction = bits & ((1u64 << 52) - 1);
     let m = if (bits >> 52) & 0x7ff == 0 {
@@ -194,7 +234,21 @@ fn significant_bits(x: f64) -> u32 {
     } else {
         fraction | (1u64 << 52)
     };
-    64 - m.leading_zeros() - m.trailing_zeros()
+    m >> m.trailing_zeros().min(63)
+}
+
+/// The number of bits from the highest to the lowest set bit of the significand.
+#[cfg(test)]
+fn significant_bits(x: f64) -> u32 {
+    64 - odd_significand(x).leading_zeros()
+}
+
+/// Whether the exact product of the significands of `a` and `b` fits in 53 bits: the
+/// product of their odd parts, in integers (a power of two multiplies exactly).
+#[inline]
+fn product_fits(a: f64, b: f64) -> bool {
+    let p = u128::from(odd_significand(a)) * u128::from(odd_significand(b));
+    p < (1u128 << 53)
 }
 
 /// Whether `a + b` rounded to `s` is exact: Knuth's TwoSum error term is zero.
@@ -233,15 +287,29 @@ impl Ring for Unrounded {
     }
 
     #[inline]
+    fn neg(&self) -> Self {
+        Unrounded {
+            value: -self.value,
+            exact: self.exact,
+        }
+    }
+
+    #[inline]
     fn mul(&self, o: &Self) -> Self {
+        // An exact zero times anything is an exact zero, however the other factor rounded
+        // (coincident contacts: `(c - c) x e` with an edge that rounded).
+        if (self.exact && self.value == 0.0) || (o.exact && o.value == 0.0) {
+            return Unrounded {
+                value: 0.0,
+                exact: true,
+            };
+        }
         let value = self.value * o.value;
-        // Odd significands of b1 and b2 bits multiply to at most b1 + b2 bits; a normal,
-        // finite result then holds them all.
-        let fits = self.value == 0.0
-            || o.value == 0.0
-            || (significant_bits(self.value) + significant_bits(o.value) <= 53
-                && value.is_finite()
-                && value.abs() >= f64::MIN_POSITIVE);
+        // A product of odd significands that fits in 53 bits, in a normal, finite result,
+        // is held exactly.
+        let fits = product_fits(self.value, o.value)
+            && value.is_finite()
+            && value.abs() >= f64::MIN_POSITIVE;
         Unrounded {
             value,
             exact: self.exact && o.exact && fits,
@@ -348,6 +416,20 @@ mod tests {
         assert_eq!(t.exact_sign(), None);
         assert_eq!(significant_bits(5e-324), 1);
         assert_eq!(significant_bits(3.0), 2);
+        // A full significand times a power of two, or times 3 when the product still fits.
+        let full = 1.0 - f64::EPSILON / 2.0; // 53 ones
+        let p = Unrounded::leaf(full).mul(&Unrounded::leaf(2f64.powi(400)));
+        assert_eq!(p.exact_sign(), Some(Sign::Positive));
+        let t = Unrounded::leaf(2f64.powi(-51) + 1.0).mul(&Unrounded::leaf(3.0));
+        // (2^51 + 1) * 3 has 53 bits, though the factors have 52 and 2.
+        assert_eq!(t.exact_sign(), Some(Sign::Positive));
+        let r = Unrounded::leaf(full).mul(&Unrounded::leaf(3.0));
+        assert_eq!(r.exact_sign(), None);
+        // An exact zero absorbs a factor that rounded.
+        let zero = Unrounded::leaf(0.1).sub(&Unrounded::leaf(0.1));
+        assert_eq!(zero.mul(&c).exact_sign(), Some(Sign::Zero));
+        assert_eq!(c.mul(&zero).exact_sign(), Some(Sign::Zero));
+        assert_eq!(c.mul(&Unrounded::leaf(1.0)).exact_sign(), None);
     }
 
     #[test]

@@ -27,12 +27,14 @@
 
 mod exact;
 pub(crate) mod filter;
+mod wide;
 
 pub use exact::Dyadic;
 
 use crate::contact::{FrictionCone, Point, Side};
 use filter::Bounded;
 use std::cell::Cell;
+use wide::Wide;
 
 /// The sign of an exact real number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -88,10 +90,35 @@ pub(crate) trait Ring: Sized {
     fn add(&self, o: &Self) -> Self;
     fn sub(&self, o: &Self) -> Self;
     fn mul(&self, o: &Self) -> Self;
+    /// `-self`; exact in every ring here, so each overrides the subtraction from zero.
+    fn neg(&self) -> Self {
+        Self::leaf(0.0).sub(self)
+    }
 }
 
 thread_local! {
     static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
+    static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
+}
+
+/// How many predicate evaluations on this thread the error-bounded `f64` filter could not
+/// decide, since the thread started: each went on to the exact stages (the check that `f64`
+/// did not round, the filter by powers of `2^128` for inputs far out of range, big
+/// integers). [`exact_evaluations`] counts the last stage alone.
+///
+/// ```
+/// use forceclosure::{predicates, Grasp};
+/// // The edge (2, 1) of the first contact passes through the second contact (2, 1): its
+/// // moment about that point is (-2)(1) - (-1)(2), a cancelled zero no error bound can
+/// // certify.
+/// let g = Grasp::from_values(0.5, [[0.0, 0.0, 2.0, 0.0], [2.0, 1.0, -1.0, 0.0], [1.0, -2.0, 0.0, 1.0]])?;
+/// let before = predicates::filter_misses();
+/// forceclosure::is_force_closure(&g);
+/// assert!(predicates::filter_misses() > before);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn filter_misses() -> u64 {
+    FILTER_MISSES.with(Cell::get)
 }
 
 /// How many predicate evaluations on this thread needed big-integer arithmetic (neither
@@ -115,9 +142,20 @@ pub fn exact_evaluations() -> u64 {
 /// it did not round (exact zeros from cancellation), then big integers.
 macro_rules! exact_sign {
     ($poly:ident ( $($arg:expr),* )) => {{
-        match $poly::<Bounded>($($arg),*).certified_sign() {
+        let filtered = $poly::<Bounded>($($arg),*);
+        match filtered.certified_sign() {
             Some(s) => s,
-            None => match $poly::<filter::Unrounded>($($arg),*).exact_sign() {
+            None => match {
+                FILTER_MISSES.with(|c| c.set(c.get() + 1));
+                $poly::<filter::Unrounded>($($arg),*).exact_sign()
+            }.or_else(|| {
+                // Leaves far out of range: the filter by powers of 2^128, bounded, then
+                // unrounded (see the `wide` module).
+                filtered.is_poisoned().then(|| {
+                    $poly::<Wide<Bounded>>($($arg),*).sign()
+                        .or_else(|| $poly::<Wide<filter::Unrounded>>($($arg),*).sign())
+                }).flatten()
+            }) {
                 Some(s) => s,
                 None => {
                     EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
@@ -187,9 +225,33 @@ fn det3<T: Ring>(a: &[T; 3], b: &[T; 3], c: &[T; 3]) -> T {
     a[0].mul(&m0).sub(&a[1].mul(&m1)).add(&a[2].mul(&m2))
 }
 
+/// Primitive wrench `(ex, ey, (c - o) x e)` with its moment about `o`: degrees (2, 2, 3).
 #[inline]
+fn wrench_about<T: Ring>(e: ConeEdge<'_>, o: Point) -> [T; 3] {
+    let [ex, ey] = edge::<T>(e);
+    [ex, ey, moment::<T>(e, o)]
+}
+
+/// `det[w_a; w_b; w_c]` of wrenches about the coordinate origin, by cofactors: the
+/// polynomial as the notes write it, and the form the kernel's hand-written filter
+/// evaluates (`three_finger_det_signs`). The tests hold the predicates to it.
+#[cfg(test)]
 fn wrench_det<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
     det3(&wrench::<T>(a), &wrench::<T>(b), &wrench::<T>(c))
+}
+
+/// The same determinant with the moments taken about `a`'s contact point, where `a`'s own
+/// moment vanishes: `tau_c (e_a x e_b) - tau_b (e_a x e_c)`, degree 7. Moving the origin is
+/// unimodular, so the value is identical; but the contacts enter only through differences
+/// `c_b - c_a`, which are exact zeros for coincident contacts and small for nearby ones
+/// far from the coordinate origin (the data set's `scale` class).
+#[inline]
+fn wrench_det_about_first<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
+    let o = a.cone.contact().point();
+    let ea = edge::<T>(a);
+    let ab = cross2(&ea, &edge::<T>(b));
+    let ac = cross2(&ea, &edge::<T>(c));
+    moment::<T>(c, o).mul(&ab).sub(&moment::<T>(b, o).mul(&ac))
 }
 
 /// The dual point of `e` about `o` is `(ey, -ex) / tau`; this is the numerator of the
@@ -213,11 +275,11 @@ fn dual_coordinate_difference<T: Ring>(
 /// `tau_1 tau_2 tau_3 tau_4`: degree 10.
 #[inline]
 fn dual_turn_numerator<T: Ring>(e: [ConeEdge<'_>; 4], o: Point) -> T {
-    let w = e.map(wrench::<T>);
+    // Wrenches about `o`: the determinants do not change, and the moments are shared.
+    let w = e.map(|e| wrench_about::<T>(e, o));
     let d124 = det3(&w[0], &w[1], &w[3]);
     let d123 = det3(&w[0], &w[1], &w[2]);
-    d124.mul(&moment::<T>(e[2], o))
-        .sub(&d123.mul(&moment::<T>(e[3], o)))
+    d124.mul(&w[2][2]).sub(&d123.mul(&w[3][2]))
 }
 
 // ----- The predicates. -----------------------------------------------------------------
@@ -255,8 +317,41 @@ pub fn direction_side(edge: ConeEdge<'_>, v: Point) -> Sign {
 /// unimodular map of wrench space, notes section 3), so this predicate takes none. The
 /// orientation of the three *dual points* about an origin `o` is this sign times the three
 /// signs of moment about `o`.
+///
+/// When two of the edges bound one cone the determinant factors (notes section 3, the
+/// paired determinants): `det[w+; w-; w] = -2 mu |n|^2 * ((c' - c) x e)`, the moment of the
+/// third edge about the shared contact point `c`. The wrenches of the pair are forces at `c`,
+/// so moving the moment origin to `c` (a unimodular shear) zeroes their moments, and
+/// `e+ x e- = -2 mu |n|^2`. The sign is then that of a degree-3 moment, which stays cheap
+/// where the degree-7 polynomial would need big integers: with a tiny `mu`, every term of
+/// the polynomial carries `mu`, and its `mu`-free part only cancels to zero.
 pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> Sign {
-    exact_sign!(wrench_det(a, b, c))
+    // det is alternating: bring the pair to the front, counting the transposition.
+    let pair = if a.cone == b.cone {
+        Some((a, b, c, Sign::Positive))
+    } else if b.cone == c.cone {
+        Some((b, c, a, Sign::Positive))
+    } else if a.cone == c.cone {
+        Some((a, c, b, Sign::Negative))
+    } else {
+        None
+    };
+    match pair {
+        Some((p, q, r, parity)) => paired_orientation(p, q, r).times(parity),
+        None => exact_sign!(wrench_det_about_first(a, b, c)),
+    }
+}
+
+/// `sign det[w_p; w_q; w_r]` for two edges `p`, `q` of one cone, by the factorisation above.
+fn paired_orientation(p: ConeEdge<'_>, q: ConeEdge<'_>, r: ConeEdge<'_>) -> Sign {
+    if p.side == q.side || p.cone.mu() == 0.0 {
+        return Sign::Zero; // two equal rows
+    }
+    let about_pair = moment_sign(r, p.cone.contact().point()).flip();
+    match p.side {
+        Side::Plus => about_pair,
+        Side::Minus => about_pair.flip(),
+    }
 }
 
 /// A coordinate axis of the dual plane.
@@ -768,26 +863,31 @@ mod tests {
     }
 
     #[test]
-    fn subnormal_and_huge_inputs_fall_through_to_exact() {
-        // The largest subnormal (52 significant bits) times 1e300: the product rounds, so
-        // only the big integers can say (here: positive).
+    fn subnormal_and_huge_inputs_take_the_wide_filter_or_big_integers() {
+        let moment_of = |k: &FrictionCone| {
+            let before = exact_evaluations();
+            let e = ConeEdge {
+                cone: k,
+                side: Side::Plus,
+            };
+            let s = moment_sign(e, Point::ORIGIN);
+            assert_eq!(s, moment::<Dyadic>(e, Point::ORIGIN).sign());
+            (s, exact_evaluations() - before)
+        };
+        // The largest subnormal (52 significant bits) times 1e300: out of the plain
+        // filter's range and rounded, but one well-scaled product for the wide filter.
         let k = cone(f64::from_bits(0x000f_ffff_ffff_ffff), 0.0, 0.0, 1e300, 0.0);
-        let e = ConeEdge {
-            cone: &k,
-            side: Side::Plus,
-        };
-        let before = exact_evaluations();
-        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
-        assert_eq!(exact_evaluations(), before + 1);
-        // 5e-324 * 1e300 is out of the bounded filter's range but does not round.
-        let k = cone(5e-324, 0.0, 0.0, 1e300, 0.0);
-        let e = ConeEdge {
-            cone: &k,
-            side: Side::Plus,
-        };
-        let before = exact_evaluations();
-        assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
-        assert_eq!(exact_evaluations(), before);
+        assert_eq!(moment_of(&k), (Sign::Positive, 0));
+        // 5e-324 * 1e300 does not round at all.
+        assert_eq!(
+            moment_of(&cone(5e-324, 0.0, 0.0, 1e300, 0.0)),
+            (Sign::Positive, 0)
+        );
+        // (1 + 2^-52)(1 - 2^-52) 2^-600 - 2^-600 = -2^-704: the wide filter's one
+        // coefficient cancels and rounds, so only big integers can say.
+        let (a, b) = (1.0 + f64::EPSILON, 1.0 - f64::EPSILON);
+        let k = cone(a * 2f64.powi(-600), 2f64.powi(-600), 1.0, b, 0.0);
+        assert_eq!(moment_of(&k), (Sign::Negative, 1));
     }
 
     #[test]
@@ -801,7 +901,16 @@ mod tests {
         assert_eq!(wrench_det::<Bounded>(p, m, p).roundings(), DET_ROUNDINGS);
         assert_eq!(
             dual_turn_numerator::<Bounded>([p, m, p, m], o).roundings(),
-            20
+            ABOUT_TURN_ROUNDINGS
+        );
+        assert_eq!(
+            det3(
+                &wrench_about::<Bounded>(p, o),
+                &wrench_about(m, o),
+                &wrench_about(p, o)
+            )
+            .roundings(),
+            ABOUT_DET_ROUNDINGS
         );
         assert_eq!(
             dual_coordinate_difference::<Bounded>(p, m, o, Axis::X).roundings(),
@@ -861,6 +970,61 @@ mod tests {
             }
         }
         assert!(certified.iter().all(|&c| c > 1000), "{certified:?}");
+    }
+
+    /// `wrench_orientation` factors paired determinants and moves the origin to a contact;
+    /// the cofactor expansion about the coordinate origin, in big integers, is the
+    /// reference.
+    #[test]
+    fn orientation_agrees_with_the_cofactor_determinant() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+        let mut signs = [0usize; 3];
+        for round in 0..3000 {
+            // Integer grids make edges pass through contacts often; far-off coincident
+            // contacts (the data set's `scale` class) make whole determinants vanish.
+            let grid = round % 3 == 0;
+            let mut r = |s: f64| {
+                let x: f64 = rng.random_range(-3.0..3.0);
+                if grid {
+                    x.round() * s
+                } else {
+                    x * s
+                }
+            };
+            let mu = [0.0, 0.5, 2f64.powi(-1070), 1.25][round % 4];
+            let far = if round % 3 == 1 { 1e158 } else { 1.0 };
+            let (x, y) = (r(far), r(far));
+            let cones = [
+                cone(x, y, r(1.0) + 7.0, r(1.0), mu),
+                cone(r(1.0), r(1.0), r(1.0), r(1.0) + 7.0, mu),
+                cone(x, y, r(1e-150), r(1e-150) - 4e-150, 0.25),
+            ];
+            let edges = [0, 1, 2].map(|k| {
+                Side::BOTH.map(|side| ConeEdge {
+                    cone: &cones[k],
+                    side,
+                })
+            });
+            let e = |i: usize| edges[i / 2][i % 2];
+            for order in [
+                [0, 1, 2],
+                [1, 0, 3],
+                [2, 0, 1],
+                [0, 3, 1],
+                [1, 1, 2],
+                [0, 0, 0],
+                [0, 2, 4],
+                [5, 1, 3],
+                [4, 0, 5],
+            ] {
+                let [a, b, c] = order.map(e);
+                let exact = wrench_det::<Dyadic>(a, b, c).sign();
+                assert_eq!(wrench_orientation(a, b, c), exact, "{cones:?} {order:?}");
+                signs[exact as usize] += 1;
+            }
+        }
+        assert!(signs.iter().all(|&n| n > 2000), "{signs:?}");
     }
 
     #[test]
