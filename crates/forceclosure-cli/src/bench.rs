@@ -50,6 +50,17 @@ fn float_floor(g: &Grasp) -> f64 {
     acc
 }
 
+/// The fastest of `reps` timings of one call, in microseconds.
+fn best_us(g: &Grasp, reps: usize) -> f64 {
+    (0..reps)
+        .map(|_| {
+            let t = Instant::now();
+            black_box(forceclosure::is_force_closure(black_box(g)));
+            t.elapsed().as_secs_f64() * 1e6
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 fn checksum(v: impl Iterator<Item = bool>) -> u64 {
     v.enumerate().fold(0xcbf2_9ce4_8422_2325u64, |h, (i, b)| {
         (h ^ (i as u64 * 2 + u64::from(b))).wrapping_mul(0x100_0000_01b3)
@@ -92,15 +103,16 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
     let subset_dual = checksum(subset.iter().map(forceclosure::is_force_closure));
     let agree = hull_sum == subset_dual && par_sum == dual_sum;
 
-    // The exact-fallback rate and the slowest fallback, in a pass of its own.
+    // The exact-fallback rate (grasps with a sign the f64 filter could not decide) and the
+    // slowest fallback, in a pass of its own.
     let (mut fallbacks, mut slowest_ns, mut positives) = (0usize, 0f64, 0usize);
     for g in &grasps {
-        let before = predicates::exact_evaluations();
+        let before = predicates::filter_misses();
         let t = Instant::now();
         let v = forceclosure::is_force_closure(g);
         let dt = t.elapsed().as_nanos() as f64;
         positives += usize::from(v);
-        if predicates::exact_evaluations() > before {
+        if predicates::filter_misses() > before {
             fallbacks += 1;
             slowest_ns = slowest_ns.max(dt);
         }
@@ -111,19 +123,26 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         .iter()
         .all(|g| forceclosure::is_force_closure(g) == reference::salisbury_roth(g.cones()));
     let agree = agree && hard_agree;
-    let mut hard_us: Vec<f64> = hard
+    let big_before = predicates::exact_evaluations();
+    let mut hard_us: Vec<(f64, &Grasp)> = hard
         .iter()
         .filter_map(|g| {
-            let before = predicates::exact_evaluations();
-            let mut best = f64::INFINITY;
-            for _ in 0..3 {
-                let t = Instant::now();
-                black_box(forceclosure::is_force_closure(black_box(g)));
-                best = best.min(t.elapsed().as_secs_f64() * 1e6);
-            }
-            (predicates::exact_evaluations() > before).then_some(best)
+            let before = predicates::filter_misses();
+            let t = best_us(g, 3);
+            (predicates::filter_misses() > before).then_some((t, g))
         })
         .collect();
+    // Three timings a grasp: a third of the big-integer evaluations is one call each.
+    let hard_big = (predicates::exact_evaluations() - big_before) / 3;
+    // A single slow timing is as likely an interrupt as a slow grasp: time the slowest
+    // percent again, best of twenty.
+    hard_us.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let again = (hard_us.len() / 100).max(20).min(hard_us.len());
+    let start = hard_us.len() - again;
+    for (t, g) in &mut hard_us[start..] {
+        *t = best_us(g, 20);
+    }
+    let mut hard_us: Vec<f64> = hard_us.into_iter().map(|(t, _)| t).collect();
     hard_us.sort_by(f64::total_cmp);
     let quantile = |q: f64| {
         hard_us
@@ -190,12 +209,13 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
             out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
         writeln!(
             out,
-            "  hard cases      {:>10}   grasps (the reference's first grasps on integer grids, and with mu times 2^-1070); {} need big integers: median {:.1} us, p99 {:.1} us, slowest {:.1} us",
+            "  hard cases      {:>10}   grasps (the reference's first grasps on integer grids, and with mu times 2^-1070); {} miss the f64 filter: median {:.1} us, p99 {:.1} us, slowest {:.1} us; {} big-integer evaluations",
             hard.len(),
             hard_us.len(),
             quantile(0.5),
             quantile(0.99),
-            quantile(1.0)
+            quantile(1.0),
+            hard_big
         )?;
         writeln!(
             out,
