@@ -138,30 +138,29 @@ pub fn exact_evaluations() -> u64 {
     EXACT_EVALUATIONS.with(Cell::get)
 }
 
-/// Sign of `poly` evaluated exactly: the error-bounded filter first, then `f64` that proves
-/// it did not round (exact zeros from cancellation), then big integers.
+/// Sign of `poly` evaluated exactly: the error-bounded filter first; when it misses, `f64`
+/// that proves it did not round (exact zeros from cancellation), or, when a leaf was out of
+/// the filter's range, the same two filters by powers of `2^128` (the `wide` module); big
+/// integers last.
 macro_rules! exact_sign {
     ($poly:ident ( $($arg:expr),* )) => {{
         let filtered = $poly::<Bounded>($($arg),*);
         match filtered.certified_sign() {
             Some(s) => s,
-            None => match {
+            None => {
                 FILTER_MISSES.with(|c| c.set(c.get() + 1));
-                $poly::<filter::Unrounded>($($arg),*).exact_sign()
-            }.or_else(|| {
-                // Leaves far out of range: the filter by powers of 2^128, bounded, then
-                // unrounded (see the `wide` module).
-                filtered.is_poisoned().then(|| {
-                    $poly::<Wide<Bounded>>($($arg),*).sign()
+                let decided = if filtered.is_poisoned() {
+                    $poly::<Wide<Bounded>>($($arg),*)
+                        .sign()
                         .or_else(|| $poly::<Wide<filter::Unrounded>>($($arg),*).sign())
-                }).flatten()
-            }) {
-                Some(s) => s,
-                None => {
+                } else {
+                    $poly::<filter::Unrounded>($($arg),*).exact_sign()
+                };
+                decided.unwrap_or_else(|| {
                     EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
                     $poly::<Dyadic>($($arg),*).sign()
-                }
-            },
+                })
+            }
         }
     }};
 }

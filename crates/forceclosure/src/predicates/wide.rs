@@ -24,7 +24,7 @@ use super::{Ring, Sign};
 
 /// Most distinct powers of `B = 2^128` one value may hold. A degree-10 polynomial of
 /// leaves in two scales (normals and a tiny `mu`) needs five.
-pub(crate) const MAX_TERMS: usize = 6;
+pub(crate) const MAX_TERMS: usize = 5;
 /// `log2 B`.
 const BLOCK_BITS: i32 = 128;
 
@@ -109,6 +109,7 @@ fn exponent(x: f64) -> i32 {
 }
 
 impl<R: Coefficient> Wide<R> {
+    #[inline]
     fn zero() -> Self {
         Wide {
             powers: [0; MAX_TERMS],
@@ -150,6 +151,7 @@ impl<R: Coefficient> Wide<R> {
     }
 
     /// Appends a term of a higher power than any so far; fails when full.
+    #[inline]
     fn push(&mut self, power: i32, c: R) {
         if self.len == MAX_TERMS {
             self.failed = true;
@@ -161,6 +163,7 @@ impl<R: Coefficient> Wide<R> {
     }
 
     /// The merge of two sorted term lists, combining equal powers with `op`.
+    #[inline]
     fn merge(&self, o: &Self, op: impl Fn(&R, &R) -> R, negate: impl Fn(&R) -> R) -> Self {
         match (self.lone_power(), o.lone_power()) {
             (Some(p), Some(q)) if p == q => {
@@ -225,12 +228,16 @@ fn scaled_upper_bound(mut x: f64, mut k: i32) -> f64 {
 }
 
 impl<R: Coefficient> Ring for Wide<R> {
+    #[inline]
     fn leaf(x: f64) -> Self {
         if x == 0.0 {
             return Self::zero();
         }
         if !x.is_finite() {
             return Self::failed();
+        }
+        if super::filter::in_range(x) {
+            return Self::single(0, R::leaf(x));
         }
         let power = (63 - exponent(x)).div_euclid(BLOCK_BITS);
         // Two exact power-of-two scalings (`2^(128 power)` alone may be out of range).
@@ -239,10 +246,12 @@ impl<R: Coefficient> Ring for Wide<R> {
         Self::single(power, R::leaf(r))
     }
 
+    #[inline]
     fn add(&self, o: &Self) -> Self {
         self.merge(o, R::add, |c| *c)
     }
 
+    #[inline]
     fn sub(&self, o: &Self) -> Self {
         self.merge(o, R::sub, R::neg)
     }
@@ -255,12 +264,29 @@ impl<R: Coefficient> Ring for Wide<R> {
         out
     }
 
+    #[inline]
     fn mul(&self, o: &Self) -> Self {
         if let (Some(p), Some(q)) = (self.lone_power(), o.lone_power()) {
             return Self::single(p + q, self.coefficients[0].mul(&o.coefficients[0]));
         }
         if self.failed || o.failed {
             return Self::failed();
+        }
+        // One term times many: the powers shift, their order stays.
+        let scale = |one: &Self, many: &Self| {
+            let (p, c) = (one.powers[0], one.coefficients[0]);
+            let mut out = *many;
+            for k in 0..out.len {
+                out.powers[k] += p;
+                out.coefficients[k] = c.mul(&many.coefficients[k]);
+            }
+            out
+        };
+        if self.len == 1 {
+            return scale(self, o);
+        }
+        if o.len == 1 {
+            return scale(o, self);
         }
         let mut out = Self::zero();
         for (pa, a) in self.terms() {
