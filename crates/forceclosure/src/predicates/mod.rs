@@ -11,14 +11,18 @@
 //! | [`moment_sign`] | `tau = (c - o) x e`, `e = n +- mu perp(n)` | 3 |
 //! | [`edge_cross_sign`] | `e_a x e_b` | 4 |
 //! | [`direction_side`] | `e x v` for a given direction `v` | 3 |
-//! | [`wrench_orientation`] | `det[w_a; w_b; w_c]`, `w = (ex, ey, c x e)` | 7 |
+//! | [`wrench_orientation`] | `det[w_a; w_b; w_c]`, `w = (ex, ey, c x e)`; a moment (3) when two edges share a cone | 7 |
 //! | [`dual_coordinate_order`] | `X_a tau_b - X_b tau_a`, `X = ey` or `-ex`, `tau` about `o` | 5 |
 //! | [`dual_turn`] | `det[w_1; w_2; w_4] tau_3 - det[w_1; w_2; w_3] tau_4`, `tau` about `o` | 10 |
 //!
-//! The polynomials are written once, generically over a `Ring`, and evaluated twice at
-//! most: first with `filter::Bounded`, an `f64` evaluation carrying a proven error bound
-//! (see the `filter` module docs), and, only when that bound cannot certify the sign, in
-//! exact dyadic arithmetic ([`Dyadic`]) on the exact input values. Rounding the wrenches
+//! The polynomials are written once, generically over a `Ring`, and evaluated in stages
+//! that stop at the first one that can prove the sign: `filter::Bounded`, an `f64`
+//! evaluation carrying a proven error bound (see the `filter` module docs); when it misses,
+//! `filter::Unrounded`, `f64` that proves it did not round (the cancelled zeros of integer
+//! grids), or, if a leaf was out of the filter's range, both of these on the coefficients
+//! of powers of `2^128` (the `wide` module: tiny friction, far-scaled contacts); last,
+//! exact dyadic arithmetic ([`Dyadic`]) on the exact input values. [`filter_misses`] and
+//! [`exact_evaluations`] count the second and the last. Rounding the wrenches
 //! first and calling an exact orientation predicate on them would *not* be exact on the
 //! inputs; evaluating the whole polynomial is.
 //!

@@ -1,6 +1,7 @@
 //! Grasp generators that stress the boundary: exact degeneracies on small integer grids
 //! with dyadic friction, exactly concurrent edges, one-ulp perturbations of those, huge and
-//! tiny scales, cones around the origin and wide cones.
+//! tiny scales, cones around the origin, wide cones, and friction so small (down to
+//! subnormal) that `n +- mu perp(n)` rounds to `n`.
 
 use rand::Rng;
 
@@ -15,6 +16,7 @@ pub const FAMILIES: &[&str] = &[
     "scaled",
     "origin_in_cone",
     "wide",
+    "tiny_mu",
 ];
 
 const DYADIC_MU: [f64; 6] = [0.0, 0.25, 0.5, 1.0, 2.0, 0.125];
@@ -180,6 +182,17 @@ pub fn grasp<R: Rng>(rng: &mut R, family: &str, fingers: usize) -> Raw {
         "wide" => {
             let (_, cs) = grasp(rng, "general", fingers);
             (rng.random_range(0.577..20.0), cs)
+        }
+        "tiny_mu" => {
+            let base = ["general", "grid", "concurrent", "ulp_nudge"][rng.random_range(0..4)];
+            let (mu, cs) = grasp(rng, base, fingers);
+            let mu = if mu == 0.0 { 1.0 } else { mu };
+            // 2^-k in two exact steps (2^-k alone is out of range below -1022).
+            let k = [60, 200, 600, 1000, 1030, 1060, 1070, 1074][rng.random_range(0..8)];
+            (
+                mu * f64::powi(2.0, -k / 2) * f64::powi(2.0, -(k - k / 2)),
+                cs,
+            )
         }
         other => panic!("unknown family {other}"),
     }
