@@ -2,7 +2,7 @@
 
 use crate::input::contacts_of;
 use anyhow::{bail, Result};
-use forceclosure::{batch, predicates, reference, Grasp};
+use forceclosure::{batch, predicates, reference, FrictionCone, Grasp};
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::io::Write as _;
@@ -51,14 +51,93 @@ fn float_floor(g: &Grasp) -> f64 {
 }
 
 /// The fastest of `reps` timings of one call, in microseconds.
-fn best_us(g: &Grasp, reps: usize) -> f64 {
+fn best_us(cones: &[FrictionCone], reps: usize) -> f64 {
     (0..reps)
         .map(|_| {
             let t = Instant::now();
-            black_box(forceclosure::is_force_closure(black_box(g)));
+            black_box(forceclosure::is_force_closure_cones(black_box(cones)));
             t.elapsed().as_secs_f64() * 1e6
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// Timings of the grasps that miss the `f64` filter, one call at a time.
+struct FallbackTimes {
+    grasps: usize,
+    /// Microseconds, sorted, of the grasps that missed the filter.
+    times: Vec<f64>,
+    /// Which grasp (index into the measured sequence) was slowest.
+    slowest: Option<usize>,
+    /// Big-integer evaluations in one call of each grasp, summed.
+    big: u64,
+}
+
+impl FallbackTimes {
+    fn measure<'a>(grasps: impl Iterator<Item = &'a [FrictionCone]>) -> FallbackTimes {
+        let (mut n, mut big) = (0, 0);
+        let mut timed: Vec<(f64, usize, &[FrictionCone])> = Vec::new();
+        for (i, cones) in grasps.enumerate() {
+            n += 1;
+            let (misses, bigs) = (predicates::filter_misses(), predicates::exact_evaluations());
+            forceclosure::is_force_closure_cones(cones);
+            big += predicates::exact_evaluations() - bigs;
+            if predicates::filter_misses() > misses {
+                timed.push((best_us(cones, 3), i, cones));
+            }
+        }
+        // A single slow timing is as likely an interrupt as a slow grasp: time the slowest
+        // percent again, best of twenty.
+        timed.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let again = (timed.len() / 100).max(20).min(timed.len());
+        let start = timed.len() - again;
+        for (t, _, cones) in &mut timed[start..] {
+            *t = best_us(cones, 20);
+        }
+        timed.sort_by(|a, b| a.0.total_cmp(&b.0));
+        FallbackTimes {
+            grasps: n,
+            times: timed.iter().map(|t| t.0).collect(),
+            slowest: timed.last().map(|t| t.1),
+            big,
+        }
+    }
+
+    fn quantile(&self, q: f64) -> f64 {
+        let at = ((self.times.len() as f64 - 1.0) * q).round() as usize;
+        self.times.get(at).copied().unwrap_or(0.0)
+    }
+
+    /// One line of figures; `name` says which grasp was slowest.
+    fn summary(&self, name: impl Fn(usize) -> String) -> String {
+        format!(
+            "{} miss the f64 filter: median {:.1} us, p99 {:.1} us, slowest {:.1} us{}; {} big-integer evaluations",
+            self.times.len(),
+            self.quantile(0.5),
+            self.quantile(0.99),
+            self.quantile(1.0),
+            self.slowest.map_or(String::new(), |i| format!(" ({})", name(i))),
+            self.big
+        )
+    }
+}
+
+/// A grasp read from a file, with its id.
+type NamedCones = (String, Vec<FrictionCone>);
+
+/// The valid grasps of a file `check` can read, and how many rows were not valid grasps.
+fn read_cones(path: &str) -> Result<(Vec<NamedCones>, usize)> {
+    use anyhow::Context as _;
+    let format = crate::input::Format::from_path(path).unwrap_or(crate::input::Format::Csv);
+    let file = std::fs::File::open(path).with_context(|| format!("cannot open {path}"))?;
+    let mut records = crate::input::Records::new(file, format)?;
+    let (mut items, mut skipped) = (Vec::new(), 0);
+    while let Some(r) = records.next_record()? {
+        match r.cones {
+            Ok(cones) => items.push((r.id, cones)),
+            Err(_) => skipped += 1,
+        }
+    }
+    Ok((items, skipped))
 }
 
 fn checksum(v: impl Iterator<Item = bool>) -> u64 {
@@ -69,7 +148,7 @@ fn checksum(v: impl Iterator<Item = bool>) -> u64 {
 
 /// Generates `n` grasps from `seed`, times every method, prints text or one JSON object,
 /// and fails if the exact methods disagree.
-pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
+pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     if n == 0 {
         bail!("--grasps must be at least 1");
     }
@@ -123,33 +202,14 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
         .iter()
         .all(|g| forceclosure::is_force_closure(g) == reference::salisbury_roth(g.cones()));
     let agree = agree && hard_agree;
-    let big_before = predicates::exact_evaluations();
-    let mut hard_us: Vec<(f64, &Grasp)> = hard
-        .iter()
-        .filter_map(|g| {
-            let before = predicates::filter_misses();
-            let t = best_us(g, 3);
-            (predicates::filter_misses() > before).then_some((t, g))
+    let hard = FallbackTimes::measure(hard.iter().map(|g| g.cones().as_slice()));
+    let data = data
+        .map(|path| {
+            let (items, skipped) = read_cones(path)?;
+            let times = FallbackTimes::measure(items.iter().map(|(_, c)| c.as_slice()));
+            anyhow::Ok((path, items, skipped, times))
         })
-        .collect();
-    // Three timings a grasp: a third of the big-integer evaluations is one call each.
-    let hard_big = (predicates::exact_evaluations() - big_before) / 3;
-    // A single slow timing is as likely an interrupt as a slow grasp: time the slowest
-    // percent again, best of twenty.
-    hard_us.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let again = (hard_us.len() / 100).max(20).min(hard_us.len());
-    let start = hard_us.len() - again;
-    for (t, g) in &mut hard_us[start..] {
-        *t = best_us(g, 20);
-    }
-    let mut hard_us: Vec<f64> = hard_us.into_iter().map(|(t, _)| t).collect();
-    hard_us.sort_by(f64::total_cmp);
-    let quantile = |q: f64| {
-        hard_us
-            .get(((hard_us.len() as f64 - 1.0) * q).round() as usize)
-            .copied()
-            .unwrap_or(0.0)
-    };
+        .transpose()?;
     // The minimal friction coefficient and the quality measures, on a few grasps.
     let few = &grasps[..n.min(1000)];
     let t = Instant::now();
@@ -209,14 +269,18 @@ pub fn run(n: usize, seed: u64, json: bool) -> Result<()> {
             out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
         writeln!(
             out,
-            "  hard cases      {:>10}   grasps (the reference's first grasps on integer grids, and with mu times 2^-1070); {} miss the f64 filter: median {:.1} us, p99 {:.1} us, slowest {:.1} us; {} big-integer evaluations",
-            hard.len(),
-            hard_us.len(),
-            quantile(0.5),
-            quantile(0.99),
-            quantile(1.0),
-            hard_big
+            "  hard cases      {:>10}   grasps (the reference's first grasps on integer grids, and with mu times 2^-1070); {}",
+            hard.grasps,
+            hard.summary(|i| format!("hard case {i}"))
         )?;
+        if let Some((path, items, skipped, times)) = &data {
+            writeln!(
+                out,
+                "  {path}: {} grasps ({skipped} rows skipped as invalid); {}",
+                times.grasps,
+                times.summary(|i| items[i].0.clone())
+            )?;
+        }
         writeln!(
             out,
             "  verdicts agree  {agree:>10}   (random and hard cases against the reference)"

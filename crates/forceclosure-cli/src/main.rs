@@ -64,6 +64,10 @@ struct BenchArgs {
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
+    /// Also time, one call at a time, the grasps of FILE (CSV or JSON Lines, as `check`
+    /// reads them) whose signs the f64 filter cannot decide.
+    #[arg(long, value_name = "FILE", conflicts_with = "json")]
+    data: Option<String>,
 }
 
 /// One grasp: from flags, or by id from a file.
@@ -172,7 +176,7 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Check(a) => check(a),
-        Command::Bench(a) => bench::run(a.grasps, a.seed, a.json),
+        Command::Bench(a) => bench::run(a.grasps, a.seed, a.json, a.data.as_deref()),
         Command::Sample(a) => match a.output.as_deref() {
             None | Some("-") => {
                 bench::sample(a.grasps, a.seed, BufWriter::new(io::stdout().lock()))

@@ -440,3 +440,64 @@ fn quality_columns_are_zero_exactly_when_the_reference_says_not_force_closure() 
         assert!(first[key].as_f64().is_some(), "{key} in {first}");
     }
 }
+
+#[test]
+fn bench_prints_the_issue_keys_and_times_a_file() {
+    let json: serde_json::Value = serde_json::from_str(&stdout_of(
+        bin().args(["bench", "--grasps", "300", "--seed", "5", "--json"]),
+    ))
+    .expect("one JSON object");
+    let mut keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    keys.sort_unstable();
+    assert_eq!(
+        keys,
+        [
+            "agree",
+            "batch_parallel_ns",
+            "dual_over_floor",
+            "dual_plane_ns",
+            "fallback_rate",
+            "float_floor_ns",
+            "grasps",
+            "hull_over_dual",
+            "wrench_hull_ns"
+        ]
+    );
+    assert_eq!(json["agree"], true);
+    assert_eq!(json["grasps"], 300);
+    assert!(json["dual_plane_ns"].as_f64().unwrap() > 0.0);
+
+    // With a file: one line on its grasps, the invalid rows counted, not dropped.
+    let mut bad = std::fs::read_to_string(EXAMPLES).unwrap();
+    bad.push_str("broken,0.5,1,2,3\n");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("with-bad-row.csv");
+    std::fs::write(&path, bad).unwrap();
+    let text = stdout_of(
+        bin()
+            .args(["bench", "--grasps", "200", "--data"])
+            .arg(&path),
+    );
+    let line = text
+        .lines()
+        .find(|l| l.contains("with-bad-row.csv"))
+        .expect("a line for the file");
+    // The examples hold one invalid row (a zero normal) already.
+    assert!(
+        line.contains(": 11 grasps (2 rows skipped as invalid)"),
+        "{line}"
+    );
+    assert!(line.contains("miss the f64 filter"), "{line}");
+    assert!(text.contains("verdicts agree        true"), "{text}");
+    // --data reports in text only: the JSON keys are fixed.
+    bin()
+        .args(["bench", "--json", "--data"])
+        .arg(&path)
+        .assert()
+        .failure();
+}
