@@ -624,7 +624,10 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
         v[2 * i..2 * i + 2].copy_from_slice(&edges);
         magnitude[i] = m;
     }
-    let largest = |k: usize| magnitude.iter().fold(0.0f64, |l, m| l.max(m[k]));
+    // Plain comparisons: every magnitude is finite here, so `f64::max`'s NaN handling
+    // would only cost instructions.
+    let max = |a: f64, b: f64| if a > b { a } else { b };
+    let largest = |k: usize| max(max(magnitude[0][k], magnitude[1][k]), magnitude[2][k]);
     let static_bound = 80.0 * filter::threshold(0) * largest(0) * largest(1) * largest(2);
     let (mut positive, mut certain) = (0u32, true);
     let mut record = |bit: u32, value: f64, bound: f64| {
