@@ -133,7 +133,7 @@ fn read_cones(path: &str) -> Result<(Vec<NamedCones>, usize)> {
     let (mut items, mut skipped) = (Vec::new(), 0);
     while let Some(r) = records.next_record()? {
         match r.cones {
-            Ok(cones) => items.push((r.id, cones)),
+            Ok(cones) => items.push((r.id.to_string(), cones.to_vec())),
             Err(_) => skipped += 1,
         }
     }

@@ -42,7 +42,7 @@ pub struct Extras {
 /// One output row.
 pub struct Verdict {
     /// The grasp's id.
-    pub id: String,
+    pub id: crate::input::Id,
     /// Force closure, or the error message of a bad row.
     pub outcome: Result<bool, String>,
     /// The minimal friction coefficient, when asked for and the row is valid.
@@ -181,9 +181,14 @@ impl<W: Write> VerdictWriter<W> {
                         None => extra.extend([String::new(), String::new(), String::new()]),
                     }
                 }
-                let mut row = vec![v.id.as_str(), fc, msg];
-                row.extend(extra.iter().map(String::as_str));
-                w.write_record(&row)?;
+                // At most eight columns: on the stack, no allocation a row.
+                let mut row = [""; 8];
+                let n = 3 + extra.len();
+                row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
+                for (cell, x) in row[3..n].iter_mut().zip(&extra) {
+                    *cell = x;
+                }
+                w.write_record(&row[..n])?;
             }
             (_, _, Some(w)) => {
                 let mut obj = match &v.outcome {

@@ -31,13 +31,19 @@ impl Format {
     }
 }
 
+/// A grasp's cones: three (the common case) without a heap allocation.
+pub type Cones = smallvec::SmallVec<[FrictionCone; 3]>;
+
+/// A grasp's id: short ids (up to 23 bytes) without a heap allocation.
+pub type Id = smol_str::SmolStr;
+
 /// One grasp as read: its id, and the cones or what is wrong (naming the line).
 #[derive(Debug)]
 pub struct Record {
     /// The `id` column or field, or `line-N` when there is none.
-    pub id: String,
+    pub id: Id,
     /// The validated cones, or what is wrong, naming the line and the field.
-    pub cones: Result<Vec<FrictionCone>, String>,
+    pub cones: Result<Cones, String>,
 }
 
 /// Why a field is not a number.
@@ -106,14 +112,14 @@ pub fn number_message(line: u64, field: &str, text: &[u8], e: NumberError) -> St
 
 /// Validates contacts given as `[x, y, nx, ny]` with their friction coefficients; `mus`
 /// holds one shared value or one per contact.
-pub fn validate(contacts: &[[f64; 4]], mus: &[f64]) -> Result<Vec<FrictionCone>, InputError> {
+pub fn validate(contacts: &[[f64; 4]], mus: &[f64]) -> Result<Cones, InputError> {
     let shared = mus.len() == 1;
     let shared_friction = if shared {
         Some(Friction::new(mus[0]))
     } else {
         None
     };
-    let mut cones = Vec::with_capacity(contacts.len());
+    let mut cones = Cones::with_capacity(contacts.len());
     for (i, &[x, y, nx, ny]) in contacts.iter().enumerate() {
         let contact = Contact::new([x, y], [nx, ny]).map_err(|e| e.for_contact(i + 1))?;
         let friction = match &shared_friction {
@@ -190,8 +196,8 @@ impl CsvLayout {
         let id = self
             .id
             .and_then(|i| rec.get(i))
-            .map(|b| String::from_utf8_lossy(b).into_owned())
-            .unwrap_or_else(|| format!("line-{line}"));
+            .map(|b| Id::new(String::from_utf8_lossy(b)))
+            .unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"));
         let cones = (|| {
             if rec.len() != self.width {
                 return Err(format!(
@@ -434,7 +440,7 @@ impl<R: Read> Records<R> {
                         // A malformed record (such as invalid UTF-8): an error row, and on.
                         let line = lines.line_of(e.position().map_or(at, |p| p.byte()));
                         Ok(Some(Record {
-                            id: format!("line-{line}"),
+                            id: smol_str::format_smolstr!("line-{line}"),
                             cones: Err(format!("line {line}: {}", csv_error_text(&e))),
                         }))
                     }
@@ -451,7 +457,7 @@ impl<R: Read> Records<R> {
                 *line += 1;
                 let Ok(text) = String::from_utf8(bytes) else {
                     return Ok(Some(Record {
-                        id: format!("line-{line}"),
+                        id: smol_str::format_smolstr!("line-{line}"),
                         cones: Err(format!("line {line}: not valid UTF-8")),
                     }));
                 };
@@ -753,7 +759,7 @@ fn parse_jsonl_piece(piece: &[u8], first: u64) -> Vec<Record> {
     for (line, bytes) in (first..).zip(piece.split(|&b| b == b'\n')) {
         match std::str::from_utf8(bytes) {
             Err(_) => out.push(Record {
-                id: format!("line-{line}"),
+                id: smol_str::format_smolstr!("line-{line}"),
                 cones: Err(format!("line {line}: not valid UTF-8")),
             }),
             Ok(text) if !text.trim().is_empty() => out.push(json_record(text.trim(), line)),
@@ -831,20 +837,20 @@ fn json_number(v: &serde_json::Value, what: &str, line: u64) -> Result<f64, Stri
 
 fn json_record(text: &str, line: u64) -> Record {
     let value: Result<serde_json::Value, _> = serde_json::from_str(text);
-    let fallback_id = format!("line-{line}");
+    let fallback_id = || smol_str::format_smolstr!("line-{line}");
     let value = match value {
         Ok(v) => v,
         Err(e) => {
             return Record {
-                id: fallback_id,
+                id: fallback_id(),
                 cones: Err(format!("line {line}: not valid JSON: {e}")),
             }
         }
     };
     let id = match value.get("id") {
-        Some(serde_json::Value::String(s)) => s.clone(),
-        Some(serde_json::Value::Number(n)) => n.to_string(),
-        _ => fallback_id,
+        Some(serde_json::Value::String(s)) => Id::new(s),
+        Some(serde_json::Value::Number(n)) => smol_str::format_smolstr!("{n}"),
+        _ => fallback_id(),
     };
     let cones = (|| {
         let contacts = value

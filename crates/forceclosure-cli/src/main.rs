@@ -321,7 +321,9 @@ fn flag_grasp(g: &GraspArgs) -> Result<Vec<FrictionCone>> {
         .enumerate()
         .map(|(i, c)| input::parse_contact_flag(c).map_err(|e| anyhow!("--contact {}: {e}", i + 1)))
         .collect::<Result<_>>()?;
-    input::validate(&contacts, &[mu]).map_err(|e| anyhow!("{e}"))
+    input::validate(&contacts, &[mu])
+        .map(|c| c.to_vec())
+        .map_err(|e| anyhow!("{e}"))
 }
 
 /// The grasp named by flags, or by `--id` in a file.
@@ -334,9 +336,9 @@ fn one_grasp(
         let (reader, _) = open_input(file)?;
         let mut records = input::Records::new(reader, input_format(file, fmt, None))?;
         while let Some(r) = records.next_record()? {
-            if &r.id == id {
+            if r.id == id {
                 let cones = r.cones.map_err(|e| anyhow!("grasp {id}: {e}"))?;
-                return Ok((Some(id.clone()), cones));
+                return Ok((Some(id.clone()), cones.to_vec()));
             }
         }
         bail!("no grasp with id {id:?} in {}", file.unwrap_or("stdin"));

@@ -41,8 +41,8 @@ fn file(rows: usize, quote_at: Option<usize>, seed: u64) -> Vec<u8> {
 
 fn key(r: &Record) -> (String, Result<usize, String>) {
     (
-        r.id.clone(),
-        r.cones.as_ref().map(Vec::len).map_err(Clone::clone),
+        r.id.to_string(),
+        r.cones.as_ref().map(|c| c.len()).map_err(Clone::clone),
     )
 }
 
