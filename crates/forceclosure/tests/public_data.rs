@@ -14,6 +14,7 @@ struct ClassCount {
     true_: usize,
     false_: usize,
     error: usize,
+    missed_filter: usize,
     needed_exact: usize,
 }
 
@@ -33,8 +34,12 @@ fn public_data_set_agrees_row_by_row() {
         let verdict = match Grasp::from_values(row.mu, row.contacts) {
             Err(_) => "error",
             Ok(g) => {
-                let before = predicates::exact_evaluations();
+                let (misses, before) =
+                    (predicates::filter_misses(), predicates::exact_evaluations());
                 let fc = is_force_closure(&g);
+                if predicates::filter_misses() > misses {
+                    count.missed_filter += 1;
+                }
                 if predicates::exact_evaluations() > before {
                     count.needed_exact += 1;
                 }
@@ -74,14 +79,18 @@ fn public_data_set_agrees_row_by_row() {
             ));
         }
     }
-    println!("class            rows   true  false  error  needed-exact");
+    // missed-filter: a sign the f64 filter could not decide (any exact stage then did);
+    // big-integers: one of them needed the last stage.
+    println!("class            rows   true  false  error  missed-filter  big-integers");
     for (class, c) in &per_class {
         println!(
-            "{class:<15} {:>5} {:>6} {:>6} {:>6}  {:>5} ({:.4})",
+            "{class:<15} {:>5} {:>6} {:>6} {:>6}  {:>5} ({:.4})  {:>5} ({:.4})",
             c.rows,
             c.true_,
             c.false_,
             c.error,
+            c.missed_filter,
+            c.missed_filter as f64 / c.rows as f64,
             c.needed_exact,
             c.needed_exact as f64 / c.rows as f64
         );
