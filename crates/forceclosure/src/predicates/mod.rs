@@ -251,10 +251,18 @@ fn wrench_det<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
 #[inline]
 fn wrench_det_about_first<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
     let o = a.cone.contact().point();
-    let ea = edge::<T>(a);
-    let ab = cross2(&ea, &edge::<T>(b));
-    let ac = cross2(&ea, &edge::<T>(c));
-    moment::<T>(c, o).mul(&ab).sub(&moment::<T>(b, o).mul(&ac))
+    let [ea, eb, ec] = [a, b, c].map(edge::<T>);
+    // The moments as in `moment`, sharing the edges.
+    let about_o = |k: ConeEdge<'_>, e: &[T; 2]| {
+        let p = k.cone.contact().point();
+        let r = [
+            T::leaf(p.x).sub(&T::leaf(o.x)),
+            T::leaf(p.y).sub(&T::leaf(o.y)),
+        ];
+        cross2(&r, e)
+    };
+    let (tb, tc) = (about_o(b, &eb), about_o(c, &ec));
+    tc.mul(&cross2(&ea, &eb)).sub(&tb.mul(&cross2(&ea, &ec)))
 }
 
 /// The dual point of `e` about `o` is `(ey, -ex) / tau`; this is the numerator of the
