@@ -122,7 +122,7 @@ impl FallbackTimes {
 }
 
 /// A grasp read from a file, with its id.
-type NamedCones = (String, Vec<FrictionCone>);
+type NamedCones = (crate::input::Id, crate::input::Cones);
 
 /// The valid grasps of a file `check` can read, and how many rows were not valid grasps.
 fn read_cones(path: &str) -> Result<(Vec<NamedCones>, usize)> {
@@ -133,7 +133,7 @@ fn read_cones(path: &str) -> Result<(Vec<NamedCones>, usize)> {
     let (mut items, mut skipped) = (Vec::new(), 0);
     while let Some(r) = records.next_record()? {
         match r.cones {
-            Ok(cones) => items.push((r.id.to_string(), cones.to_vec())),
+            Ok(cones) => items.push((r.id, cones)),
             Err(_) => skipped += 1,
         }
     }
@@ -278,7 +278,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 out,
                 "  {path}: {} grasps ({skipped} rows skipped as invalid); {}",
                 times.grasps,
-                times.summary(|i| items[i].0.clone())
+                times.summary(|i| items[i].0.to_string())
             )?;
         }
         writeln!(

@@ -9,7 +9,6 @@ use forceclosure_cli::{bench, check, explain, input, plot};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
-use forceclosure::FrictionCone;
 use forceclosure_cli::input::Format;
 use std::fs::File;
 use std::io::{self, BufWriter, Read, Write};
@@ -309,7 +308,7 @@ fn check(a: CheckArgs) -> Result<()> {
     Ok(())
 }
 
-fn flag_grasp(g: &GraspArgs) -> Result<Vec<FrictionCone>> {
+fn flag_grasp(g: &GraspArgs) -> Result<input::Cones> {
     let mu =
         g.mu.ok_or_else(|| anyhow!("--mu is required with --contact"))?;
     if g.contacts.is_empty() {
@@ -321,9 +320,7 @@ fn flag_grasp(g: &GraspArgs) -> Result<Vec<FrictionCone>> {
         .enumerate()
         .map(|(i, c)| input::parse_contact_flag(c).map_err(|e| anyhow!("--contact {}: {e}", i + 1)))
         .collect::<Result<_>>()?;
-    input::validate(&contacts, &[mu])
-        .map(|c| c.to_vec())
-        .map_err(|e| anyhow!("{e}"))
+    input::validate(&contacts, &[mu]).map_err(|e| anyhow!("{e}"))
 }
 
 /// The grasp named by flags, or by `--id` in a file.
@@ -331,14 +328,14 @@ fn one_grasp(
     file: Option<&str>,
     g: &GraspArgs,
     fmt: Option<Format>,
-) -> Result<(Option<String>, Vec<FrictionCone>)> {
+) -> Result<(Option<String>, input::Cones)> {
     if let Some(id) = &g.id {
         let (reader, _) = open_input(file)?;
         let mut records = input::Records::new(reader, input_format(file, fmt, None))?;
         while let Some(r) = records.next_record()? {
             if r.id == id {
                 let cones = r.cones.map_err(|e| anyhow!("grasp {id}: {e}"))?;
-                return Ok((Some(id.clone()), cones.to_vec()));
+                return Ok((Some(id.clone()), cones));
             }
         }
         bail!("no grasp with id {id:?} in {}", file.unwrap_or("stdin"));
