@@ -21,6 +21,7 @@
 
 use super::filter::{Bounded, Unrounded};
 use super::{Ring, Sign};
+use arrayvec::ArrayVec;
 
 /// Most distinct powers of `B = 2^128` one value may hold. A degree-10 polynomial of
 /// leaves in two scales (normals and a tiny `mu`) needs five.
@@ -78,13 +79,12 @@ impl Coefficient for Unrounded {
     }
 }
 
-/// `sum_j coefficients[j] * 2^(-128 powers[j])` over the first `len` terms, by increasing
-/// power (decreasing scale); see the module docs.
-#[derive(Clone, Copy, Debug)]
+/// `sum_j c_j 2^(-128 p_j)` over its terms `(p_j, c_j)`, by increasing power (decreasing
+/// scale); see the module docs. The terms live inline (`arrayvec`), so a value costs no
+/// allocation and an empty slot costs nothing to make.
+#[derive(Clone, Debug)]
 pub(crate) struct Wide<R> {
-    powers: [i32; MAX_TERMS],
-    coefficients: [R; MAX_TERMS],
-    len: usize,
+    terms: ArrayVec<(i32, R), MAX_TERMS>,
     /// A leaf was not finite or a result needed more than [`MAX_TERMS`] powers.
     failed: bool,
 }
@@ -112,9 +112,7 @@ impl<R: Coefficient> Wide<R> {
     #[inline]
     fn zero() -> Self {
         Wide {
-            powers: [0; MAX_TERMS],
-            coefficients: [R::leaf(0.0); MAX_TERMS],
-            len: 0,
+            terms: ArrayVec::new(),
             failed: false,
         }
     }
@@ -122,18 +120,18 @@ impl<R: Coefficient> Wide<R> {
     /// One term: the common case of leaves in the plain filter's range.
     #[inline]
     fn single(power: i32, c: R) -> Self {
-        Wide {
-            powers: [power; MAX_TERMS],
-            coefficients: [c; MAX_TERMS],
-            len: 1,
-            failed: false,
-        }
+        let mut w = Self::zero();
+        w.terms.push((power, c));
+        w
     }
 
     /// The power of a lone term, if this is one.
     #[inline]
     fn lone_power(&self) -> Option<i32> {
-        (self.len == 1 && !self.failed).then_some(self.powers[0])
+        match (self.terms.as_slice(), self.failed) {
+            ([(p, _)], false) => Some(*p),
+            _ => None,
+        }
     }
 
     fn failed() -> Self {
@@ -143,23 +141,10 @@ impl<R: Coefficient> Wide<R> {
         }
     }
 
-    fn terms(&self) -> impl Iterator<Item = (i32, R)> + '_ {
-        self.powers[..self.len]
-            .iter()
-            .copied()
-            .zip(self.coefficients[..self.len].iter().copied())
-    }
-
     /// Appends a term of a higher power than any so far; fails when full.
     #[inline]
     fn push(&mut self, power: i32, c: R) {
-        if self.len == MAX_TERMS {
-            self.failed = true;
-        } else {
-            self.powers[self.len] = power;
-            self.coefficients[self.len] = c;
-            self.len += 1;
-        }
+        self.failed |= self.terms.try_push((power, c)).is_err();
     }
 
     /// The merge of two sorted term lists, combining equal powers with `op`.
@@ -167,26 +152,23 @@ impl<R: Coefficient> Wide<R> {
     fn merge(&self, o: &Self, op: impl Fn(&R, &R) -> R, negate: impl Fn(&R) -> R) -> Self {
         match (self.lone_power(), o.lone_power()) {
             (Some(p), Some(q)) if p == q => {
-                return Self::single(p, op(&self.coefficients[0], &o.coefficients[0]));
+                return Self::single(p, op(&self.terms[0].1, &o.terms[0].1));
             }
             _ if self.failed || o.failed => return Self::failed(),
             _ => {}
         }
+        let (a, b) = (self.terms.as_slice(), o.terms.as_slice());
         let (mut i, mut k) = (0, 0);
         let mut out = Self::zero();
-        while i < self.len || k < o.len {
-            let (pa, pb) = (
-                self.powers[i.min(MAX_TERMS - 1)],
-                o.powers[k.min(MAX_TERMS - 1)],
-            );
-            if k == o.len || (i < self.len && pa < pb) {
-                out.push(pa, self.coefficients[i]);
+        while i < a.len() || k < b.len() {
+            if k == b.len() || (i < a.len() && a[i].0 < b[k].0) {
+                out.push(a[i].0, a[i].1);
                 i += 1;
-            } else if i == self.len || pb < pa {
-                out.push(pb, negate(&o.coefficients[k]));
+            } else if i == a.len() || b[k].0 < a[i].0 {
+                out.push(b[k].0, negate(&b[k].1));
                 k += 1;
             } else {
-                out.push(pa, op(&self.coefficients[i], &o.coefficients[k]));
+                out.push(a[i].0, op(&a[i].1, &b[k].1));
                 i += 1;
                 k += 1;
             }
@@ -197,11 +179,11 @@ impl<R: Coefficient> Wide<R> {
     /// The sign of the exact value, when the leading coefficient that is not exactly zero
     /// provably outweighs all later ones; `None` leaves it to big integers.
     pub(crate) fn sign(&self) -> Option<Sign> {
-        if self.failed || !self.terms().all(|(_, c)| c.usable()) {
+        if self.failed || !self.terms.iter().all(|(_, c)| c.usable()) {
             return None;
         }
-        let mut rest = self.terms().skip_while(|(_, c)| c.is_zero());
-        let Some((lead_power, lead)) = rest.next() else {
+        let mut rest = self.terms.iter().skip_while(|(_, c)| c.is_zero());
+        let Some(&(lead_power, lead)) = rest.next() else {
             return Some(Sign::Zero);
         };
         let (sign, low) = lead.sign_and_lower_bound()?;
@@ -257,9 +239,9 @@ impl<R: Coefficient> Ring for Wide<R> {
     }
 
     fn neg(&self) -> Self {
-        let mut out = *self;
-        for c in &mut out.coefficients[..out.len] {
-            *c = c.neg();
+        let mut out = self.clone();
+        for t in &mut out.terms {
+            t.1 = t.1.neg();
         }
         out
     }
@@ -267,42 +249,37 @@ impl<R: Coefficient> Ring for Wide<R> {
     #[inline]
     fn mul(&self, o: &Self) -> Self {
         if let (Some(p), Some(q)) = (self.lone_power(), o.lone_power()) {
-            return Self::single(p + q, self.coefficients[0].mul(&o.coefficients[0]));
+            return Self::single(p + q, self.terms[0].1.mul(&o.terms[0].1));
         }
         if self.failed || o.failed {
             return Self::failed();
         }
         // One term times many: the powers shift, their order stays.
         let scale = |one: &Self, many: &Self| {
-            let (p, c) = (one.powers[0], one.coefficients[0]);
-            let mut out = *many;
-            for k in 0..out.len {
-                out.powers[k] += p;
-                out.coefficients[k] = c.mul(&many.coefficients[k]);
+            let (p, c) = one.terms[0];
+            let mut out = Self::zero();
+            for &(q, d) in &many.terms {
+                out.terms.push((p + q, c.mul(&d)));
             }
             out
         };
-        if self.len == 1 {
-            return scale(self, o);
-        }
-        if o.len == 1 {
-            return scale(o, self);
+        match (self.terms.len(), o.terms.len()) {
+            (0, _) | (_, 0) => return Self::zero(),
+            (1, _) => return scale(self, o),
+            (_, 1) => return scale(o, self),
+            _ => {}
         }
         let mut out = Self::zero();
-        for (pa, a) in self.terms() {
-            for (pb, b) in o.terms() {
+        for &(pa, a) in &self.terms {
+            for &(pb, b) in &o.terms {
                 let (power, c) = (pa + pb, a.mul(&b));
-                let at = out.powers[..out.len].partition_point(|&p| p < power);
-                if at < out.len && out.powers[at] == power {
-                    out.coefficients[at] = out.coefficients[at].add(&c);
-                } else if out.len == MAX_TERMS {
+                let at = out.terms.partition_point(|t| t.0 < power);
+                if at < out.terms.len() && out.terms[at].0 == power {
+                    out.terms[at].1 = out.terms[at].1.add(&c);
+                } else if out.terms.is_full() {
                     return Self::failed();
                 } else {
-                    out.powers.copy_within(at..out.len, at + 1);
-                    out.coefficients.copy_within(at..out.len, at + 1);
-                    out.powers[at] = power;
-                    out.coefficients[at] = c;
-                    out.len += 1;
+                    out.terms.insert(at, (power, c));
                 }
             }
         }
@@ -329,8 +306,8 @@ mod tests {
             2f64.powi(-64),
         ] {
             let w = Wide::<Unrounded>::leaf(x);
-            assert_eq!(w.len, 1, "one term for {x}");
-            let (power, c) = (w.powers[0], w.coefficients[0]);
+            assert_eq!(w.terms.len(), 1, "one term for {x}");
+            let (power, c) = w.terms[0];
             let r = c.value();
             assert!(
                 (2f64.powi(-64)..2f64.powi(64)).contains(&r.abs()),
