@@ -192,7 +192,7 @@ impl<R: Coefficient> Wide<R> {
             tail += scaled_upper_bound(c.upper_bound(), BLOCK_BITS * (power - lead_power));
         }
         // The factor 2 covers the few roundings of `tail` (each term is already an upper
-        // bound; the sum of at most eight rounds by far less than a factor 2).
+        // bound; a sum of at most four rounds by far less than a factor 2).
         (low > 2.0 * tail).then_some(sign)
     }
 }
