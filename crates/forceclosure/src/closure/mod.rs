@@ -634,6 +634,14 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
     if let Some(positive) = predicates::three_finger_det_signs(cones) {
         return Some(every_line_has_both_sides(positive));
     }
+    three_fingers_beyond_the_kernel(cones)
+}
+
+/// [`three_fingers_filtered`] once the straight-line kernel could not certify every sign:
+/// rare, and kept out of line so that the kernel's caller stays small.
+#[cold]
+#[inline(never)]
+fn three_fingers_beyond_the_kernel(cones: &[FrictionCone; 3]) -> Option<bool> {
     let w = predicates::FilteredWrenches::new(cones)?;
     let mut moments = [Sign::Zero; 6];
     for (i, s) in moments.iter_mut().enumerate() {
