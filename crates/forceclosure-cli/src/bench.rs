@@ -11,6 +11,12 @@ use std::time::Instant;
 /// The reference is about a hundred times slower; it is timed on this many grasps at most.
 const REFERENCE_SUBSET: usize = 20_000;
 
+/// The median of some figures.
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
 /// Median of `rounds` timings of `f`, in nanoseconds per item.
 fn median_ns(rounds: usize, items: usize, mut f: impl FnMut() -> u64) -> (f64, u64) {
     let mut times = Vec::with_capacity(rounds);
@@ -155,20 +161,31 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     let grasps = forceclosure::sampling::random_grasps(n, seed);
     let subset = &grasps[..n.min(REFERENCE_SUBSET)];
 
-    let (dual_ns, dual_sum) = median_ns(5, n, || {
-        checksum(
+    // The test and its floor in alternating rounds, so that a busy spell of the machine
+    // weighs on both; the ratio is the median of the rounds' own ratios.
+    let (mut dual, mut floor, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    let mut dual_sum = 0;
+    for _ in 0..7 {
+        let (d, sum) = median_ns(1, n, || {
+            checksum(
+                grasps
+                    .iter()
+                    .map(|g| forceclosure::is_force_closure(black_box(g))),
+            )
+        });
+        let (f, _) = median_ns(1, n, || {
             grasps
                 .iter()
-                .map(|g| forceclosure::is_force_closure(black_box(g))),
-        )
-    });
-    let (floor_ns, _) = median_ns(5, n, || {
-        grasps
-            .iter()
-            .map(|g| float_floor(black_box(g)))
-            .sum::<f64>()
-            .to_bits()
-    });
+                .map(|g| float_floor(black_box(g)))
+                .sum::<f64>()
+                .to_bits()
+        });
+        dual_sum = sum;
+        ratios.push(d / f);
+        dual.push(d);
+        floor.push(f);
+    }
+    let (dual_ns, floor_ns, dual_over_floor) = (median(dual), median(floor), median(ratios));
     let (par_ns, par_sum) = median_ns(5, n, || {
         checksum(batch::par_is_force_closure_all(&grasps).into_iter())
     });
@@ -237,7 +254,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "wrench_hull_ns": hull_ns,
                 "float_floor_ns": floor_ns,
                 "batch_parallel_ns": par_ns,
-                "dual_over_floor": dual_ns / floor_ns,
+                "dual_over_floor": dual_over_floor,
                 "hull_over_dual": hull_ns / dual_ns,
                 "fallback_rate": fallback_rate,
                 "agree": agree,
@@ -263,7 +280,10 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             "  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads",
             rayon::current_num_threads()
         )?;
-        writeln!(out, "  dual / floor    {:>10.2}", dual_ns / floor_ns)?;
+        writeln!(
+            out,
+            "  dual / floor    {dual_over_floor:>10.2}   median of seven rounds' ratios (the two alternate)"
+        )?;
         writeln!(out, "  hull / dual     {:>10.1}", hull_ns / dual_ns)?;
         writeln!(
             out,"  exact fallback  {fallback_rate:>10.2e}   of grasps ({fallbacks}); slowest such call {:.1} us", slowest_ns / 1000.0)?;
