@@ -103,6 +103,8 @@ pub(crate) trait Ring: Sized {
 thread_local! {
     static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
     static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
+    /// Which wide filter to try first (see `exact_sign!`).
+    static UNROUNDED_FIRST: Cell<bool> = const { Cell::new(false) };
 }
 
 /// How many predicate evaluations on this thread the error-bounded `f64` filter could not
@@ -154,9 +156,24 @@ macro_rules! exact_sign {
             None => {
                 FILTER_MISSES.with(|c| c.set(c.get() + 1));
                 let decided = if filtered.is_poisoned() {
-                    $poly::<Wide<Bounded>>($($arg),*)
-                        .sign()
-                        .or_else(|| $poly::<Wide<filter::Unrounded>>($($arg),*).sign())
+                    // Whichever of the two decided last on this thread goes first: the
+                    // signs of one grasp tend to be alike (all cancelled zeros on integer
+                    // contacts, all plain signs on others), and either order is exact.
+                    let bounded = || $poly::<Wide<Bounded>>($($arg),*).sign();
+                    let unrounded = || $poly::<Wide<filter::Unrounded>>($($arg),*).sign();
+                    if UNROUNDED_FIRST.with(Cell::get) {
+                        unrounded().or_else(|| {
+                            let s = bounded();
+                            UNROUNDED_FIRST.with(|c| c.set(s.is_none()));
+                            s
+                        })
+                    } else {
+                        bounded().or_else(|| {
+                            let s = unrounded();
+                            UNROUNDED_FIRST.with(|c| c.set(s.is_some()));
+                            s
+                        })
+                    }
                 } else {
                     $poly::<filter::Unrounded>($($arg),*).exact_sign()
                 };
