@@ -6,11 +6,13 @@
 //! valgrind --tool=callgrind target/release/examples/instruction_counts generate
 //! valgrind --tool=callgrind target/release/examples/instruction_counts random
 //! valgrind --tool=callgrind target/release/examples/instruction_counts tiny-mu
+//! valgrind --tool=callgrind target/release/examples/instruction_counts hard-case
 //! ```
 //!
 //! `random` minus `generate`, over 100,000, is the cost of `is_force_closure` a random
 //! grasp; `tiny-mu` calls it 200 times on the public data set's slowest exact fallback
-//! (`pub-006436`: integer contacts, `mu = 1.5e-323`).
+//! (`pub-006436`: integer contacts, `mu = 1.5e-323`), `hard-case` on one of `forceclosure
+//! bench`'s slowest hard cases (a random grasp's contacts, `mu = 3.5e-323`).
 
 use forceclosure::{is_force_closure, Grasp};
 use std::hint::black_box;
@@ -39,7 +41,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let n = (0..200).filter(|_| is_force_closure(black_box(&g))).count();
             println!("force closure in {n} of 200 calls");
         }
-        _ => return Err("give generate, random or tiny-mu".into()),
+        Some("hard-case") => {
+            let g = Grasp::from_values(
+                3.5e-323,
+                [
+                    [
+                        -8.66958533236498,
+                        -4.055447377268027,
+                        -0.45047843333683574,
+                        0.24469155900498818,
+                    ],
+                    [
+                        9.890948986195749,
+                        3.8328479513535285,
+                        0.5074796959230549,
+                        -1.7080264274323878,
+                    ],
+                    [
+                        9.111413564801424,
+                        9.183179062244061,
+                        -2.7751192044542456,
+                        0.24678043497561244,
+                    ],
+                ],
+            )?;
+            let n = (0..200).filter(|_| is_force_closure(black_box(&g))).count();
+            println!("force closure in {n} of 200 calls");
+        }
+        _ => return Err("give generate, random, tiny-mu or hard-case".into()),
     }
     Ok(())
 }
