@@ -78,21 +78,10 @@ impl Bounded {
     /// The sign of the exact value, if the error bound certifies it.
     #[inline]
     pub(crate) fn certified_sign(self) -> Option<super::Sign> {
-        use super::Sign;
-        if self.roundings > MAX_CERTIFIED_ROUNDINGS || !self.magnitude.is_finite() {
+        if !self.is_certifiable() {
             return None;
         }
-        if self.magnitude == 0.0 {
-            return Some(Sign::Zero);
-        }
-        let bound = (self.roundings as f64 + 1.0) * U * self.magnitude;
-        if self.value > bound {
-            Some(Sign::Positive)
-        } else if self.value < -bound {
-            Some(Sign::Negative)
-        } else {
-            None
-        }
+        sign_if_certified(self.value, self.magnitude, threshold(self.roundings))
     }
 
     /// The computed value (rounded; meaningful only with its bound).

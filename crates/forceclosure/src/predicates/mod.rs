@@ -218,12 +218,18 @@ fn wrench<T: Ring>(e: ConeEdge<'_>) -> [T; 3] {
 /// Moment `(c - o) x e` of an edge about the point `o`: degree 3 in `c, n, mu`.
 #[inline]
 fn moment<T: Ring>(e: ConeEdge<'_>, o: Point) -> T {
+    moment_of_edge(e, &edge::<T>(e), o)
+}
+
+/// [`moment`] with the edge's direction already evaluated.
+#[inline]
+fn moment_of_edge<T: Ring>(e: ConeEdge<'_>, direction: &[T; 2], o: Point) -> T {
     let c = e.cone.contact().point();
     let r = [
         T::leaf(c.x).sub(&T::leaf(o.x)),
         T::leaf(c.y).sub(&T::leaf(o.y)),
     ];
-    cross2(&r, &edge::<T>(e))
+    cross2(&r, direction)
 }
 
 #[inline]
@@ -248,8 +254,10 @@ fn det3<T: Ring>(a: &[T; 3], b: &[T; 3], c: &[T; 3]) -> T {
 /// Primitive wrench `(ex, ey, (c - o) x e)` with its moment about `o`: degrees (2, 2, 3).
 #[inline]
 fn wrench_about<T: Ring>(e: ConeEdge<'_>, o: Point) -> [T; 3] {
-    let [ex, ey] = edge::<T>(e);
-    [ex, ey, moment::<T>(e, o)]
+    let direction = edge::<T>(e);
+    let tau = moment_of_edge(e, &direction, o);
+    let [ex, ey] = direction;
+    [ex, ey, tau]
 }
 
 /// `det[w_a; w_b; w_c]` of wrenches about the coordinate origin, by cofactors: the
@@ -269,16 +277,7 @@ fn wrench_det<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
 fn wrench_det_about_first<T: Ring>(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> T {
     let o = a.cone.contact().point();
     let [ea, eb, ec] = [a, b, c].map(edge::<T>);
-    // The moments as in `moment`, sharing the edges.
-    let about_o = |k: ConeEdge<'_>, e: &[T; 2]| {
-        let p = k.cone.contact().point();
-        let r = [
-            T::leaf(p.x).sub(&T::leaf(o.x)),
-            T::leaf(p.y).sub(&T::leaf(o.y)),
-        ];
-        cross2(&r, e)
-    };
-    let (tb, tc) = (about_o(b, &eb), about_o(c, &ec));
+    let (tb, tc) = (moment_of_edge(b, &eb, o), moment_of_edge(c, &ec, o));
     tc.mul(&cross2(&ea, &eb)).sub(&tb.mul(&cross2(&ea, &ec)))
 }
 
