@@ -639,14 +639,19 @@ impl<R: Read> CsvBlocks<R> {
         // slice's own (measured: about 260 instructions a row less).
         let unended = self.raw.is_some() && memchr::memchr(b'\n', &self.carry).is_none();
         if memchr::memchr(b'"', &self.carry).is_some() || unended {
-            // A quoted field may span lines: from here on, one sequential pass.
-            let rest =
-                std::io::Cursor::new(std::mem::take(&mut self.carry)).chain(Rest(self.raw.take()));
+            // A quoted field may span lines: from here on, one sequential pass. The csv
+            // crate drops a byte-order mark at the start of what it reads, as at a file's
+            // start; here that is data (the sequential reader keeps it), so the stream
+            // starts with a line end, an empty line the csv crate skips, counted in the
+            // first line number.
+            let mut carry = std::mem::take(&mut self.carry);
+            carry.insert(0, b'\n');
+            let rest = std::io::Cursor::new(carry).chain(Rest(self.raw.take()));
             self.sequential = Some(Records::csv_continuation(
                 rest,
                 layout.clone(),
                 header.clone(),
-                self.line,
+                self.line - 1,
             ));
             return self.next_block();
         }

@@ -104,6 +104,26 @@ fn regression_blank_lines_before_the_header() {
 /// JSON Lines with every kind of line the sequential reader meets: grasps, blank and
 /// CR-ended lines, bad JSON, non-UTF-8 bytes, missing fields, and a line longer than a
 /// block.
+#[test]
+fn regression_a_byte_order_mark_where_the_one_pass_takes_over() {
+    // Found by the readers fuzz target: a quote in the block sends the rest to one csv
+    // pass, which used to drop the BOM opening its first line (the sequential reader keeps
+    // it in the id), and the lines after it must keep their numbers.
+    let data = "id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\n\
+                \u{feff}bom,0.3,10,2,0,1,11,4,-1,-1,9,4,1,-1\n\
+                \"quoted\",0.3,10,2,0,1,11,4,-1,-1,9,4,1,-1\n\
+                short,1,2\n";
+    assert_eq!(compare(data.as_bytes()), 3);
+    let mut blocks = CsvBlocks::new(data.as_bytes()).unwrap();
+    let rows = blocks.next_block().unwrap().unwrap();
+    assert_eq!(rows[0].id, "\u{feff}bom");
+    assert!(
+        rows[2].cones.as_ref().unwrap_err().starts_with("line 4:"),
+        "{:?}",
+        rows[2].cones
+    );
+}
+
 fn jsonl_file(rows: usize, seed: u64) -> Vec<u8> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut out = Vec::new();
