@@ -681,8 +681,8 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
     let m2 = lanes(|l| bx[l] * cy[l] - by[l] * cx[l]);
     for a in 0..2 {
         let det = lanes(|l| ex[0][a] * m0[l] + ey[0][a] * m1[l] + et[0][a] * m2[l]);
-        for (l, v) in det.into_iter().enumerate() {
-            positive |= u32::from(v > 0.0) << MIXED_BITS[a][b_side[l]][c_side[l]];
+        positive |= positive_lanes(det) << (4 * a);
+        for v in det {
             certain &= v.abs() > static_bound;
         }
     }
@@ -698,10 +698,10 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
         let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
         let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
         let [mx, my, _] = magnitude[d];
+        let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
+        positive |= positive_lanes(v) << (8 + 4 * d);
         for l in 0..4 {
-            let v = ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]];
-            positive |= u32::from(v > 0.0) << PAIRED_BITS[about[l]][2 * d + side[l]];
-            certain &= v.abs() > factor * (rx[l].abs() * my + ry[l].abs() * mx);
+            certain &= v[l].abs() > factor * (rx[l].abs() * my + ry[l].abs() * mx);
         }
     }
     certain.then_some(positive)
@@ -713,58 +713,29 @@ fn lanes(f: impl Fn(usize) -> f64) -> [f64; 4] {
     [f(0), f(1), f(2), f(3)]
 }
 
-/// [`triple_bit`] of `(i, j, k)`, `i` in `0..2`, `j` in `2..4`, `k` in `4..6`.
-const MIXED_BITS: [[[u32; 2]; 2]; 2] = {
-    let mut t = [[[0; 2]; 2]; 2];
-    let mut i = 0;
-    while i < 2 {
-        let mut j = 0;
-        while j < 2 {
-            t[i][j] = [triple_bit(i, j + 2, 4), triple_bit(i, j + 2, 5)];
-            j += 1;
-        }
-        i += 1;
-    }
-    t
-};
+/// Bit `l` set when lane `l` is positive: the kernel's signs go into its result four at a
+/// time, in lane order (see [`triple_bit`]).
+#[inline(always)]
+fn positive_lanes(v: [f64; 4]) -> u32 {
+    u32::from(v[0] > 0.0)
+        | u32::from(v[1] > 0.0) << 1
+        | u32::from(v[2] > 0.0) << 2
+        | u32::from(v[3] > 0.0) << 3
+}
 
-/// [`triple_bit`] of the sorted `{2c, 2c + 1, k}`, for `k` an edge of another contact.
-const PAIRED_BITS: [[u32; 6]; 3] = {
-    let mut t = [[0; 6]; 3];
-    let mut c = 0;
-    while c < 3 {
-        let mut k = 0;
-        while k < 6 {
-            if k < 2 * c {
-                t[c][k] = triple_bit(k, 2 * c, 2 * c + 1);
-            } else if k > 2 * c + 1 {
-                t[c][k] = triple_bit(2 * c, 2 * c + 1, k);
-            }
-            k += 1;
-        }
-        c += 1;
-    }
-    t
-};
-
-/// The bit of triple `i < j < k` of six edges in [`three_finger_det_signs`]: the
-/// triples ordered by `(j, k)` lexicographically, then by `i` (so that each cross product
-/// `w_j x w_k` serves a run of consecutive bits), 0 for `(0, 1, 2)` to 19 for `(3, 4, 5)`.
+/// The bit of triple `i < j < k` of six edges (`2c`, `2c + 1` of contact `c`) in
+/// [`three_finger_det_signs`]: the kernel's lane order, so that each lane group of four
+/// fills four consecutive bits. Bits `0..8` are the mixed triples, `4 (i mod 2) + 2 (j mod 2)
+/// + (k mod 2)`; bits `8..20` the paired ones, `{2c, 2c + 1, e}` with `e` an edge of contact
+/// `d`, at `8 + 4 d + 2 [c = d + 2 mod 3] + (e mod 2)`.
 pub(crate) const fn triple_bit(i: usize, j: usize, k: usize) -> u32 {
-    let mut t = 0;
-    let mut b = 1;
-    while b < 5 {
-        let mut c = b + 1;
-        while c < 6 {
-            if b == j && c == k {
-                return (t + i) as u32;
-            }
-            t += b;
-            c += 1;
-        }
-        b += 1;
+    let (ci, cj, ck) = (i / 2, j / 2, k / 2);
+    if ci != cj && cj != ck {
+        return (4 * (i % 2) + 2 * (j % 2) + k % 2) as u32;
     }
-    t as u32
+    let (c, e) = if ci == cj { (ci, k) } else { (cj, i) };
+    let d = e / 2;
+    (8 + 4 * d + 2 * (c == (d + 2) % 3) as usize + e % 2) as u32
 }
 
 /// Rounding counts of the d-finger filter, whose moments are taken about a reference
@@ -1100,7 +1071,7 @@ mod tests {
             }
         }
         assert_eq!(seen, (1 << 20) - 1);
-        assert_eq!((triple_bit(0, 1, 2), triple_bit(3, 4, 5)), (0, 19));
+        assert_eq!((triple_bit(0, 2, 4), triple_bit(1, 3, 5)), (0, 7));
     }
 
     #[test]
