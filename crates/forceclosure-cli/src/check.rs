@@ -4,7 +4,6 @@ use crate::input::{contacts_of, CsvBlocks, Format, JsonlBlocks, Record};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
-use rayon::prelude::*;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
 
@@ -254,9 +253,6 @@ fn decide_and_format(
     Ok((w.into_inner()?, summary))
 }
 
-/// Records per task: enough to amortise a task, few enough to spread a block over threads.
-const ROWS_PER_TASK: usize = 1024;
-
 /// Where the records come from: blocks of CSV or JSON Lines, parsed on all threads.
 enum Chunks<R: Read> {
     Csv(Box<CsvBlocks<R>>),
@@ -264,10 +260,13 @@ enum Chunks<R: Read> {
 }
 
 impl<R: Read> Chunks<R> {
-    fn next_chunk(&mut self) -> Result<Option<Vec<Record>>> {
+    fn next_parts<T: Send>(
+        &mut self,
+        work: impl Fn(Vec<Record>) -> T + Sync,
+    ) -> Result<Option<Vec<T>>> {
         match self {
-            Chunks::Csv(b) => b.next_block(),
-            Chunks::Jsonl(b) => b.next_block(),
+            Chunks::Csv(b) => b.next_parts(work),
+            Chunks::Jsonl(b) => b.next_parts(work),
         }
     }
 
@@ -317,12 +316,11 @@ pub fn run<R: Read, W: Write>(
     });
     let mut summary = Summary::default();
     let started = Instant::now();
-    while let Some(chunk) = source.next_chunk()? {
-        let parts: Vec<Result<(Vec<u8>, Summary)>> = chunk
-            .into_par_iter()
-            .chunks(ROWS_PER_TASK)
-            .map(|records| decide_and_format(records, out_format, extras))
-            .collect();
+    // Each part is parsed, decided and formatted in one task: the thread that writes only
+    // copies bytes.
+    while let Some(parts) =
+        source.next_parts(|records| decide_and_format(records, out_format, extras))?
+    {
         for part in parts {
             let (bytes, counts) = part?;
             out.write_all(&bytes).context("cannot write the output")?;

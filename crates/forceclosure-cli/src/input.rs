@@ -196,7 +196,10 @@ impl CsvLayout {
         let id = self
             .id
             .and_then(|i| rec.get(i))
-            .map(|b| Id::new(String::from_utf8_lossy(b)))
+            .map(|b| match std::str::from_utf8(b) {
+                Ok(text) => Id::new(text),
+                Err(_) => Id::new(String::from_utf8_lossy(b)),
+            })
             .unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"));
         let cones = (|| {
             if rec.len() != self.width {
@@ -607,6 +610,18 @@ impl<R: Read> CsvBlocks<R> {
 
     /// The records of the next block, in order; `None` at the end.
     pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
+        Ok(self.next_parts(|records| records)?.map(flatten))
+    }
+
+    /// `work` applied to the records of the next block part by part, on all threads, in
+    /// order; `None` at the end. A part is the records of one piece of the block (or a run
+    /// of [`ROWS_PER_TASK`] once reading is sequential), so that a piece is parsed and
+    /// worked on in one task, while its records are in cache, and no record moves between
+    /// threads.
+    pub fn next_parts<T: Send>(
+        &mut self,
+        work: impl Fn(Vec<Record>) -> T + Sync,
+    ) -> Result<Option<Vec<T>>> {
         if let Some(seq) = &mut self.sequential {
             let mut out = Vec::new();
             while out.len() < CHUNK_RECORDS {
@@ -615,7 +630,7 @@ impl<R: Read> CsvBlocks<R> {
                     None => break,
                 }
             }
-            return Ok((!out.is_empty()).then_some(out));
+            return Ok((!out.is_empty()).then(|| in_tasks(out, &work)));
         }
         let Some((layout, header)) = &self.layout else {
             return Ok(None);
@@ -653,7 +668,7 @@ impl<R: Read> CsvBlocks<R> {
                 header.clone(),
                 self.line - 1,
             ));
-            return self.next_block();
+            return self.next_parts(work);
         }
         let cut = if self.raw.is_none() {
             self.carry.len()
@@ -663,24 +678,49 @@ impl<R: Read> CsvBlocks<R> {
                 .rposition(|&b| b == b'\n')
                 .map_or(self.carry.len(), |i| i + 1)
         };
-        let block: Vec<u8> = self.carry.drain(..cut).collect();
+        let block = take_block(&mut self.carry, cut);
         self.consumed += cut as u64;
-        let (records, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
-            parse_piece(piece, first, layout, header)
+        let (parts, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
+            work(parse_piece(piece, first, layout, header))
         });
         self.line = next_line;
-        Ok(Some(records))
+        Ok(Some(parts))
     }
+}
+
+/// Records per task once records come one at a time (sequential CSV): enough to amortise
+/// a task, few enough to spread a chunk over threads.
+const ROWS_PER_TASK: usize = 1024;
+
+/// `work` on runs of [`ROWS_PER_TASK`] records, on all threads, in order.
+fn in_tasks<T: Send>(records: Vec<Record>, work: &(impl Fn(Vec<Record>) -> T + Sync)) -> Vec<T> {
+    records
+        .into_par_iter()
+        .chunks(ROWS_PER_TASK)
+        .map(work)
+        .collect()
+}
+
+/// The records of consecutive parts, in order.
+fn flatten(parts: Vec<Vec<Record>>) -> Vec<Record> {
+    parts.into_iter().flatten().collect()
+}
+
+/// The first `cut` bytes of `carry`, leaving the rest (the unfinished line after the cut) in
+/// `carry`: the block itself is not copied (collecting a drain copied it byte by byte).
+fn take_block(carry: &mut Vec<u8>, cut: usize) -> Vec<u8> {
+    let rest = carry.split_off(cut);
+    std::mem::replace(carry, rest)
 }
 
 /// The records of a block of whole lines starting at line `first_line`, parsed on all
 /// threads in pieces of about [`PIECE`] bytes cut after a `\n`; and the number of the line
 /// after the block.
-fn parse_in_pieces(
+fn parse_in_pieces<T: Send>(
     block: &[u8],
     first_line: u64,
-    parse: impl Fn(&[u8], u64) -> Vec<Record> + Sync,
-) -> (Vec<Record>, u64) {
+    parse: impl Fn(&[u8], u64) -> T + Sync,
+) -> (Vec<T>, u64) {
     let mut pieces = Vec::new();
     let (mut start, mut line) = (0usize, first_line);
     while start < block.len() {
@@ -694,11 +734,11 @@ fn parse_in_pieces(
         line += memchr::memchr_iter(b'\n', &block[start..end]).count() as u64;
         start = end;
     }
-    let parsed: Vec<Vec<Record>> = pieces
+    let parsed = pieces
         .par_iter()
         .map(|&(piece, first)| parse(piece, first))
         .collect();
-    (parsed.into_iter().flatten().collect(), line)
+    (parsed, line)
 }
 
 /// JSON Lines read in blocks of whole lines, each block's lines parsed on all threads:
@@ -729,6 +769,15 @@ impl<R: Read> JsonlBlocks<R> {
 
     /// The records of the next block, in order; `None` at the end.
     pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
+        Ok(self.next_parts(|records| records)?.map(flatten))
+    }
+
+    /// `work` applied to the records of the next block that holds any, piece by piece on
+    /// all threads, in order (as [`CsvBlocks::next_parts`]); `None` at the end.
+    pub fn next_parts<T: Send>(
+        &mut self,
+        work: impl Fn(Vec<Record>) -> T + Sync,
+    ) -> Result<Option<Vec<T>>> {
         loop {
             if self.carry.len() < BLOCK {
                 let want = BLOCK - self.carry.len();
@@ -747,12 +796,15 @@ impl<R: Read> JsonlBlocks<R> {
                     continue;
                 }
             };
-            let block: Vec<u8> = self.carry.drain(..cut).collect();
+            let block = take_block(&mut self.carry, cut);
             self.consumed += cut as u64;
-            let (records, next_line) = parse_in_pieces(&block, self.line, parse_jsonl_piece);
+            let (parts, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
+                let records = parse_jsonl_piece(piece, first);
+                (records.len(), work(records))
+            });
             self.line = next_line;
-            if !records.is_empty() {
-                return Ok(Some(records));
+            if parts.iter().any(|&(n, _)| n > 0) {
+                return Ok(Some(parts.into_iter().map(|(_, part)| part).collect()));
             }
         }
     }
