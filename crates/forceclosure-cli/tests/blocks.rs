@@ -193,3 +193,47 @@ fn jsonl_blocks_match_one_pass() {
         assert!(expected.iter().any(|(_, r)| r.is_err()) || rows == 0);
     }
 }
+
+/// Reads `data`, then fails.
+struct FailsAfter<'a>(&'a [u8]);
+
+impl std::io::Read for FailsAfter<'_> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        if self.0.is_empty() {
+            return Err(std::io::Error::other("the disk went away"));
+        }
+        let n = buf.len().min(self.0.len());
+        buf[..n].copy_from_slice(&self.0[..n]);
+        self.0 = &self.0[n..];
+        Ok(n)
+    }
+}
+
+#[test]
+fn a_read_error_comes_after_the_rows_read_before_it() {
+    // More than one 4 MiB block, so that the error meets the read of the second block,
+    // which overlaps the parsing of the first.
+    let data = file(30_000, None, 11);
+    assert!(data.len() > 5 << 20, "{}", data.len());
+    let mut seq = Records::new(data.as_slice(), Format::Csv).unwrap();
+    let mut all = Vec::new();
+    while let Some(r) = seq.next_record().unwrap() {
+        all.push(key(&r));
+    }
+    let mut blocks = CsvBlocks::new(FailsAfter(&data)).unwrap();
+    let mut got = Vec::new();
+    let error = loop {
+        match blocks.next_block() {
+            Ok(Some(b)) => got.extend(b.iter().map(key)),
+            Ok(None) => panic!("the input cannot end without its error"),
+            Err(e) => break e,
+        }
+    };
+    assert!(
+        format!("{error:#}").contains("the disk went away"),
+        "{error:#}"
+    );
+    // Every row of the first block came out, in order, before the error.
+    assert!(got.len() > 10_000, "{}", got.len());
+    assert_eq!(got, all[..got.len()]);
+}
