@@ -521,8 +521,6 @@ pub struct CsvBlocks<R: Read> {
     consumed: u64,
     layout: Option<(CsvLayout, csv::StringRecord)>,
     sequential: Option<Records<Resumed<R>>>,
-    /// A read error met while the previous block was parsed, for the next call.
-    failed: Option<anyhow::Error>,
 }
 
 /// The bytes already read, then the rest of the input.
@@ -584,7 +582,6 @@ impl<R: Read> CsvBlocks<R> {
                 consumed: 0,
                 layout: None,
                 sequential: Some(Records::new(all, Format::Csv)?),
-                failed: None,
             });
         }
         let mut reader = csv::ReaderBuilder::new()
@@ -600,7 +597,6 @@ impl<R: Read> CsvBlocks<R> {
             consumed,
             layout: Some(layout),
             sequential: None,
-            failed: None,
         })
     }
 
@@ -626,9 +622,6 @@ impl<R: Read> CsvBlocks<R> {
         &mut self,
         work: impl Fn(Vec<Record>) -> T + Sync,
     ) -> Result<Option<Vec<T>>> {
-        if let Some(e) = self.failed.take() {
-            return Err(e);
-        }
         if let Some(seq) = &mut self.sequential {
             let mut out = Vec::new();
             while out.len() < CHUNK_RECORDS {
@@ -687,39 +680,12 @@ impl<R: Read> CsvBlocks<R> {
         };
         let block = take_block(&mut self.carry, cut);
         self.consumed += cut as u64;
-        let (parts, next_line) = parse_while_reading(
-            &block,
-            self.line,
-            |piece, first| work(parse_piece(piece, first, layout, header)),
-            (&mut self.raw, &mut self.carry, &mut self.failed),
-        )?;
+        let (parts, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
+            work(parse_piece(piece, first, layout, header))
+        });
         self.line = next_line;
         Ok(Some(parts))
     }
-}
-
-/// [`parse_in_pieces`] on the thread pool while this thread reads the next block into
-/// `carry`: the input is still read on one thread, in order, but no longer while the
-/// workers wait. A read error is kept in `failed` for the next call to return, so that
-/// this block's rows are still written first, as without the overlap.
-fn parse_while_reading<R: Read, T: Send>(
-    block: &[u8],
-    first_line: u64,
-    parse: impl Fn(&[u8], u64) -> T + Sync,
-    (raw, carry, failed): (&mut Option<R>, &mut Vec<u8>, &mut Option<anyhow::Error>),
-) -> Result<(Vec<T>, u64)> {
-    let mut parsed = None;
-    rayon::in_place_scope(|s| {
-        let (parsed, parse) = (&mut parsed, &parse);
-        s.spawn(move |_| *parsed = Some(parse_in_pieces(block, first_line, parse)));
-        if carry.len() < BLOCK {
-            let want = BLOCK - carry.len();
-            if let Err(e) = fill(raw, carry, want) {
-                *failed = Some(e);
-            }
-        }
-    });
-    parsed.context("the parsing task did not run")
 }
 
 /// Records per task once records come one at a time (sequential CSV): enough to amortise
@@ -783,8 +749,6 @@ pub struct JsonlBlocks<R: Read> {
     carry: Vec<u8>,
     line: u64,
     consumed: u64,
-    /// A read error met while the previous block was parsed, for the next call.
-    failed: Option<anyhow::Error>,
 }
 
 impl<R: Read> JsonlBlocks<R> {
@@ -795,7 +759,6 @@ impl<R: Read> JsonlBlocks<R> {
             carry: Vec::new(),
             line: 1,
             consumed: 0,
-            failed: None,
         }
     }
 
@@ -815,9 +778,6 @@ impl<R: Read> JsonlBlocks<R> {
         &mut self,
         work: impl Fn(Vec<Record>) -> T + Sync,
     ) -> Result<Option<Vec<T>>> {
-        if let Some(e) = self.failed.take() {
-            return Err(e);
-        }
         loop {
             if self.carry.len() < BLOCK {
                 let want = BLOCK - self.carry.len();
@@ -838,15 +798,10 @@ impl<R: Read> JsonlBlocks<R> {
             };
             let block = take_block(&mut self.carry, cut);
             self.consumed += cut as u64;
-            let (parts, next_line) = parse_while_reading(
-                &block,
-                self.line,
-                |piece, first| {
-                    let records = parse_jsonl_piece(piece, first);
-                    (records.len(), work(records))
-                },
-                (&mut self.raw, &mut self.carry, &mut self.failed),
-            )?;
+            let (parts, next_line) = parse_in_pieces(&block, self.line, |piece, first| {
+                let records = parse_jsonl_piece(piece, first);
+                (records.len(), work(records))
+            });
             self.line = next_line;
             if parts.iter().any(|&(n, _)| n > 0) {
                 return Ok(Some(parts.into_iter().map(|(_, part)| part).collect()));

@@ -211,8 +211,7 @@ impl std::io::Read for FailsAfter<'_> {
 
 #[test]
 fn a_read_error_comes_after_the_rows_read_before_it() {
-    // More than one 4 MiB block, so that the error meets the read of the second block,
-    // which overlaps the parsing of the first.
+    // More than one 4 MiB block, so that the error meets the read of the second block.
     let data = file(30_000, None, 11);
     assert!(data.len() > 5 << 20, "{}", data.len());
     let mut seq = Records::new(data.as_slice(), Format::Csv).unwrap();
