@@ -615,7 +615,7 @@ impl<R: Read> CsvBlocks<R> {
 
     /// `work` applied to the records of the next block part by part, on all threads, in
     /// order; `None` at the end. A part is the records of one piece of the block (or a run
-    /// of [`ROWS_PER_TASK`] once reading is sequential), so that a piece is parsed and
+    /// of 1,024 rows once reading is sequential), so that a piece is parsed and
     /// worked on in one task, while its records are in cache, and no record moves between
     /// threads.
     pub fn next_parts<T: Send>(
