@@ -1,0 +1,63 @@
+//! `check`'s CSV rows are byte for byte what the csv crate writes for the same fields,
+//! whichever path formats them (rows that need no quoting skip the crate).
+
+use forceclosure_cli::check::{Verdict, VerdictWriter};
+use forceclosure_cli::input::Format;
+use proptest::prelude::*;
+
+fn text() -> impl Strategy<Value = String> {
+    proptest::collection::vec(
+        prop_oneof![
+            4 => proptest::char::range('a', 'z'),
+            1 => Just(','),
+            1 => Just('"'),
+            1 => Just('\r'),
+            1 => Just('\n'),
+            1 => Just(' '),
+            1 => Just('é'),
+            1 => Just('#'),
+        ],
+        0..12,
+    )
+    .prop_map(|c| c.into_iter().collect())
+}
+
+fn outcome() -> impl Strategy<Value = Result<bool, String>> {
+    prop_oneof![Just(Ok(true)), Just(Ok(false)), text().prop_map(Err)]
+}
+
+proptest! {
+    #[test]
+    fn csv_rows_are_what_the_csv_crate_writes(
+        rows in proptest::collection::vec((text(), outcome()), 0..20),
+        header in any::<bool>(),
+    ) {
+        let mut expected = csv::Writer::from_writer(Vec::new());
+        if header {
+            expected.write_record(["id", "force_closure", "message"]).unwrap();
+        }
+        let mut ours = if header {
+            VerdictWriter::new(Vec::new(), Format::Csv).unwrap()
+        } else {
+            VerdictWriter::rows_only(Vec::new(), Format::Csv, Default::default()).unwrap()
+        };
+        for (id, outcome) in rows {
+            let (fc, msg) = match &outcome {
+                Ok(true) => ("true", ""),
+                Ok(false) => ("false", ""),
+                Err(m) => ("error", m.as_str()),
+            };
+            expected.write_record([id.as_str(), fc, msg]).unwrap();
+            ours.write(&Verdict {
+                id: id.as_str().into(),
+                outcome,
+                min_mu: None,
+                quality: None,
+            })
+            .unwrap();
+        }
+        let expected = expected.into_inner().unwrap();
+        let got = ours.into_inner().unwrap();
+        prop_assert_eq!(String::from_utf8_lossy(&got), String::from_utf8_lossy(&expected));
+    }
+}
