@@ -537,6 +537,8 @@ impl<R: Read> Read for Rest<R> {
 
 fn fill<R: Read>(raw: &mut Option<R>, buf: &mut Vec<u8>, want: usize) -> Result<()> {
     let Some(r) = raw else { return Ok(()) };
+    // Room for the whole read at once: growing by doubling would copy the block again.
+    buf.reserve(want);
     let got = r
         .take(want as u64)
         .read_to_end(buf)
