@@ -503,8 +503,8 @@ const LONGEST_LINE: usize = 4 * BLOCK;
 const CHUNK_RECORDS: usize = 1 << 14;
 /// Bytes read from the input at a time by [`CsvBlocks`].
 const BLOCK: usize = 1 << 22;
-/// Bytes a thread parses at a time (each piece builds a csv reader, which costs about as
-/// much as parsing a thousand rows).
+/// Bytes a task parses, decides and formats at a time: about 2,000 rows, enough to amortise
+/// a task (128 KiB pieces measured no different on two threads).
 const PIECE: usize = 1 << 19;
 
 /// CSV records in blocks, split and parsed on all threads, in input order.
