@@ -196,10 +196,7 @@ impl CsvLayout {
         let id = self
             .id
             .and_then(|i| rec.get(i))
-            .map(|b| match std::str::from_utf8(b) {
-                Ok(text) => Id::new(text),
-                Err(_) => Id::new(String::from_utf8_lossy(b)),
-            })
+            .map(|b| Id::new(String::from_utf8_lossy(b)))
             .unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"));
         let cones = (|| {
             if rec.len() != self.width {
