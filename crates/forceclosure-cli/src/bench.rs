@@ -26,8 +26,7 @@ fn median_ns(rounds: usize, items: usize, mut f: impl FnMut() -> u64) -> (f64, u
         check = black_box(f());
         times.push(t.elapsed().as_nanos() as f64 / items as f64);
     }
-    times.sort_by(f64::total_cmp);
-    (times[times.len() / 2], check)
+    (median(times), check)
 }
 
 /// The floor: the six primitive wrenches and the eight determinants that take one edge
