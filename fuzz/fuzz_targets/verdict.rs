@@ -1,8 +1,9 @@
 //! The force-closure test on arbitrary f64 bit patterns: invalid input is rejected with
-//! the right error; every valid grasp gets the reference's verdict and an exact witness.
+//! the right error; every valid grasp gets the reference's verdict and an exact witness,
+//! alone and from the batch API (which decides grasps in pairs).
 #![no_main]
 
-use forceclosure::{analyze, is_force_closure, reference, Grasp, InputError};
+use forceclosure::{analyze, batch, is_force_closure, reference, Grasp, InputError};
 use libfuzzer_sys::fuzz_target;
 
 fn values(data: &[u8]) -> [f64; 13] {
@@ -35,6 +36,14 @@ fuzz_target!(|data: &[u8]| {
         Ok(g) => {
             let fast = is_force_closure(&g);
             assert_eq!(fast, reference::salisbury_roth(g.cones()), "{g:?}");
+            // Paired with an ordinary force-closure grasp, on either side.
+            let partner = Grasp::from_values(
+                0.3,
+                [[10.0, 2.0, 0.0, 1.0], [11.0, 4.0, -1.0, -1.0], [9.0, 4.0, 1.0, -1.0]],
+            )
+            .unwrap();
+            assert_eq!(batch::is_force_closure_all(&[g, partner]), [fast, true], "{g:?}");
+            assert_eq!(batch::is_force_closure_all(&[partner, g]), [true, fast], "{g:?}");
             let a = analyze(&g);
             assert_eq!(a.force_closure, fast);
             reference::check_witness(g.cones(), &a).unwrap();

@@ -1,9 +1,22 @@
 //! Many grasps at once: in order, streamed, or on all cores.
 //!
 //! Each verdict is [`crate::is_force_closure`]'s, so batch results are exact and identical
-//! whatever the thread count.
+//! whatever the thread count. Grasps are taken two at a time: the three-finger kernel on
+//! two grasps side by side keeps every vector lane busy with useful work (see
+//! `predicates::pair`), while one grasp alone spends part of its time moving values
+//! between lanes.
 
+use crate::analysis::exact_sign_split;
+use crate::closure;
 use crate::contact::Grasp;
+
+/// The verdicts of two grasps: [`crate::is_force_closure`] of each.
+#[inline]
+fn verdict_pair(first: &Grasp, second: &Grasp) -> [bool; 2] {
+    let fast = closure::three_fingers_filtered_pair(first.cones(), second.cones());
+    let verdict = |g: &Grasp, v: Option<bool>| v.unwrap_or_else(|| exact_sign_split(g.cones()));
+    [verdict(first, fast[0]), verdict(second, fast[1])]
+}
 
 /// The verdicts for a slice of grasps, in order.
 ///
@@ -15,12 +28,44 @@ use crate::contact::Grasp;
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn is_force_closure_all(grasps: &[Grasp]) -> Vec<bool> {
-    verdicts(grasps.iter()).collect()
+    let mut out = Vec::with_capacity(grasps.len());
+    let pairs = grasps.chunks_exact(2);
+    let last = pairs.remainder().first();
+    for pair in pairs {
+        out.extend(verdict_pair(&pair[0], &pair[1]));
+    }
+    out.extend(last.map(crate::is_force_closure));
+    out
 }
 
-/// The verdicts of a stream of grasps, lazily and in order.
+/// The verdicts of a stream of grasps, lazily and in order (it reads one grasp ahead, to
+/// decide two at a time).
+///
+/// ```
+/// use forceclosure::{batch, Grasp};
+/// let g = Grasp::from_values(0.3, [[10.0, 2.0, 0.0, 1.0], [11.0, 4.0, -1.0, -1.0], [9.0, 4.0, 1.0, -1.0]])?;
+/// let slippery = Grasp::from_values(0.0, [[10.0, 2.0, 0.0, 1.0], [11.0, 4.0, -1.0, -1.0], [9.0, 4.0, 1.0, -1.0]])?;
+/// let stream = [g, slippery, g];
+/// assert_eq!(batch::verdicts(&stream).collect::<Vec<_>>(), vec![true, false, true]);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
 pub fn verdicts<'a>(grasps: impl IntoIterator<Item = &'a Grasp>) -> impl Iterator<Item = bool> {
-    grasps.into_iter().map(crate::is_force_closure)
+    let mut grasps = grasps.into_iter();
+    let mut next = None;
+    std::iter::from_fn(move || {
+        if let Some(v) = next.take() {
+            return Some(v);
+        }
+        let first = grasps.next()?;
+        Some(match grasps.next() {
+            Some(second) => {
+                let [a, b] = verdict_pair(first, second);
+                next = Some(b);
+                a
+            }
+            None => crate::is_force_closure(first),
+        })
+    })
 }
 
 /// [`is_force_closure_all`] on all cores (rayon's global pool), results in input order.
@@ -36,8 +81,7 @@ pub fn verdicts<'a>(grasps: impl IntoIterator<Item = &'a Grasp>) -> impl Iterato
 pub fn par_is_force_closure_all(grasps: &[Grasp]) -> Vec<bool> {
     use rayon::prelude::*;
     grasps
-        .par_iter()
-        .with_min_len(1024)
-        .map(crate::is_force_closure)
+        .par_chunks(1024)
+        .flat_map_iter(is_force_closure_all)
         .collect()
 }

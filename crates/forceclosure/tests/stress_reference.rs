@@ -5,7 +5,7 @@
 mod common;
 
 use common::gen;
-use forceclosure::{analyze, is_force_closure, reference, Grasp};
+use forceclosure::{analyze, batch, is_force_closure, reference, Grasp};
 use rand::SeedableRng;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
@@ -26,6 +26,8 @@ fn three_finger_verdicts_match_the_reference() {
         .map(|c| {
             let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x5eed_0000 + c as u64);
             let mut tally: BTreeMap<&'static str, [usize; 4]> = BTreeMap::new();
+            // Every valid grasp with its reference verdict, for the batch API below.
+            let mut checked = Vec::new();
             for i in 0..chunk.min(n - c * chunk) {
                 let (family, (mu, cs)) = gen::any_grasp(&mut rng, 3);
                 let t = tally.entry(family).or_default();
@@ -54,6 +56,19 @@ fn three_finger_verdicts_match_the_reference() {
                 }
                 t[usize::from(!exact)] += 1;
                 t[2] += 1;
+                checked.push((g, exact));
+            }
+            // The batch API decides grasps two at a time, in a kernel of its own: each
+            // verdict must be the reference's too, whichever grasp it is paired with.
+            for offset in [0, 1] {
+                let grasps: Vec<Grasp> = checked[offset..].iter().map(|&(g, _)| g).collect();
+                let batch = batch::is_force_closure_all(&grasps);
+                for (k, (&v, &(g, exact))) in batch.iter().zip(&checked[offset..]).enumerate() {
+                    assert_eq!(
+                        v, exact,
+                        "chunk {c}, batch index {k} (offset {offset}): {g:?}"
+                    );
+                }
             }
             tally
         })

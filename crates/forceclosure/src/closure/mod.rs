@@ -637,6 +637,21 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
     three_fingers_beyond_the_kernel(cones)
 }
 
+/// [`three_fingers_filtered`] of two grasps at once, for the batch API: the same verdicts,
+/// with the kernel's signs of both from one pass (`predicates::pair`).
+#[inline]
+pub(crate) fn three_fingers_filtered_pair(
+    first: &[FrictionCone; 3],
+    second: &[FrictionCone; 3],
+) -> [Option<bool>; 2] {
+    let [a, b] = predicates::three_finger_det_signs_pair(first, second);
+    let verdict = |cones, signs: Option<u32>| match signs {
+        Some(positive) => Some(every_line_has_both_sides(positive)),
+        None => three_fingers_filtered(cones),
+    };
+    [verdict(first, a), verdict(second, b)]
+}
+
 /// [`three_fingers_filtered`] once the straight-line kernel could not certify every sign:
 /// rare, and kept out of line so that the kernel's caller stays small.
 #[cold]

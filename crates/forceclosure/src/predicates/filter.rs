@@ -312,6 +312,12 @@ pub(crate) fn in_range(x: f64) -> bool {
     leaf_in_range(x)
 }
 
+/// The nonzero leaves [`in_range`] accepts are those of magnitude in
+/// `[LEAF_MIN, LEAF_BOUND)`: for comparisons in vector lanes.
+pub(crate) const LEAF_MIN: f64 = f64::from_bits(((1023 - LEAF_EXPONENT_LIMIT) as u64) << 52);
+/// See [`LEAF_MIN`].
+pub(crate) const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 52);
+
 /// `2^-e` for the binary exponent `e` of a positive normal `x` (so `x * 2^-e` lies in
 /// `[1, 2)`), `1` for zero, `None` for a subnormal or non-finite `x`.
 #[inline]
@@ -355,6 +361,27 @@ pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Opti
 #[cfg(test)]
 mod tests {
     use super::super::Sign;
+
+    #[test]
+    fn the_leaf_bounds_are_the_range_of_in_range() {
+        assert_eq!((LEAF_MIN, LEAF_BOUND), (2f64.powi(-64), 2f64.powi(64)));
+        let by_bounds = |x: f64| x == 0.0 || (LEAF_MIN..LEAF_BOUND).contains(&x.abs());
+        for x in [
+            0.0,
+            -0.0,
+            LEAF_MIN,
+            LEAF_MIN.next_down(),
+            LEAF_BOUND,
+            LEAF_BOUND.next_down(),
+            -LEAF_BOUND.next_down(),
+            1.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+        ] {
+            assert_eq!(in_range(x), by_bounds(x), "{x:e}");
+        }
+    }
     use super::*;
 
     #[test]

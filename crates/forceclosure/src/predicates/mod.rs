@@ -31,6 +31,7 @@
 
 mod exact;
 pub(crate) mod filter;
+mod pair;
 mod wide;
 
 pub use exact::Dyadic;
@@ -39,6 +40,8 @@ use crate::contact::{FrictionCone, Point, Side};
 use filter::Bounded;
 use std::cell::Cell;
 use wide::Wide;
+
+pub(crate) use pair::three_finger_det_signs_pair;
 
 /// The sign of an exact real number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -709,7 +712,7 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
 
 /// Four lanes of the kernel's structure of arrays.
 #[inline(always)]
-fn lanes(f: impl Fn(usize) -> f64) -> [f64; 4] {
+fn lanes<T>(f: impl Fn(usize) -> T) -> [T; 4] {
     [f(0), f(1), f(2), f(3)]
 }
 

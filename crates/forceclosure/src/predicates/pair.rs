@@ -1,0 +1,311 @@
+//! The three-finger kernel on two grasps at once, for the batch API.
+//!
+//! [`super::three_finger_det_signs`] on one grasp pairs its own lanes in vector registers,
+//! and pays for it in shuffles and broadcasts: the lanes hold different edges, so the
+//! scalar parts of the computation (each contact's edges and magnitudes, the bounds) have
+//! to be spread across them. Two grasps side by side need none of that: every value of
+//! the kernel becomes a [`Pair`], one lane per grasp, and every operation works on both
+//! lanes alike.
+//!
+//! Each lane performs exactly the operations of the one-grasp kernel on its own grasp, in
+//! the same order, so it rounds identically and the two kernels give the same signs, bit
+//! for bit (a test holds them to it, and both to the exact predicate).
+
+use super::{filter, lanes, MOMENT_ABOUT_ROUNDINGS};
+use crate::contact::FrictionCone;
+use std::ops::{Add, Mul, Sub};
+use wide::f64x2;
+
+/// One `f64` of each of two grasps; each operation is the scalar one in both lanes.
+#[derive(Clone, Copy, Debug, Default)]
+struct Pair(f64x2);
+
+impl Pair {
+    #[inline(always)]
+    fn new(first: f64, second: f64) -> Pair {
+        Pair(f64x2::new([first, second]))
+    }
+
+    #[inline(always)]
+    fn splat(x: f64) -> Pair {
+        Pair(f64x2::splat(x))
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Pair {
+        Pair(self.0.abs())
+    }
+
+    /// The larger of the two in each lane, without `f64::max`'s NaN handling (every value
+    /// compared here is finite): the value the one-grasp kernel's comparison picks.
+    #[inline(always)]
+    fn max(self, o: Pair) -> Pair {
+        Pair(self.0.fast_max(o.0))
+    }
+
+    /// Each lane's `self > o`, as bit 0 (first grasp) and bit 1 (second).
+    #[inline(always)]
+    fn greater(self, o: Pair) -> u32 {
+        self.0.simd_gt(o.0).to_bitmask()
+    }
+}
+
+impl Add for Pair {
+    type Output = Pair;
+    #[inline(always)]
+    fn add(self, o: Pair) -> Pair {
+        Pair(self.0 + o.0)
+    }
+}
+
+impl Sub for Pair {
+    type Output = Pair;
+    #[inline(always)]
+    fn sub(self, o: Pair) -> Pair {
+        Pair(self.0 - o.0)
+    }
+}
+
+impl Mul for Pair {
+    type Output = Pair;
+    #[inline(always)]
+    fn mul(self, o: Pair) -> Pair {
+        Pair(self.0 * o.0)
+    }
+}
+
+/// The inputs `[x, y, nx, ny, mu]` of a grasp's contacts.
+#[inline(always)]
+fn inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
+    let mut raw = [[0.0; 5]; 3];
+    for (c, k) in raw.iter_mut().zip(cones) {
+        let (p, n) = (k.contact().point(), k.contact().normal());
+        *c = [p.x, p.y, n.x, n.y, k.mu()];
+    }
+    raw
+}
+
+/// [`super::three_finger_det_signs`] of two grasps: the same signs, in the same bits, with
+/// the same `None`s.
+///
+/// When either grasp is outside the straight-line fast case (an input outside the
+/// filter's range, a frictionless contact) both go through the one-grasp kernel.
+#[inline(never)]
+pub(crate) fn three_finger_det_signs_pair(
+    first: &[FrictionCone; 3],
+    second: &[FrictionCone; 3],
+) -> [Option<u32>; 2] {
+    let (a, b) = (inputs(first), inputs(second));
+    let mut scaled = [[Pair::default(); 5]; 3];
+    for c in 0..3 {
+        for v in 0..5 {
+            scaled[c][v] = Pair::new(a[c][v], b[c][v]);
+        }
+    }
+    // The one-grasp kernel's fast case in both lanes at once: every input in the filter's
+    // range (zero, or a magnitude in `[LEAF_MIN, LEAF_BOUND)`, as `filter::in_range`) and
+    // no frictionless contact. Four comparisons on two lanes cost less than the one-grasp
+    // kernel's integer test on each value.
+    let (low, high, zero) = (
+        f64x2::splat(filter::LEAF_MIN),
+        f64x2::splat(filter::LEAF_BOUND),
+        f64x2::ZERO,
+    );
+    let mut usable = f64x2::splat(f64::from_bits(u64::MAX));
+    for c in &scaled {
+        for &Pair(v) in c {
+            let m = v.abs();
+            usable &= (m.simd_ge(low) & m.simd_lt(high)) | v.simd_eq(zero);
+        }
+        usable &= !c[4].0.simd_eq(zero);
+    }
+    if usable.to_bitmask() != 0b11 {
+        return [
+            super::three_finger_det_signs(first),
+            super::three_finger_det_signs(second),
+        ];
+    }
+
+    // From here on, line by line the one-grasp kernel's operations.
+    let mut ex = [[Pair::default(); 2]; 3];
+    let mut ey = [[Pair::default(); 2]; 3];
+    let mut et = [[Pair::default(); 2]; 3];
+    let mut magnitude = [[Pair::default(); 3]; 3];
+    for (i, &[x, y, nx, ny, mu]) in scaled.iter().enumerate() {
+        let (t1, t2) = (mu * ny, mu * nx);
+        ex[i] = [nx - t1, nx + t1];
+        ey[i] = [ny + t2, ny - t2];
+        et[i] = [x * ey[i][0] - y * ex[i][0], x * ey[i][1] - y * ex[i][1]];
+        let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
+        magnitude[i] = [mx, my, x.abs() * my + y.abs() * mx];
+    }
+    let largest = |k: usize| magnitude[0][k].max(magnitude[1][k]).max(magnitude[2][k]);
+    let static_bound =
+        Pair::splat(80.0 * filter::threshold(0)) * largest(0) * largest(1) * largest(2);
+    // Bit 2t of `positive` is the first grasp's triple t, bit 2t + 1 the second's.
+    let (mut positive, mut certain) = (0u64, 3u32);
+    let mut record = |bit: u32, v: Pair, bound: Pair| {
+        positive |= u64::from(v.greater(Pair::splat(0.0))) << (2 * bit);
+        certain &= v.abs().greater(bound);
+    };
+
+    let (b_side, c_side) = ([0, 0, 1, 1], [0, 1, 0, 1]);
+    let (bx, by, bt) = (
+        lanes(|l| ex[1][b_side[l]]),
+        lanes(|l| ey[1][b_side[l]]),
+        lanes(|l| et[1][b_side[l]]),
+    );
+    let (cx, cy, ct) = (
+        lanes(|l| ex[2][c_side[l]]),
+        lanes(|l| ey[2][c_side[l]]),
+        lanes(|l| et[2][c_side[l]]),
+    );
+    let m0 = lanes(|l| by[l] * ct[l] - bt[l] * cy[l]);
+    let m1 = lanes(|l| bt[l] * cx[l] - bx[l] * ct[l]);
+    let m2 = lanes(|l| bx[l] * cy[l] - by[l] * cx[l]);
+    for a in 0..2 {
+        let det = lanes(|l| ex[0][a] * m0[l] + ey[0][a] * m1[l] + et[0][a] * m2[l]);
+        for (l, &v) in det.iter().enumerate() {
+            record((4 * a + l) as u32, v, static_bound);
+        }
+    }
+
+    let factor = Pair::splat(filter::threshold(MOMENT_ABOUT_ROUNDINGS));
+    for d in 0..3 {
+        let (about, side) = (
+            [(d + 1) % 3, (d + 1) % 3, (d + 2) % 3, (d + 2) % 3],
+            [0, 1, 0, 1],
+        );
+        let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
+        let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
+        let [mx, my, _] = magnitude[d];
+        let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
+        for l in 0..4 {
+            let bound = factor * (rx[l].abs() * my + ry[l].abs() * mx);
+            record((8 + 4 * d + l) as u32, v[l], bound);
+        }
+    }
+    [
+        (certain & 1 != 0).then(|| even_bits(positive)),
+        (certain & 2 != 0).then(|| even_bits(positive >> 1)),
+    ]
+}
+
+/// Bits `0, 2, 4, ..., 38` of `x`, packed into bits `0..20`.
+#[inline(always)]
+fn even_bits(x: u64) -> u32 {
+    let mut x = x & 0x5555_5555_5555_5555;
+    x = (x | x >> 1) & 0x3333_3333_3333_3333;
+    x = (x | x >> 2) & 0x0f0f_0f0f_0f0f_0f0f;
+    x = (x | x >> 4) & 0x00ff_00ff_00ff_00ff;
+    x = (x | x >> 8) & 0x0000_ffff_0000_ffff;
+    x = (x | x >> 16) & 0x0000_0000_ffff_ffff;
+    x as u32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{three_finger_det_signs, triple_bit, wrench_orientation, ConeEdge, Sign};
+    use super::*;
+    use crate::contact::{Contact, Friction, Side};
+    use rand::{Rng, SeedableRng};
+
+    fn cone(x: f64, y: f64, nx: f64, ny: f64, mu: f64) -> FrictionCone {
+        FrictionCone::new(
+            Contact::new([x, y], [nx, ny]).unwrap(),
+            Friction::new(mu).unwrap(),
+        )
+    }
+
+    /// Grasps of several kinds: ordinary, on small integer grids (exact zeros), with a
+    /// frictionless contact, and with values outside the filter's range.
+    fn some_grasp(rng: &mut impl Rng) -> [FrictionCone; 3] {
+        let kind = rng.random_range(0..5);
+        [(); 3].map(|_| {
+            let mut r = |span: f64| match kind {
+                1 => rng.random_range(-2..=2) as f64,
+                _ => rng.random_range(-span..span),
+            };
+            let (x, y, mut nx, ny, mut mu) = (r(3.0), r(3.0), r(3.0), r(3.0), r(2.0).abs());
+            if nx == 0.0 && ny == 0.0 {
+                nx = 1.0;
+            }
+            match kind {
+                2 if mu < 0.5 => mu = 0.0,
+                3 => return cone(x * 1e30, y, nx, ny, mu),
+                4 => mu *= 1e-25,
+                _ => {}
+            }
+            cone(x, y, nx, ny, mu)
+        })
+    }
+
+    #[test]
+    fn the_pair_kernel_gives_the_one_grasp_kernels_signs_bit_for_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+        let (mut paired, mut fallback) = (0, 0);
+        for _ in 0..20_000 {
+            let (a, b) = (some_grasp(&mut rng), some_grasp(&mut rng));
+            let single = [three_finger_det_signs(&a), three_finger_det_signs(&b)];
+            assert_eq!(three_finger_det_signs_pair(&a, &b), single, "{a:?} {b:?}");
+            assert_eq!(
+                three_finger_det_signs_pair(&b, &a),
+                [single[1], single[0]],
+                "{b:?} {a:?}"
+            );
+            if kernel_fast_case(&a) && kernel_fast_case(&b) {
+                paired += 1;
+            } else {
+                fallback += 1;
+            }
+        }
+        // Both paths of the pair kernel must have been taken often.
+        assert!(paired > 2_000 && fallback > 2_000, "{paired} {fallback}");
+    }
+
+    /// The pair kernel's own test of the fast case, restated on one grasp.
+    fn kernel_fast_case(cones: &[FrictionCone; 3]) -> bool {
+        inputs(cones)
+            .iter()
+            .all(|c| c.iter().all(|&v| filter::in_range(v)) && c[4] != 0.0)
+    }
+
+    #[test]
+    fn all_forty_signs_of_a_pair_agree_with_the_exact_predicate() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(22);
+        let mut certified = 0;
+        for _ in 0..2000 {
+            let mut r = || rng.random_range(-3.0..3.0);
+            let grasps = [(); 2].map(|_| [(); 3].map(|_| cone(r(), r(), r(), r(), r().abs())));
+            let masks = three_finger_det_signs_pair(&grasps[0], &grasps[1]);
+            for (cones, mask) in grasps.iter().zip(masks) {
+                let Some(mask) = mask else { continue };
+                certified += 1;
+                for i in 0..6 {
+                    for j in i + 1..6 {
+                        for k in j + 1..6 {
+                            let e = |x: usize| ConeEdge {
+                                cone: &cones[x / 2],
+                                side: Side::BOTH[x % 2],
+                            };
+                            let exact = wrench_orientation(e(i), e(j), e(k));
+                            let bit = mask & (1 << triple_bit(i, j, k)) != 0;
+                            assert_eq!(exact, if bit { Sign::Positive } else { Sign::Negative });
+                        }
+                    }
+                }
+            }
+        }
+        assert!(certified > 3600, "{certified}");
+    }
+
+    #[test]
+    fn even_bits_takes_every_other_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+        for _ in 0..1000 {
+            let x: u64 = rng.random::<u64>() & ((1 << 40) - 1);
+            let expected = (0..20).fold(0u32, |m, t| m | (((x >> (2 * t)) & 1) as u32) << t);
+            assert_eq!(even_bits(x), expected, "{x:#x}");
+        }
+    }
+}
