@@ -6,8 +6,9 @@ Generates grasps with the public data set's `random` distribution, then times pe
   * highs: an LP with scipy's HiGHS (rank 3 and W lambda = 0 with every lambda >= 1);
   * forceclosure: `forceclosure check --threads 1` on the same grasps as CSV, end to end
     (process start and CSV parsing included);
-  * and, in the same run, `forceclosure bench --json` (1,000,000 grasps of the same
-    distribution): the test itself per grasp, one thread and all cores.
+  * and, in the same run, `forceclosure bench` (1,000,000 grasps of the same
+    distribution): the test itself per grasp, one call at a time and through the batch
+    API (one thread and all cores).
 Run by hand (not by CI):  python3 bench/peers/peers.py [--grasps N] [--bin PATH]
 It makes its own virtualenv with numpy and scipy under bench/peers/.venv on first use.
 """
@@ -114,13 +115,20 @@ def main():
     print(f"  forceclosure check       {ours_us:10.3f} us/grasp   (one thread, process start and CSV parsing included)")
     print(f"  qhull / forceclosure     {qhull_us / ours_us:10.0f}x")
     print(f"  HiGHS / forceclosure     {lp_us / ours_us:10.0f}x")
-    import json
-
-    bench = json.loads(subprocess.run([a.bin, "bench", "--json"], capture_output=True, text=True, check=True).stdout)
-    for name, key in (("dual_plane (one thread)", "dual_plane_ns"), ("batch_parallel (all cores)", "batch_parallel_ns")):
-        ns = bench[key]
+    # The text report: its `batch` line (the one-thread batch API) has no --json key.
+    report = subprocess.run([a.bin, "bench"], capture_output=True, text=True, check=True).stdout
+    figures = {}
+    for line in report.splitlines():
+        words = line.split()
+        if len(words) >= 2 and words[0] in ("dual_plane", "batch", "batch_parallel"):
+            figures[words[0]] = float(words[1])
+    for name, key in (
+        ("dual_plane (one thread)", "dual_plane"),
+        ("batch (one thread)", "batch"),
+        ("batch_parallel (all cores)", "batch_parallel"),
+    ):
+        ns = figures[key]
         print(f"  {name:26} {ns:8.1f} ns/grasp: qhull {qhull_us * 1e3 / ns:8.0f}x, HiGHS {lp_us * 1e3 / ns:8.0f}x")
-
 
 if __name__ == "__main__":
     main()

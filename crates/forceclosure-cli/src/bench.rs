@@ -160,10 +160,12 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     let grasps = forceclosure::sampling::random_grasps(n, seed);
     let subset = &grasps[..n.min(REFERENCE_SUBSET)];
 
-    // The test and its floor in alternating rounds, so that a busy spell of the machine
-    // weighs on both; the ratio is the median of the rounds' own ratios.
+    // The test, its floor and the one-thread batch API in alternating rounds, so that a
+    // busy spell of the machine weighs on all three; the ratios are the medians of the
+    // rounds' own ratios.
     let (mut dual, mut floor, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
-    let mut dual_sum = 0;
+    let (mut one_thread, mut batch_ratios) = (Vec::new(), Vec::new());
+    let (mut dual_sum, mut batch_sum) = (0, 0);
     for _ in 0..7 {
         let (d, sum) = median_ns(1, n, || {
             checksum(
@@ -179,12 +181,18 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 .sum::<f64>()
                 .to_bits()
         });
-        dual_sum = sum;
+        let (b, sum_b) = median_ns(1, n, || {
+            checksum(batch::is_force_closure_all(black_box(&grasps)).into_iter())
+        });
+        (dual_sum, batch_sum) = (sum, sum_b);
         ratios.push(d / f);
+        batch_ratios.push(b / f);
         dual.push(d);
         floor.push(f);
+        one_thread.push(b);
     }
     let (dual_ns, floor_ns, dual_over_floor) = (median(dual), median(floor), median(ratios));
+    let (batch_ns, batch_over_floor) = (median(one_thread), median(batch_ratios));
     let (par_ns, par_sum) = median_ns(5, n, || {
         checksum(batch::par_is_force_closure_all(&grasps).into_iter())
     });
@@ -196,7 +204,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         )
     });
     let subset_dual = checksum(subset.iter().map(forceclosure::is_force_closure));
-    let agree = hull_sum == subset_dual && par_sum == dual_sum;
+    let agree = hull_sum == subset_dual && par_sum == dual_sum && batch_sum == dual_sum;
 
     // The exact-fallback rate (grasps with a sign the f64 filter could not decide) and the
     // slowest fallback, in a pass of its own.
@@ -276,12 +284,20 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             out,"  float_floor     {floor_ns:>10.1}   6 wrenches + 8 determinants in plain f64, no decision")?;
         writeln!(
             out,
+            "  batch           {batch_ns:>10.1}   is_force_closure_all (two grasps a kernel pass)"
+        )?;
+        writeln!(
+            out,
             "  batch_parallel  {par_ns:>10.1}   par_is_force_closure_all, {} threads",
             rayon::current_num_threads()
         )?;
         writeln!(
             out,
-            "  dual / floor    {dual_over_floor:>10.2}   median of seven rounds' ratios (the two alternate)"
+            "  dual / floor    {dual_over_floor:>10.2}   median of seven rounds' ratios (the three alternate)"
+        )?;
+        writeln!(
+            out,
+            "  batch / floor   {batch_over_floor:>10.2}   the same for the one-thread batch"
         )?;
         writeln!(out, "  hull / dual     {:>10.1}", hull_ns / dual_ns)?;
         writeln!(

@@ -5,12 +5,13 @@
 //! cargo build --release -p forceclosure --features sampling --example instruction_counts
 //! valgrind --tool=callgrind target/release/examples/instruction_counts generate
 //! valgrind --tool=callgrind target/release/examples/instruction_counts random
+//! valgrind --tool=callgrind target/release/examples/instruction_counts batch
 //! valgrind --tool=callgrind target/release/examples/instruction_counts tiny-mu
 //! valgrind --tool=callgrind target/release/examples/instruction_counts hard-case
 //! ```
 //!
 //! `random` minus `generate`, over 100,000, is the cost of `is_force_closure` a random
-//! grasp; `tiny-mu` calls it 200 times on the public data set's slowest exact fallback
+//! grasp, `batch` minus `generate` that of `batch::is_force_closure_all`; `tiny-mu` calls it 200 times on the public data set's slowest exact fallback
 //! (`pub-006436`: integer contacts, `mu = 1.5e-323`), `hard-case` on one of `forceclosure
 //! bench`'s slowest hard cases (a random grasp's contacts, `mu = 3.5e-323`).
 
@@ -19,8 +20,13 @@ use std::hint::black_box;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     match std::env::args().nth(1).as_deref() {
-        Some(mode @ ("generate" | "random")) => {
+        Some(mode @ ("generate" | "random" | "batch")) => {
             let grasps = forceclosure::sampling::random_grasps(100_000, 1);
+            if mode == "batch" {
+                let verdicts = forceclosure::batch::is_force_closure_all(black_box(&grasps));
+                let n = verdicts.iter().filter(|&&v| v).count();
+                println!("{n} of {} force closure", grasps.len());
+            }
             if mode == "random" {
                 let n = grasps
                     .iter()
@@ -68,7 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let n = (0..200).filter(|_| is_force_closure(black_box(&g))).count();
             println!("force closure in {n} of 200 calls");
         }
-        _ => return Err("give generate, random, tiny-mu or hard-case".into()),
+        _ => return Err("give generate, random, batch, tiny-mu or hard-case".into()),
     }
     Ok(())
 }

@@ -624,7 +624,7 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
 ///
 /// Any zero or uncertain sign (degenerate or near-degenerate input) returns `None`: the
 /// general exact path then decides.
-#[inline]
+#[inline(always)]
 pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> {
     if cones.iter().all(|k| k.mu() == 0.0) {
         // Three frictionless contacts give three wrenches, and three vectors never
@@ -647,9 +647,17 @@ pub(crate) fn three_fingers_filtered_pair(
     let [a, b] = predicates::three_finger_det_signs_pair(first, second);
     let verdict = |cones, signs: Option<u32>| match signs {
         Some(positive) => Some(every_line_has_both_sides(positive)),
-        None => three_fingers_filtered(cones),
+        None => three_fingers_filtered_alone(cones),
     };
     [verdict(first, a), verdict(second, b)]
+}
+
+/// [`three_fingers_filtered`] out of line, for the pair's rare grasps the kernel could not
+/// certify (it is inlined into [`crate::is_force_closure_cones`], the common case).
+#[cold]
+#[inline(never)]
+fn three_fingers_filtered_alone(cones: &[FrictionCone; 3]) -> Option<bool> {
+    three_fingers_filtered(cones)
 }
 
 /// [`three_fingers_filtered`] once the straight-line kernel could not certify every sign:
