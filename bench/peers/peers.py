@@ -120,7 +120,8 @@ def main():
     figures = {}
     for line in report.splitlines():
         words = line.split()
-        if len(words) >= 2 and words[0] in ("dual_plane", "batch", "batch_parallel"):
+        # `batch / floor` shares its first word with `batch`: take only figures.
+        if len(words) >= 2 and words[0] in ("dual_plane", "batch", "batch_parallel") and words[1] != "/":
             figures[words[0]] = float(words[1])
     for name, key in (
         ("dual_plane (one thread)", "dual_plane"),
