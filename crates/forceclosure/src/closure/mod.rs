@@ -755,13 +755,37 @@ const LINES: [(u32, u32); 15] = {
 /// determinants `det[w_i; w_j; w_k]` take both signs. (With every determinant nonzero the
 /// dual points are in general position, so testing lines through points of different
 /// signs as well as the same sign changes nothing, and no line holds every point.)
+///
+/// The fifteen lines are tested four at a time in the lanes of a vector (a test holds the
+/// result to the lines one by one on all 2^20 sign patterns).
 #[inline]
 fn every_line_has_both_sides(positive: u32) -> bool {
-    LINES.iter().fold(true, |ok, &(support, odd)| {
-        let side = (positive ^ odd) & support;
-        ok & (side != 0) & (side != support)
-    })
+    use wide::u32x4;
+    let p = u32x4::splat(positive);
+    let mut one_sided = u32x4::ZERO;
+    for (support, odd) in LINE_LANES.0.iter().zip(&LINE_LANES.1) {
+        let support = u32x4::new(*support);
+        let side = (p ^ u32x4::new(*odd)) & support;
+        one_sided |= side.simd_eq(u32x4::ZERO) | side.simd_eq(support);
+    }
+    one_sided.to_bitmask() == 0
 }
+
+/// [`LINES`] in four vectors of four lanes. The sixteenth lane is a line no sign pattern
+/// makes one-sided: its support is bits 30 and 31, never set in `positive`, with bit 30
+/// reversed, so its side is always bit 30 alone.
+const LINE_LANES: ([[u32; 4]; 4], [[u32; 4]; 4]) = {
+    let (mut support, mut odd) = ([[0; 4]; 4], [[0; 4]; 4]);
+    support[3][3] = 3 << 30;
+    odd[3][3] = 1 << 30;
+    let mut n = 0;
+    while n < 15 {
+        support[n / 4][n % 4] = LINES[n].0;
+        odd[n / 4][n % 4] = LINES[n].1;
+        n += 1;
+    }
+    (support, odd)
+};
 
 /// The sign of each contact's dual segment when Lemma 2 applies: both edge moments of one
 /// strict sign for every contact.
@@ -834,4 +858,28 @@ fn proposition_3_filtered(w: &predicates::FilteredWrenches, sign: [Sign; 3]) -> 
         }
     }
     Some(false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The notes' test as written: each of the fifteen lines in turn.
+    fn every_line_one_by_one(positive: u32) -> bool {
+        LINES.iter().all(|&(support, odd)| {
+            let side = (positive ^ odd) & support;
+            side != 0 && side != support
+        })
+    }
+
+    #[test]
+    fn the_lines_in_vector_lanes_decide_every_sign_pattern_as_one_by_one() {
+        let mut verdicts = [0u32; 2];
+        for positive in 0..1u32 << 20 {
+            let v = every_line_has_both_sides(positive);
+            assert_eq!(v, every_line_one_by_one(positive), "{positive:#07x}");
+            verdicts[usize::from(v)] += 1;
+        }
+        assert!(verdicts[0] > 0 && verdicts[1] > 0, "{verdicts:?}");
+    }
 }
