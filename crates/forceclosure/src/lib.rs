@@ -57,7 +57,9 @@
 //!   closure, as two adjacent `f64` values both checked exactly.
 //! * [`quality::quality`]: the Ferrari-Canny epsilon measures (L1 and L-infinity) and the
 //!   volume of the L1 wrench hull.
-//! * [`batch`]: slices of grasps, in order, optionally on all cores.
+//! * [`batch`]: slices and streams of grasps, in order, optionally on all cores; the
+//!   three-finger kernel runs on two grasps at once there (one per vector lane), about a
+//!   fifth faster a grasp than one [`is_force_closure`] call at a time.
 //!
 //! ## References
 //!
