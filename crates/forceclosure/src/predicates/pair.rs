@@ -86,7 +86,10 @@ fn inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
 }
 
 /// [`super::three_finger_det_signs`] of two grasps: the same signs, in the same bits, with
-/// the same `None`s.
+/// the same `None`s. Those are the signs of the twenty wrench determinants that
+/// Proposition 3's orientations are read from (degree 7 in the inputs for the eight mixed
+/// ones, under a static bound; degree 3, the moments about a contact point, for the twelve
+/// paired ones); the one-grasp kernel's documentation derives the bounds.
 ///
 /// When either grasp is outside the straight-line fast case (an input outside the
 /// filter's range, a frictionless contact) both go through the one-grasp kernel.
