@@ -870,7 +870,7 @@ mod tests {
     use super::*;
     use crate::contact::{Contact, Friction};
 
-    fn cone(x: f64, y: f64, nx: f64, ny: f64, mu: f64) -> FrictionCone {
+    pub(crate) fn cone(x: f64, y: f64, nx: f64, ny: f64, mu: f64) -> FrictionCone {
         FrictionCone::new(
             Contact::new([x, y], [nx, ny]).unwrap(),
             Friction::new(mu).unwrap(),
@@ -1089,21 +1089,28 @@ mod tests {
                 continue;
             };
             certified += 1;
-            for i in 0..6 {
-                for j in i + 1..6 {
-                    for k in j + 1..6 {
-                        let e = |x: usize| ConeEdge {
-                            cone: &cones[x / 2],
-                            side: Side::BOTH[x % 2],
-                        };
-                        let exact = wrench_orientation(e(i), e(j), e(k));
-                        let bit = mask & (1 << triple_bit(i, j, k)) != 0;
-                        assert_eq!(exact, if bit { Sign::Positive } else { Sign::Negative });
-                    }
+            assert_signs_are_exact(&cones, mask);
+        }
+        assert!(certified > 1800, "{certified}");
+    }
+
+    /// Each of the twenty bits of a kernel's `mask` (see [`triple_bit`]) against the exact
+    /// predicate: set exactly when the determinant is positive, and none of them zero.
+    pub(crate) fn assert_signs_are_exact(cones: &[FrictionCone; 3], mask: u32) {
+        for i in 0..6 {
+            for j in i + 1..6 {
+                for k in j + 1..6 {
+                    let e = |x: usize| ConeEdge {
+                        cone: &cones[x / 2],
+                        side: Side::BOTH[x % 2],
+                    };
+                    let exact = wrench_orientation(e(i), e(j), e(k));
+                    let bit = mask & (1 << triple_bit(i, j, k)) != 0;
+                    let sign = if bit { Sign::Positive } else { Sign::Negative };
+                    assert_eq!(exact, sign, "triple {i} {j} {k}: {cones:?}");
                 }
             }
         }
-        assert!(certified > 1800, "{certified}");
     }
 
     #[test]

@@ -208,17 +208,10 @@ fn even_bits(x: u64) -> u32 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{three_finger_det_signs, triple_bit, wrench_orientation, ConeEdge, Sign};
+    use super::super::tests::{assert_signs_are_exact, cone};
+    use super::super::three_finger_det_signs;
     use super::*;
-    use crate::contact::{Contact, Friction, Side};
     use rand::{Rng, SeedableRng};
-
-    fn cone(x: f64, y: f64, nx: f64, ny: f64, mu: f64) -> FrictionCone {
-        FrictionCone::new(
-            Contact::new([x, y], [nx, ny]).unwrap(),
-            Friction::new(mu).unwrap(),
-        )
-    }
 
     /// Grasps of several kinds: ordinary, on small integer grids (exact zeros), with a
     /// frictionless contact, and with values outside the filter's range.
@@ -282,20 +275,9 @@ mod tests {
             let grasps = [(); 2].map(|_| [(); 3].map(|_| cone(r(), r(), r(), r(), r().abs())));
             let masks = three_finger_det_signs_pair(&grasps[0], &grasps[1]);
             for (cones, mask) in grasps.iter().zip(masks) {
-                let Some(mask) = mask else { continue };
-                certified += 1;
-                for i in 0..6 {
-                    for j in i + 1..6 {
-                        for k in j + 1..6 {
-                            let e = |x: usize| ConeEdge {
-                                cone: &cones[x / 2],
-                                side: Side::BOTH[x % 2],
-                            };
-                            let exact = wrench_orientation(e(i), e(j), e(k));
-                            let bit = mask & (1 << triple_bit(i, j, k)) != 0;
-                            assert_eq!(exact, if bit { Sign::Positive } else { Sign::Negative });
-                        }
-                    }
+                if let Some(mask) = mask {
+                    certified += 1;
+                    assert_signs_are_exact(cones, mask);
                 }
             }
         }
