@@ -1,0 +1,57 @@
+//! The batch API against one `is_force_closure` call a grasp, on grasps of every stress
+//! family: in order, whatever the length, the pairing and the thread count. (The stress
+//! test holds the batch verdicts to the Salisbury-Roth reference as well.)
+
+mod common;
+
+use common::gen;
+use forceclosure::{batch, is_force_closure, Grasp};
+use rand::SeedableRng;
+
+fn grasps(n: usize, seed: u64) -> Vec<Grasp> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let (_, (mu, cs)) = gen::any_grasp(&mut rng, 3);
+        if let Ok(g) = Grasp::from_values(mu, [cs[0], cs[1], cs[2]]) {
+            out.push(g);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_batch_form_gives_each_grasps_own_verdict_in_order() {
+    let all = grasps(20_001, 41);
+    let one_by_one: Vec<bool> = all.iter().map(is_force_closure).collect();
+    let closure = one_by_one.iter().filter(|&&v| v).count();
+    assert!(closure > 1000 && closure < all.len() - 1000, "{closure}");
+    assert_eq!(batch::is_force_closure_all(&all), one_by_one);
+    assert_eq!(batch::par_is_force_closure_all(&all), one_by_one);
+    assert_eq!(batch::verdicts(&all).collect::<Vec<_>>(), one_by_one);
+    // Every short length and start, so each grasp meets other partners and the odd one
+    // out at the end.
+    for start in 0..4 {
+        for len in 0..9 {
+            let part = &all[start..start + len];
+            let expected = &one_by_one[start..start + len];
+            assert_eq!(batch::is_force_closure_all(part), expected);
+            assert_eq!(batch::par_is_force_closure_all(part), expected);
+            assert_eq!(batch::verdicts(part).collect::<Vec<_>>(), expected);
+        }
+    }
+}
+
+#[test]
+fn the_stream_reads_at_most_one_grasp_ahead() {
+    let all = grasps(5, 42);
+    let taken = std::cell::Cell::new(0);
+    let counted = all.iter().inspect(|_| taken.set(taken.get() + 1));
+    let mut verdicts = batch::verdicts(counted);
+    assert_eq!(verdicts.next(), Some(is_force_closure(&all[0])));
+    assert_eq!(taken.get(), 2);
+    assert_eq!(verdicts.next(), Some(is_force_closure(&all[1])));
+    assert_eq!(taken.get(), 2);
+    assert_eq!(verdicts.next(), Some(is_force_closure(&all[2])));
+    assert_eq!(taken.get(), 4);
+}
