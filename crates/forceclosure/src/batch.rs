@@ -28,14 +28,23 @@ fn verdict_pair(first: &Grasp, second: &Grasp) -> [bool; 2] {
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn is_force_closure_all(grasps: &[Grasp]) -> Vec<bool> {
-    let mut out = Vec::with_capacity(grasps.len());
+    let mut out = vec![false; grasps.len()];
+    decide_into(grasps, &mut out);
+    out
+}
+
+/// Writes the verdicts of `grasps` into `out`, of the same length.
+fn decide_into(grasps: &[Grasp], out: &mut [bool]) {
+    debug_assert_eq!(grasps.len(), out.len());
     let pairs = grasps.chunks_exact(2);
     let last = pairs.remainder().first();
-    for pair in pairs {
-        out.extend(verdict_pair(&pair[0], &pair[1]));
+    let mut slots = out.chunks_exact_mut(2);
+    for (pair, slot) in pairs.zip(&mut slots) {
+        slot.copy_from_slice(&verdict_pair(&pair[0], &pair[1]));
     }
-    out.extend(last.map(crate::is_force_closure));
-    out
+    if let (Some(g), Some(slot)) = (last, slots.into_remainder().first_mut()) {
+        *slot = crate::is_force_closure(g);
+    }
 }
 
 /// The verdicts of a stream of grasps, lazily and in order (it reads one grasp ahead, to
@@ -80,8 +89,9 @@ pub fn verdicts<'a>(grasps: impl IntoIterator<Item = &'a Grasp>) -> impl Iterato
 #[cfg(feature = "parallel")]
 pub fn par_is_force_closure_all(grasps: &[Grasp]) -> Vec<bool> {
     use rayon::prelude::*;
-    grasps
-        .par_chunks(1024)
-        .flat_map_iter(is_force_closure_all)
-        .collect()
+    let mut out = vec![false; grasps.len()];
+    out.par_chunks_mut(1024)
+        .zip(grasps.par_chunks(1024))
+        .for_each(|(out, grasps)| decide_into(grasps, out));
+    out
 }
