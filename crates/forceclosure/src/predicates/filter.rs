@@ -313,10 +313,20 @@ pub(crate) fn in_range(x: f64) -> bool {
 }
 
 /// The nonzero leaves [`in_range`] accepts are those of magnitude in
-/// `[LEAF_MIN, LEAF_BOUND)`: for comparisons in vector lanes.
-pub(crate) const LEAF_MIN: f64 = f64::from_bits(((1023 - LEAF_EXPONENT_LIMIT) as u64) << 52);
+/// `[LEAF_MIN, LEAF_BOUND)`.
+const LEAF_MIN: f64 = f64::from_bits(((1023 - LEAF_EXPONENT_LIMIT) as u64) << 52);
 /// See [`LEAF_MIN`].
-pub(crate) const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 52);
+const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 52);
+
+/// [`in_range`] in both lanes at once, as a comparison mask (all bits set: in range), by
+/// four vector comparisons instead of the integer test on each value.
+#[inline(always)]
+pub(crate) fn in_range_lanes(v: ::wide::f64x2) -> ::wide::f64x2 {
+    use ::wide::f64x2;
+    let m = v.abs();
+    (m.simd_ge(f64x2::splat(LEAF_MIN)) & m.simd_lt(f64x2::splat(LEAF_BOUND)))
+        | v.simd_eq(f64x2::ZERO)
+}
 
 /// `2^-e` for the binary exponent `e` of a positive normal `x` (so `x * 2^-e` lies in
 /// `[1, 2)`), `1` for zero, `None` for a subnormal or non-finite `x`.
@@ -361,12 +371,12 @@ pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Opti
 #[cfg(test)]
 mod tests {
     use super::super::Sign;
+    use super::*;
 
     #[test]
-    fn the_leaf_bounds_are_the_range_of_in_range() {
+    fn the_lane_range_test_is_in_range() {
         assert_eq!((LEAF_MIN, LEAF_BOUND), (2f64.powi(-64), 2f64.powi(64)));
-        let by_bounds = |x: f64| x == 0.0 || (LEAF_MIN..LEAF_BOUND).contains(&x.abs());
-        for x in [
+        let values = [
             0.0,
             -0.0,
             LEAF_MIN,
@@ -378,11 +388,15 @@ mod tests {
             f64::MIN_POSITIVE,
             5e-324,
             f64::MAX,
-        ] {
-            assert_eq!(in_range(x), by_bounds(x), "{x:e}");
+        ];
+        for &x in &values {
+            for &y in &values {
+                let lanes = in_range_lanes(::wide::f64x2::new([x, y])).to_bitmask();
+                let one_by_one = u32::from(in_range(x)) | u32::from(in_range(y)) << 1;
+                assert_eq!(lanes, one_by_one, "{x:e} {y:e}");
+            }
         }
     }
-    use super::*;
 
     #[test]
     fn certifies_clear_signs_and_exact_zeros() {

@@ -559,15 +559,21 @@ impl FilteredWrenches {
 /// a value is out of range even so (see [`FilteredWrenches::new`]).
 #[inline(always)]
 fn scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
-    let raw = cones.each_ref().map(|k| {
-        let (c, n) = (k.contact().point(), k.contact().normal());
-        [c.x, c.y, n.x, n.y, k.mu()]
-    });
+    let raw = kernel_inputs(cones);
     if all_in_range(&raw) {
         Some(raw)
     } else {
         rescaled_inputs(cones, raw)
     }
+}
+
+/// The inputs `[x, y, nx, ny, mu]` of a three-finger grasp's contacts, as given.
+#[inline(always)]
+fn kernel_inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
+    cones.each_ref().map(|k| {
+        let (c, n) = (k.contact().point(), k.contact().normal());
+        [c.x, c.y, n.x, n.y, k.mu()]
+    })
 }
 
 /// [`scaled_inputs`] for inputs out of the filter's range: rare, kept out of line.

@@ -11,7 +11,7 @@
 //! the same order, so it rounds identically and the two kernels give the same signs, bit
 //! for bit (a test holds them to it, and both to the exact predicate).
 
-use super::{filter, lanes, MOMENT_ABOUT_ROUNDINGS};
+use super::{filter, kernel_inputs, lanes, MOMENT_ABOUT_ROUNDINGS};
 use crate::contact::FrictionCone;
 use std::ops::{Add, Mul, Sub};
 use wide::f64x2;
@@ -74,17 +74,6 @@ impl Mul for Pair {
     }
 }
 
-/// The inputs `[x, y, nx, ny, mu]` of a grasp's contacts.
-#[inline(always)]
-fn inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
-    let mut raw = [[0.0; 5]; 3];
-    for (c, k) in raw.iter_mut().zip(cones) {
-        let (p, n) = (k.contact().point(), k.contact().normal());
-        *c = [p.x, p.y, n.x, n.y, k.mu()];
-    }
-    raw
-}
-
 /// [`super::three_finger_det_signs`] of two grasps: the same signs, in the same bits, with
 /// the same `None`s. Those are the signs of the twenty wrench determinants that
 /// Proposition 3's orientations are read from (degree 7 in the inputs for the eight mixed
@@ -98,7 +87,7 @@ pub(crate) fn three_finger_det_signs_pair(
     first: &[FrictionCone; 3],
     second: &[FrictionCone; 3],
 ) -> [Option<u32>; 2] {
-    let (a, b) = (inputs(first), inputs(second));
+    let (a, b) = (kernel_inputs(first), kernel_inputs(second));
     let mut scaled = [[Pair::default(); 5]; 3];
     for c in 0..3 {
         for v in 0..5 {
@@ -106,21 +95,14 @@ pub(crate) fn three_finger_det_signs_pair(
         }
     }
     // The one-grasp kernel's fast case in both lanes at once: every input in the filter's
-    // range (zero, or a magnitude in `[LEAF_MIN, LEAF_BOUND)`, as `filter::in_range`) and
-    // no frictionless contact. Four comparisons on two lanes cost less than the one-grasp
-    // kernel's integer test on each value.
-    let (low, high, zero) = (
-        f64x2::splat(filter::LEAF_MIN),
-        f64x2::splat(filter::LEAF_BOUND),
-        f64x2::ZERO,
-    );
+    // range and no frictionless contact. (Here the vector range test is cheaper than the
+    // integer one; in the one-grasp kernel it measured slower.)
     let mut usable = f64x2::splat(f64::from_bits(u64::MAX));
     for c in &scaled {
         for &Pair(v) in c {
-            let m = v.abs();
-            usable &= (m.simd_ge(low) & m.simd_lt(high)) | v.simd_eq(zero);
+            usable &= filter::in_range_lanes(v);
         }
-        usable &= !c[4].0.simd_eq(zero);
+        usable &= !c[4].0.simd_eq(f64x2::ZERO);
     }
     if usable.to_bitmask() != 0b11 {
         return [
@@ -261,7 +243,7 @@ mod tests {
 
     /// The pair kernel's own test of the fast case, restated on one grasp.
     fn kernel_fast_case(cones: &[FrictionCone; 3]) -> bool {
-        inputs(cones)
+        kernel_inputs(cones)
             .iter()
             .all(|c| c.iter().all(|&v| filter::in_range(v)) && c[4] != 0.0)
     }
