@@ -633,7 +633,14 @@ fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) 
 ///
 /// `m_k(c)` being the moment of edge `k` about the contact point `c` (degree 3, the
 /// filter of [`moment_sign`] about `c`, [`MOMENT_ABOUT_ROUNDINGS`]): its sign, flipped, is
-/// the determinant's, when `mu_c > 0`.
+/// the determinant's, when `mu_c > 0`. The twelve share one bound: the per-moment bound
+/// of [`FilteredWrenches::moment_sign_about`], `gamma (|x - ox| M_y + |y - oy| M_x)`, with
+/// each factor replaced by its largest over the grasp (the spread `max x - min x` of the
+/// contacts' coordinates, and the largest computed edge magnitudes `X`, `Y`). Rounding to
+/// nearest is monotone, so each computed operation on larger operands gives a result at
+/// least as large, and the shared bound is at least every moment's own: a moment above it
+/// is above its own bound. (`max x - min x` is one of the differences the moments take,
+/// so it stays in the filter's range.) Per-moment bounds cost 30 instructions a grasp.
 ///
 /// The other eight take one edge of each contact and are full determinants, under one
 /// bound (a *static* filter in Shewchuk's sense): with `X`, `Y`, `T` the largest computed
@@ -699,7 +706,13 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
 
     // The twelve paired ones, as moments: for each contact d, lanes are its two edges
     // about each of the other two contacts' points.
-    let factor = filter::threshold(MOMENT_ABOUT_ROUNDINGS);
+    let min = |a: f64, b: f64| if a < b { a } else { b };
+    let spread = |k: usize| {
+        let (p, q, r) = (scaled[0][k], scaled[1][k], scaled[2][k]);
+        max(max(p, q), r) - min(min(p, q), r)
+    };
+    let paired_bound = [filter::threshold(MOMENT_ABOUT_ROUNDINGS)
+        * (spread(0) * largest(1) + spread(1) * largest(0)); 4];
     for d in 0..3 {
         let (about, side) = (
             [(d + 1) % 3, (d + 1) % 3, (d + 2) % 3, (d + 2) % 3],
@@ -707,11 +720,9 @@ pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
         );
         let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
         let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
-        let [mx, my, _] = magnitude[d];
         let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
         positive |= positive_lanes(v) << (8 + 4 * d);
-        let bound = lanes(|l| factor * (rx[l].abs() * my + ry[l].abs() * mx));
-        certain &= lanes_above(v, bound);
+        certain &= lanes_above(v, paired_bound);
     }
     (certain.to_bitmask() == 0b11).then_some(positive)
 }
@@ -1109,6 +1120,45 @@ mod tests {
             assert_signs_are_exact(&cones, mask);
         }
         assert!(certified > 1800, "{certified}");
+    }
+
+    /// The kernel's shared bound for the twelve paired determinants, where it matters:
+    /// a contact placed just off the line of another contact's edge, so that the moment
+    /// of that edge about it is small, from far above the bound to far below it. Every
+    /// sign the kernel certifies must be exact, and the offsets must reach both sides of
+    /// the bound (signs certified and grasps declined).
+    #[test]
+    fn paired_signs_near_the_shared_bound_are_exact_or_declined() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(10);
+        let (mut certified, mut declined) = (0, 0);
+        for _ in 0..3000 {
+            let offset = 2f64.powi(-rng.random_range(20..70));
+            let mut r = || -> f64 { rng.random_range(-3.0..3.0) };
+            let (x, y, nx, ny, mu) = (r(), r(), r(), r(), r().abs() + 0.01);
+            let (ex, ey) = (nx - mu * ny, ny + mu * nx);
+            let t = r();
+            let on_line = cone(
+                x + t * ex - offset * ey,
+                y + t * ey + offset * ex,
+                r(),
+                r(),
+                0.5,
+            );
+            let cones = [
+                cone(x, y, nx, ny, mu),
+                on_line,
+                cone(r(), r(), r(), r(), 0.5),
+            ];
+            match three_finger_det_signs(&cones) {
+                Some(mask) => {
+                    certified += 1;
+                    assert_signs_are_exact(&cones, mask);
+                }
+                None => declined += 1,
+            }
+        }
+        assert!(certified > 300 && declined > 300, "{certified} {declined}");
     }
 
     /// Each of the twenty bits of a kernel's `mask` (see [`triple_bit`]) against the exact

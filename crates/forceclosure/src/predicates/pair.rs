@@ -36,6 +36,12 @@ impl Pair {
         Pair(self.0.abs())
     }
 
+    /// The smaller of the two in each lane, as [`Pair::max`] the larger.
+    #[inline(always)]
+    fn min(self, o: Pair) -> Pair {
+        Pair(self.0.fast_min(o.0))
+    }
+
     /// The larger of the two in each lane, without `f64::max`'s NaN handling (every value
     /// compared here is finite): the value the one-grasp kernel's comparison picks.
     #[inline(always)]
@@ -155,7 +161,12 @@ pub(crate) fn three_finger_det_signs_pair(
         }
     }
 
-    let factor = Pair::splat(filter::threshold(MOMENT_ABOUT_ROUNDINGS));
+    let spread = |k: usize| {
+        let (p, q, r) = (scaled[0][k], scaled[1][k], scaled[2][k]);
+        p.max(q).max(r) - p.min(q).min(r)
+    };
+    let paired_bound = Pair::splat(filter::threshold(MOMENT_ABOUT_ROUNDINGS))
+        * (spread(0) * largest(1) + spread(1) * largest(0));
     for d in 0..3 {
         let (about, side) = (
             [(d + 1) % 3, (d + 1) % 3, (d + 2) % 3, (d + 2) % 3],
@@ -163,11 +174,9 @@ pub(crate) fn three_finger_det_signs_pair(
         );
         let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
         let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
-        let [mx, my, _] = magnitude[d];
         let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
-        for l in 0..4 {
-            let bound = factor * (rx[l].abs() * my + ry[l].abs() * mx);
-            record((8 + 4 * d + l) as u32, v[l], bound);
+        for (l, &v) in v.iter().enumerate() {
+            record((8 + 4 * d + l) as u32, v, paired_bound);
         }
     }
     [
