@@ -626,11 +626,6 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
 /// general exact path then decides.
 #[inline(always)]
 pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> {
-    if cones.iter().all(|k| k.mu() == 0.0) {
-        // Three frictionless contacts give three wrenches, and three vectors never
-        // positively span R^3.
-        return Some(false);
-    }
     if let Some(positive) = predicates::three_finger_det_signs(cones) {
         return Some(every_line_has_both_sides(positive));
     }
@@ -665,6 +660,11 @@ fn three_fingers_filtered_alone(cones: &[FrictionCone; 3]) -> Option<bool> {
 #[cold]
 #[inline(never)]
 fn three_fingers_beyond_the_kernel(cones: &[FrictionCone; 3]) -> Option<bool> {
+    if cones.iter().all(|k| k.mu() == 0.0) {
+        // Three frictionless contacts give three wrenches, and three vectors never
+        // positively span R^3. (The kernel declines every frictionless contact.)
+        return Some(false);
+    }
     let w = predicates::FilteredWrenches::new(cones)?;
     let mut moments = [Sign::Zero; 6];
     for (i, s) in moments.iter_mut().enumerate() {

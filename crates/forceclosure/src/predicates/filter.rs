@@ -125,11 +125,16 @@ impl Bounded {
 
 #[inline]
 fn leaf_in_range(x: f64) -> bool {
+    (x == 0.0) | nonzero_in_range(x)
+}
+
+/// [`in_range`] without zero: `|x|` in `[LEAF_MIN, LEAF_BOUND)`.
+#[inline]
+pub(crate) fn nonzero_in_range(x: f64) -> bool {
     // By the biased exponent: |x| in [2^-64, 2^64) is exponent field 1023-64 ..= 1023+63.
     // (A slightly smaller range than the analysis allows, and one comparison cheaper.)
     let biased = (x.to_bits() >> 52) & 0x7ff;
-    (x == 0.0)
-        | (biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64)
+    biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64
 }
 
 impl Ring for Bounded {

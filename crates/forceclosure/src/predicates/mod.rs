@@ -567,6 +567,40 @@ fn scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
     }
 }
 
+/// [`scaled_inputs`] for [`three_finger_det_signs`], which also declines a frictionless
+/// contact (its two edges coincide, and four determinants vanish). The friction
+/// coefficients are tested without zero, so that frictionless contacts share the
+/// out-of-range branch instead of taking one of their own.
+#[inline(always)]
+fn frictional_scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
+    let raw = kernel_inputs(cones);
+    let mut usable = true;
+    for c in &raw {
+        for &v in &c[..4] {
+            usable &= filter::in_range(v);
+        }
+        usable &= filter::nonzero_in_range(c[4]);
+    }
+    if usable {
+        Some(raw)
+    } else {
+        frictional_rescaled_inputs(cones, raw)
+    }
+}
+
+/// The rare branch of [`frictional_scaled_inputs`].
+#[cold]
+#[inline(never)]
+fn frictional_rescaled_inputs(
+    cones: &[FrictionCone; 3],
+    raw: [[f64; 5]; 3],
+) -> Option<[[f64; 5]; 3]> {
+    if raw.iter().any(|c| c[4] == 0.0) {
+        return None;
+    }
+    rescaled_inputs(cones, raw)
+}
+
 /// The inputs `[x, y, nx, ny, mu]` of a three-finger grasp's contacts, as given.
 #[inline(always)]
 fn kernel_inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
@@ -653,11 +687,7 @@ fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) 
 /// the per-determinant bound of [`FilteredWrenches::det_sign`].
 #[inline(never)]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
-    let scaled = scaled_inputs(cones)?;
-    if scaled.iter().any(|c| c[4] == 0.0) {
-        // A frictionless contact's two edges coincide: four determinants vanish.
-        return None;
-    }
+    let scaled = frictional_scaled_inputs(cones)?;
     // The values are laid out in lanes of four (structure of arrays), so that the compiler
     // pairs them in vector registers: the same operations as the expression trees above,
     // so the same roundings; about 30% faster than one determinant at a time.
