@@ -327,10 +327,15 @@ const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 
 /// four vector comparisons instead of the integer test on each value.
 #[inline(always)]
 pub(crate) fn in_range_lanes(v: ::wide::f64x2) -> ::wide::f64x2 {
+    nonzero_in_range_lanes(v) | v.simd_eq(::wide::f64x2::ZERO)
+}
+
+/// [`nonzero_in_range`] in both lanes at once, as [`in_range_lanes`].
+#[inline(always)]
+pub(crate) fn nonzero_in_range_lanes(v: ::wide::f64x2) -> ::wide::f64x2 {
     use ::wide::f64x2;
     let m = v.abs();
-    (m.simd_ge(f64x2::splat(LEAF_MIN)) & m.simd_lt(f64x2::splat(LEAF_BOUND)))
-        | v.simd_eq(f64x2::ZERO)
+    m.simd_ge(f64x2::splat(LEAF_MIN)) & m.simd_lt(f64x2::splat(LEAF_BOUND))
 }
 
 /// `2^-e` for the binary exponent `e` of a positive normal `x` (so `x * 2^-e` lies in
@@ -379,7 +384,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_lane_range_test_is_in_range() {
+    fn the_lane_range_tests_are_the_scalar_ones() {
         assert_eq!((LEAF_MIN, LEAF_BOUND), (2f64.powi(-64), 2f64.powi(64)));
         let values = [
             0.0,
@@ -399,6 +404,11 @@ mod tests {
                 let lanes = in_range_lanes(::wide::f64x2::new([x, y])).to_bitmask();
                 let one_by_one = u32::from(in_range(x)) | u32::from(in_range(y)) << 1;
                 assert_eq!(lanes, one_by_one, "{x:e} {y:e}");
+                let lanes = nonzero_in_range_lanes(::wide::f64x2::new([x, y])).to_bitmask();
+                let one_by_one =
+                    u32::from(nonzero_in_range(x)) | u32::from(nonzero_in_range(y)) << 1;
+                assert_eq!(lanes, one_by_one, "{x:e} {y:e}");
+                assert_eq!(nonzero_in_range(x), in_range(x) && x != 0.0, "{x:e}");
             }
         }
     }

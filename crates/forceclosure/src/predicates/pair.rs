@@ -105,10 +105,10 @@ pub(crate) fn three_finger_det_signs_pair(
     // integer one; in the one-grasp kernel it measured slower.)
     let mut usable = f64x2::splat(f64::from_bits(u64::MAX));
     for c in &scaled {
-        for &Pair(v) in c {
+        for &Pair(v) in &c[..4] {
             usable &= filter::in_range_lanes(v);
         }
-        usable &= !c[4].0.simd_eq(f64x2::ZERO);
+        usable &= filter::nonzero_in_range_lanes(c[4].0);
     }
     if usable.to_bitmask() != 0b11 {
         return [
