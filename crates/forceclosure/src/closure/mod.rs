@@ -666,6 +666,9 @@ fn three_fingers_beyond_the_kernel(cones: &[FrictionCone; 3]) -> Option<bool> {
         return Some(false);
     }
     let w = predicates::FilteredWrenches::new(cones)?;
+    if let Some(positive) = twenty_signs_one_by_one(&w, cones) {
+        return Some(every_line_has_both_sides(positive));
+    }
     let mut moments = [Sign::Zero; 6];
     for (i, s) in moments.iter_mut().enumerate() {
         *s = w.moment_sign(i)?;
@@ -704,6 +707,40 @@ fn three_fingers_beyond_the_kernel(cones: &[FrictionCone; 3]) -> Option<bool> {
         dets: [None; 216],
     };
     decide(&mut o).ok().map(|d| d == Decision::ForceClosure)
+}
+
+/// The twenty signs of [`predicates::three_finger_det_signs`] with a bound of its own for
+/// each: the kernel bounds them by the grasp's largest magnitudes, which declines
+/// determinants that are small only next to the grasp's scale. The paired determinants
+/// are again the moments about the contact point (`det[w_c+; w_c-; w_k] = -2 mu_c |n_c|^2
+/// m_k(c)`, so they need friction at `c`); `None` unless all twenty are certified nonzero.
+fn twenty_signs_one_by_one(
+    w: &predicates::FilteredWrenches,
+    cones: &[FrictionCone; 3],
+) -> Option<u32> {
+    if cones.iter().any(|k| k.mu() == 0.0) {
+        return None;
+    }
+    let mut positive = 0;
+    for i in 0..6 {
+        for j in i + 1..6 {
+            for k in j + 1..6 {
+                let sign = if i / 2 == j / 2 {
+                    w.moment_sign_about(k, w.point(i / 2))?.flip()
+                } else if j / 2 == k / 2 {
+                    w.moment_sign_about(i, w.point(j / 2))?.flip()
+                } else {
+                    w.det_sign(i, j, k)?
+                };
+                match sign {
+                    Sign::Positive => positive |= 1 << predicates::triple_bit(i, j, k),
+                    Sign::Negative => {}
+                    Sign::Zero => return None,
+                }
+            }
+        }
+    }
+    Some(positive)
 }
 
 /// For each pair `i < j` of the six edges: the bits of the four triples holding both, and
@@ -881,5 +918,43 @@ mod tests {
             verdicts[usize::from(v)] += 1;
         }
         assert!(verdicts[0] > 0 && verdicts[1] > 0, "{verdicts:?}");
+    }
+
+    /// Grasps with a contact just off another contact's edge line, where the kernel's
+    /// shared bound is coarse: the signs certified one by one must be exact, and must
+    /// include grasps the kernel declined.
+    #[test]
+    fn signs_one_by_one_are_exact_and_go_past_the_kernel() {
+        use crate::predicates::tests::{assert_signs_are_exact, cone};
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+        let (mut past_the_kernel, mut certified) = (0, 0);
+        for _ in 0..3000 {
+            let offset = 2f64.powi(-rng.random_range(30..60));
+            let mut r = || -> f64 { rng.random_range(-3.0..3.0) };
+            let (x, y, nx, ny, mu) = (r(), r(), r(), r(), r().abs() + 0.01);
+            let (ex, ey) = (nx - mu * ny, ny + mu * nx);
+            let t = r();
+            let near = cone(
+                x + t * ex - offset * ey,
+                y + t * ey + offset * ex,
+                r(),
+                r(),
+                0.5,
+            );
+            let cones = [cone(x, y, nx, ny, mu), near, cone(r(), r(), r(), r(), 0.5)];
+            let w = predicates::FilteredWrenches::new(&cones).expect("in range");
+            if let Some(mask) = twenty_signs_one_by_one(&w, &cones) {
+                certified += 1;
+                assert_signs_are_exact(&cones, mask);
+                if predicates::three_finger_det_signs(&cones).is_none() {
+                    past_the_kernel += 1;
+                }
+            }
+        }
+        assert!(
+            certified > 1000 && past_the_kernel > 20,
+            "{certified} {past_the_kernel}"
+        );
     }
 }

@@ -532,6 +532,12 @@ impl FilteredWrenches {
         )
     }
 
+    /// Contact `c`'s point, in the scaled coordinates of [`Self::moment_sign_about`].
+    #[inline]
+    pub(crate) fn point(&self, c: usize) -> [f64; 2] {
+        self.points[c]
+    }
+
     /// Certified sign of the moment of edge `i` about the coordinate origin.
     #[inline]
     pub(crate) fn moment_sign(&self, i: usize) -> Option<Sign> {
@@ -567,30 +573,25 @@ fn scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
     }
 }
 
-/// [`scaled_inputs`] for [`three_finger_det_signs`], which also declines a frictionless
-/// contact (its two edges coincide, and four determinants vanish). The friction
-/// coefficients are tested without zero, so that frictionless contacts share the
-/// out-of-range branch instead of taking one of their own.
+/// Whether the inputs of [`three_finger_det_signs`] can be used as given: every value in
+/// the filter's range and every contact with friction (a frictionless contact's two
+/// edges coincide, and four determinants vanish). The friction coefficients are tested
+/// without zero, so that frictionless contacts share the out-of-range branch instead of
+/// taking one of their own.
 #[inline(always)]
-fn frictional_scaled_inputs(cones: &[FrictionCone; 3]) -> Option<[[f64; 5]; 3]> {
-    let raw = kernel_inputs(cones);
+fn usable_as_given(raw: &[[f64; 5]; 3]) -> bool {
     let mut usable = true;
-    for c in &raw {
+    for c in raw {
         for &v in &c[..4] {
             usable &= filter::in_range(v);
         }
         usable &= filter::nonzero_in_range(c[4]);
     }
-    if usable {
-        Some(raw)
-    } else {
-        frictional_rescaled_inputs(cones, raw)
-    }
+    usable
 }
 
-/// The rare branch of [`frictional_scaled_inputs`].
-#[cold]
-#[inline(never)]
+/// The inputs of [`three_finger_det_signs`] when they are not [`usable_as_given`]: rescaled
+/// as by [`scaled_inputs`], or `None` for a frictionless contact.
 fn frictional_rescaled_inputs(
     cones: &[FrictionCone; 3],
     raw: [[f64; 5]; 3],
@@ -685,108 +686,110 @@ fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) 
 /// stays above it.
 /// Determinants that are small next to the grasp's scale fail this test and are left to
 /// the per-determinant bound of [`FilteredWrenches::det_sign`].
+///
+/// Layout: each contact's two edges are the two lanes of an `f64x2`, so every vector the
+/// kernel computes holds two determinants of one kind and its sign bits (`movmskpd`)
+/// are two consecutive bits of the result. The kernel is inlined into both branches of
+/// the range test rather than run once on their merged inputs: the merged inputs went
+/// through memory, and the whole call measured about 6 ns slower (42.7-44.4 against
+/// 36.6-38.2 ns).
 #[inline(never)]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
-    let scaled = frictional_scaled_inputs(cones)?;
-    // The values are laid out in lanes of four (structure of arrays), so that the compiler
-    // pairs them in vector registers: the same operations as the expression trees above,
-    // so the same roundings; about 30% faster than one determinant at a time.
-    let mut ex = [[0.0; 2]; 3];
-    let mut ey = [[0.0; 2]; 3];
-    let mut et = [[0.0; 2]; 3];
-    let mut magnitude = [[0.0; 3]; 3];
+    let raw = kernel_inputs(cones);
+    if usable_as_given(&raw) {
+        signs_of_scaled(&raw)
+    } else {
+        signs_of_rescaled(cones)
+    }
+}
+
+/// [`three_finger_det_signs`] for inputs out of the filter's range or with a
+/// frictionless contact: rare, kept out of line.
+#[cold]
+#[inline(never)]
+fn signs_of_rescaled(cones: &[FrictionCone; 3]) -> Option<u32> {
+    // The inputs are read again rather than passed: kept alive across the kernel, they
+    // would take registers from it.
+    signs_of_scaled(&frictional_rescaled_inputs(cones, kernel_inputs(cones))?)
+}
+
+/// The kernel of [`three_finger_det_signs`] on inputs in the filter's range.
+#[inline(always)]
+fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<u32> {
+    // Each contact's two edges side by side in the lanes of a vector: the operations
+    // below are those of the expression trees above, so they round the same way. (Lane
+    // 0 is the edge `n - mu t`, lane 1 `n + mu t`; `x ^ (-0.0)` negates exactly.)
+    let (negate_first, negate_second) = (f64x2::new([-0.0, 0.0]), f64x2::new([0.0, -0.0]));
+    let point = scaled.map(|[x, y, ..]| f64x2::new([x, y]));
+    let (mut ex, mut ey, mut et) = ([f64x2::ZERO; 3], [f64x2::ZERO; 3], [f64x2::ZERO; 3]);
+    let (mut m_xy, mut m_t) = ([f64x2::ZERO; 3], [0.0; 3]);
     for (i, &[x, y, nx, ny, mu]) in scaled.iter().enumerate() {
-        let (t1, t2) = (mu * ny, mu * nx);
-        ex[i] = [nx - t1, nx + t1];
-        ey[i] = [ny + t2, ny - t2];
-        et[i] = [0, 1].map(|s| x * ey[i][s] - y * ex[i][s]);
-        let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
-        magnitude[i] = [mx, my, x.abs() * my + y.abs() * mx];
+        let t = f64x2::splat(mu) * f64x2::new([ny, nx]);
+        let [t1, t2] = t.to_array();
+        ex[i] = f64x2::splat(nx) + (f64x2::splat(t1) ^ negate_first);
+        ey[i] = f64x2::splat(ny) + (f64x2::splat(t2) ^ negate_second);
+        et[i] = f64x2::splat(x) * ey[i] - f64x2::splat(y) * ex[i];
+        m_xy[i] = f64x2::new([nx, ny]).abs() + t.abs();
+        let [mx, my] = m_xy[i].to_array();
+        m_t[i] = x.abs() * my + y.abs() * mx;
     }
     // Plain comparisons: every magnitude is finite here, so `f64::max`'s NaN handling
     // would only cost instructions.
     let max = |a: f64, b: f64| if a > b { a } else { b };
-    let largest = |k: usize| max(max(magnitude[0][k], magnitude[1][k]), magnitude[2][k]);
-    let static_bound = 80.0 * filter::threshold(0) * largest(0) * largest(1) * largest(2);
-    // `certain` is a comparison mask (all bits set in a lane: true), as `f64x2` compares
-    // give them: the signs are packed and checked two lanes at a time.
-    let (mut positive, mut certain) = (0u32, f64x2::splat(f64::from_bits(u64::MAX)));
-
-    // The eight mixed determinants a . (b x c): lanes are the four (b, c) pairs of edges
-    // of the second and third contacts, for each edge a of the first.
-    let (b_side, c_side) = ([0, 0, 1, 1], [0, 1, 0, 1]);
-    let (bx, by, bt) = (
-        lanes(|l| ex[1][b_side[l]]),
-        lanes(|l| ey[1][b_side[l]]),
-        lanes(|l| et[1][b_side[l]]),
+    let [largest_x, largest_y] = m_xy[0].fast_max(m_xy[1]).fast_max(m_xy[2]).to_array();
+    let largest_t = max(max(m_t[0], m_t[1]), m_t[2]);
+    let static_bound =
+        f64x2::splat(80.0 * filter::threshold(0) * largest_x * largest_y * largest_t);
+    let [spread_x, spread_y] = (point[0].fast_max(point[1]).fast_max(point[2])
+        - point[0].fast_min(point[1]).fast_min(point[2]))
+    .to_array();
+    let paired_bound = f64x2::splat(
+        filter::threshold(MOMENT_ABOUT_ROUNDINGS) * (spread_x * largest_y + spread_y * largest_x),
     );
-    let (cx, cy, ct) = (
-        lanes(|l| ex[2][c_side[l]]),
-        lanes(|l| ey[2][c_side[l]]),
-        lanes(|l| et[2][c_side[l]]),
-    );
-    let m0 = lanes(|l| by[l] * ct[l] - bt[l] * cy[l]);
-    let m1 = lanes(|l| bt[l] * cx[l] - bx[l] * ct[l]);
-    let m2 = lanes(|l| bx[l] * cy[l] - by[l] * cx[l]);
-    for a in 0..2 {
-        let det = lanes(|l| ex[0][a] * m0[l] + ey[0][a] * m1[l] + et[0][a] * m2[l]);
-        positive |= positive_lanes(det) << (4 * a);
-        certain &= lanes_above(det, [static_bound; 4]);
-    }
-
-    // The twelve paired ones, as moments: for each contact d, lanes are its two edges
-    // about each of the other two contacts' points.
-    let min = |a: f64, b: f64| if a < b { a } else { b };
-    let spread = |k: usize| {
-        let (p, q, r) = (scaled[0][k], scaled[1][k], scaled[2][k]);
-        max(max(p, q), r) - min(min(p, q), r)
+    // Sign bits (`movmskpd`) of every vector at its lanes' bits (see [`triple_bit`]); a
+    // certified value is nonzero, so its sign bit is clear exactly when it is positive.
+    // `certain` is a comparison mask (all bits set in a lane: true).
+    let (mut sign_bits, mut certain) = (0u32, f64x2::splat(f64::from_bits(u64::MAX)));
+    let mut record = |v: f64x2, bit: usize, bound: f64x2| {
+        sign_bits |= v.to_bitmask() << bit;
+        certain &= v.abs().simd_gt(bound);
     };
-    let paired_bound = [filter::threshold(MOMENT_ABOUT_ROUNDINGS)
-        * (spread(0) * largest(1) + spread(1) * largest(0)); 4];
-    for d in 0..3 {
-        let (about, side) = (
-            [(d + 1) % 3, (d + 1) % 3, (d + 2) % 3, (d + 2) % 3],
-            [0, 1, 0, 1],
-        );
-        let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
-        let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
-        let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
-        positive |= positive_lanes(v) << (8 + 4 * d);
-        certain &= lanes_above(v, paired_bound);
+
+    // The eight mixed determinants a . (b x c): lanes are the two edges c of the third
+    // contact, for each edge b of the second and a of the first.
+    let lane = |v: f64x2, s: usize| f64x2::splat(v.to_array()[s]);
+    for b in 0..2 {
+        let (bx, by, bt) = (lane(ex[1], b), lane(ey[1], b), lane(et[1], b));
+        let m0 = by * et[2] - bt * ey[2];
+        let m1 = bt * ex[2] - bx * et[2];
+        let m2 = bx * ey[2] - by * ex[2];
+        for a in 0..2 {
+            let det = lane(ex[0], a) * m0 + lane(ey[0], a) * m1 + lane(et[0], a) * m2;
+            record(det, 4 * a + 2 * b, static_bound);
+        }
     }
-    (certain.to_bitmask() == 0b11).then_some(positive)
-}
 
-/// The mask of `|v| > bound` over four lanes, folded into two: the first lane true when
-/// lanes 0 and 2 hold, the second when lanes 1 and 3 do.
-#[inline(always)]
-fn lanes_above(v: [f64; 4], bound: [f64; 4]) -> f64x2 {
-    let (lo, hi) = (f64x2::new([v[0], v[1]]), f64x2::new([v[2], v[3]]));
-    let (b_lo, b_hi) = (
-        f64x2::new([bound[0], bound[1]]),
-        f64x2::new([bound[2], bound[3]]),
-    );
-    lo.abs().simd_gt(b_lo) & hi.abs().simd_gt(b_hi)
-}
-
-/// Four lanes of the kernel's structure of arrays.
-#[inline(always)]
-fn lanes<T>(f: impl Fn(usize) -> T) -> [T; 4] {
-    [f(0), f(1), f(2), f(3)]
-}
-
-/// Bit `l` set when lane `l` is positive: the kernel's signs go into its result four at a
-/// time, in lane order (see [`triple_bit`]), from two vector comparisons and their sign
-/// masks (`movmskpd` on x86-64: 25 fewer instructions a grasp than four scalar ones).
-#[inline(always)]
-fn positive_lanes(v: [f64; 4]) -> u32 {
-    let (lo, hi) = (f64x2::new([v[0], v[1]]), f64x2::new([v[2], v[3]]));
-    lo.simd_gt(f64x2::ZERO).to_bitmask() | hi.simd_gt(f64x2::ZERO).to_bitmask() << 2
+    // The twelve paired ones, as moments: for contacts d and e, those of d's two edges
+    // about e's point, and the negated moments of e's edges about d's, computed with
+    // `d - e` for `e - d` (negation is exact, and rounding symmetric, so `u` below is
+    // exactly minus the moment of e's edges about d's point). Their positive bits are
+    // `u`'s sign bits.
+    let mut negated_bits = 0u32;
+    for (d, e) in [(0, 1), (1, 2), (2, 0)] {
+        let [rx, ry] = (point[d] - point[e]).to_array();
+        let (rx, ry) = (f64x2::splat(rx), f64x2::splat(ry));
+        let v = ry * ex[d] - rx * ey[d];
+        record(v, 8 + 4 * d, paired_bound);
+        let u = ry * ex[e] - rx * ey[e];
+        negated_bits |= 0b11 << (8 + 4 * e + 2);
+        record(u, 8 + 4 * e + 2, paired_bound);
+    }
+    (certain.to_bitmask() == 0b11).then_some(sign_bits ^ ((1 << 20) - 1) ^ negated_bits)
 }
 
 /// The bit of triple `i < j < k` of six edges (`2c`, `2c + 1` of contact `c`) in
-/// [`three_finger_det_signs`]: the kernel's lane order, so that each lane group of four
-/// fills four consecutive bits. Bits `0..8` are the mixed triples, `4 (i mod 2) + 2 (j mod 2)
+/// [`three_finger_det_signs`]: the kernel's lane order, so that the two lanes of each of
+/// its vectors fill two consecutive bits. Bits `0..8` are the mixed triples, `4 (i mod 2) + 2 (j mod 2)
 /// + (k mod 2)`; bits `8..20` the paired ones, `{2c, 2c + 1, e}` with `e` an edge of contact
 /// `d`, at `8 + 4 d + 2 [c = d + 2 mod 3] + (e mod 2)`.
 pub(crate) const fn triple_bit(i: usize, j: usize, k: usize) -> u32 {
@@ -924,7 +927,7 @@ pub fn approximate_moment(edge: ConeEdge<'_>, origin: Point) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::contact::{Contact, Friction};
 

@@ -7,11 +7,14 @@
 //! the kernel becomes a [`Pair`], one lane per grasp, and every operation works on both
 //! lanes alike.
 //!
-//! Each lane performs exactly the operations of the one-grasp kernel on its own grasp, in
-//! the same order, so it rounds identically and the two kernels give the same signs, bit
-//! for bit (a test holds them to it, and both to the exact predicate).
+//! Each lane performs exactly the operations of the one-grasp kernel on its own grasp, so
+//! it rounds identically and the two kernels give the same signs, bit for bit (a test
+//! holds them to it, and both to the exact predicate). The one exception is exact: for
+//! the moments of contact `e`'s edges about contact `d`'s point, the one-grasp kernel
+//! computes their negations from `d - e`, where this one takes `e - d`; rounding is
+//! symmetric, so the two values are exact negatives of each other.
 
-use super::{filter, kernel_inputs, lanes, MOMENT_ABOUT_ROUNDINGS};
+use super::{filter, kernel_inputs, MOMENT_ABOUT_ROUNDINGS};
 use crate::contact::FrictionCone;
 use std::ops::{Add, Mul, Sub};
 use wide::f64x2;
@@ -183,6 +186,12 @@ pub(crate) fn three_finger_det_signs_pair(
         (certain & 1 != 0).then(|| even_bits(positive)),
         (certain & 2 != 0).then(|| even_bits(positive >> 1)),
     ]
+}
+
+/// Four lanes of the kernel's structure of arrays.
+#[inline(always)]
+fn lanes<T>(f: impl Fn(usize) -> T) -> [T; 4] {
+    [f(0), f(1), f(2), f(3)]
 }
 
 /// Bits `0, 2, 4, ..., 38` of `x`, packed into bits `0..20`.
