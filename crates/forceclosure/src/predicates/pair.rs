@@ -52,6 +52,12 @@ impl Pair {
         Pair(self.0.fast_max(o.0))
     }
 
+    /// Each lane's sign bit, as bit 0 (first grasp) and bit 1 (second).
+    #[inline(always)]
+    fn sign_bits(self) -> u32 {
+        self.0.to_bitmask()
+    }
+
     /// Each lane's `self > o`, as bit 0 (first grasp) and bit 1 (second).
     #[inline(always)]
     fn greater(self, o: Pair) -> u32 {
@@ -120,7 +126,8 @@ pub(crate) fn three_finger_det_signs_pair(
         ];
     }
 
-    // From here on, line by line the one-grasp kernel's operations.
+    // From here on, line by line the one-grasp kernel's operations (`[side 0, side 1]`
+    // arrays where it has the two lanes of a vector).
     let mut ex = [[Pair::default(); 2]; 3];
     let mut ey = [[Pair::default(); 2]; 3];
     let mut et = [[Pair::default(); 2]; 3];
@@ -136,62 +143,53 @@ pub(crate) fn three_finger_det_signs_pair(
     let largest = |k: usize| magnitude[0][k].max(magnitude[1][k]).max(magnitude[2][k]);
     let static_bound =
         Pair::splat(80.0 * filter::threshold(0)) * largest(0) * largest(1) * largest(2);
-    // Bit 2t of `positive` is the first grasp's triple t, bit 2t + 1 the second's.
-    let (mut positive, mut certain) = (0u64, 3u32);
-    let mut record = |bit: u32, v: Pair, bound: Pair| {
-        positive |= u64::from(v.greater(Pair::splat(0.0))) << (2 * bit);
-        certain &= v.abs().greater(bound);
-    };
-
-    let (b_side, c_side) = ([0, 0, 1, 1], [0, 1, 0, 1]);
-    let (bx, by, bt) = (
-        lanes(|l| ex[1][b_side[l]]),
-        lanes(|l| ey[1][b_side[l]]),
-        lanes(|l| et[1][b_side[l]]),
-    );
-    let (cx, cy, ct) = (
-        lanes(|l| ex[2][c_side[l]]),
-        lanes(|l| ey[2][c_side[l]]),
-        lanes(|l| et[2][c_side[l]]),
-    );
-    let m0 = lanes(|l| by[l] * ct[l] - bt[l] * cy[l]);
-    let m1 = lanes(|l| bt[l] * cx[l] - bx[l] * ct[l]);
-    let m2 = lanes(|l| bx[l] * cy[l] - by[l] * cx[l]);
-    for a in 0..2 {
-        let det = lanes(|l| ex[0][a] * m0[l] + ey[0][a] * m1[l] + et[0][a] * m2[l]);
-        for (l, &v) in det.iter().enumerate() {
-            record((4 * a + l) as u32, v, static_bound);
-        }
-    }
-
     let spread = |k: usize| {
         let (p, q, r) = (scaled[0][k], scaled[1][k], scaled[2][k]);
         p.max(q).max(r) - p.min(q).min(r)
     };
     let paired_bound = Pair::splat(filter::threshold(MOMENT_ABOUT_ROUNDINGS))
         * (spread(0) * largest(1) + spread(1) * largest(0));
-    for d in 0..3 {
-        let (about, side) = (
-            [(d + 1) % 3, (d + 1) % 3, (d + 2) % 3, (d + 2) % 3],
-            [0, 1, 0, 1],
-        );
-        let rx = lanes(|l| scaled[d][0] - scaled[about[l]][0]);
-        let ry = lanes(|l| scaled[d][1] - scaled[about[l]][1]);
-        let v = lanes(|l| ry[l] * ex[d][side[l]] - rx[l] * ey[d][side[l]]);
-        for (l, &v) in v.iter().enumerate() {
-            record((8 + 4 * d + l) as u32, v, paired_bound);
+    // Bit 2t of `sign_bits` is the sign bit of the first grasp's triple t, bit 2t + 1 the
+    // second's. Each group of determinants is certified by its smallest magnitude (every
+    // value is finite: the range test rules out overflow, so no NaN can hide in a
+    // minimum).
+    let mut sign_bits = 0u64;
+    let (mut smallest_mixed, mut smallest_paired) = (Pair::splat(f64::MAX), Pair::splat(f64::MAX));
+
+    for b in 0..2 {
+        for c in 0..2 {
+            let m0 = ey[1][b] * et[2][c] - et[1][b] * ey[2][c];
+            let m1 = et[1][b] * ex[2][c] - ex[1][b] * et[2][c];
+            let m2 = ex[1][b] * ey[2][c] - ey[1][b] * ex[2][c];
+            for a in 0..2 {
+                let det = ex[0][a] * m0 + ey[0][a] * m1 + et[0][a] * m2;
+                sign_bits |= u64::from(det.sign_bits()) << (2 * (4 * a + 2 * b + c));
+                smallest_mixed = smallest_mixed.min(det.abs());
+            }
         }
     }
+
+    // Positive bits: sign bits flipped, except for the negated moments.
+    let mut negated_bits = 0u64;
+    for (d, e) in [(0, 1), (1, 2), (2, 0)] {
+        let (rx, ry) = (scaled[d][0] - scaled[e][0], scaled[d][1] - scaled[e][1]);
+        for side in 0..2 {
+            let v = ry * ex[d][side] - rx * ey[d][side];
+            sign_bits |= u64::from(v.sign_bits()) << (2 * (8 + 4 * d + side));
+            smallest_paired = smallest_paired.min(v.abs());
+            let u = ry * ex[e][side] - rx * ey[e][side];
+            let bit = 2 * (8 + 4 * e + 2 + side);
+            sign_bits |= u64::from(u.sign_bits()) << bit;
+            negated_bits |= 0b11 << bit;
+            smallest_paired = smallest_paired.min(u.abs());
+        }
+    }
+    let certain = smallest_mixed.greater(static_bound) & smallest_paired.greater(paired_bound);
+    let positive = sign_bits ^ ((1 << 40) - 1) ^ negated_bits;
     [
         (certain & 1 != 0).then(|| even_bits(positive)),
         (certain & 2 != 0).then(|| even_bits(positive >> 1)),
     ]
-}
-
-/// Four lanes of the kernel's structure of arrays.
-#[inline(always)]
-fn lanes<T>(f: impl Fn(usize) -> T) -> [T; 4] {
-    [f(0), f(1), f(2), f(3)]
 }
 
 /// Bits `0, 2, 4, ..., 38` of `x`, packed into bits `0..20`.
