@@ -609,18 +609,13 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
 /// The three-finger decision in floating point alone, when every sign it needs is
 /// certified by the filter; `None` sends the grasp to the exact path.
 ///
-/// This is Proposition 3 specialised so that it touches as few determinants as possible.
-/// With the same-sign segments `S_k`, `S_l` (points `A`) and the other segment
-/// `S_m = [p, q]`:
-///
-/// 1. the sides of the four points of `A` relative to the line `pq` (4 orientations): all on
-///    one side, and the line separates (condition (b) fails);
-/// 2. otherwise `A` is two-dimensional, the line cuts it in a chord, and the chord is the
-///    hull of the crossings of the segments `xy` with `x` left and `y` right of `pq`. The
-///    crossing of `xy` lies beyond `p` iff `orient(x, y, p) < 0` and before `q` iff
-///    `orient(x, y, q) > 0`; the open chord meets the open segment `(p, q)` iff some
-///    crossing is beyond `p` and some crossing is before `q` (at most 8 more orientations,
-///    usually two or three).
+/// Almost every grasp is decided by the straight-line kernel: the signs of the twenty
+/// wrench determinants under static bounds ([`predicates::three_finger_det_signs`]), read
+/// by the sign-split test on the fifteen lines ([`every_line_has_both_sides`]). The rest
+/// (a frictionless contact, an input out of the filter's range, a determinant small next
+/// to the grasp's scale) go on to [`three_fingers_beyond_the_kernel`]: the twenty signs
+/// under bounds of their own, then Proposition 3 on the dual segments, with Section V's
+/// moved origin when a cone holds the coordinate origin.
 ///
 /// Any zero or uncertain sign (degenerate or near-degenerate input) returns `None`: the
 /// general exact path then decides.
@@ -832,8 +827,21 @@ fn segment_signs(moments: &[Sign; 6]) -> Option<[Sign; 3]> {
     (paired && !sign.contains(&Sign::Zero)).then_some(sign)
 }
 
-/// Proposition 3 in floating point for segment signs `sign` (see
-/// [`three_fingers_filtered`]); `None` when a sign is zero or uncertain.
+/// Proposition 3 in floating point for segment signs `sign`; `None` when a sign is zero
+/// or uncertain.
+///
+/// This is Proposition 3 specialised so that it touches as few determinants as possible.
+/// With the same-sign segments `S_k`, `S_l` (points `A`) and the other segment
+/// `S_m = [p, q]`:
+///
+/// 1. the sides of the four points of `A` relative to the line `pq` (4 orientations): all on
+///    one side, and the line separates (condition (b) fails);
+/// 2. otherwise `A` is two-dimensional, the line cuts it in a chord, and the chord is the
+///    hull of the crossings of the segments `xy` with `x` left and `y` right of `pq`. The
+///    crossing of `xy` lies beyond `p` iff `orient(x, y, p) < 0` and before `q` iff
+///    `orient(x, y, q) > 0`; the open chord meets the open segment `(p, q)` iff some
+///    crossing is beyond `p` and some crossing is before `q` (at most 8 more orientations,
+///    usually two or three).
 fn proposition_3_filtered(w: &predicates::FilteredWrenches, sign: [Sign; 3]) -> Option<bool> {
     // Condition (a): the signs must differ. m is the contact with the lone sign.
     let m = if sign[0] == sign[1] {

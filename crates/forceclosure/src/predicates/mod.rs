@@ -718,7 +718,8 @@ fn signs_of_rescaled(cones: &[FrictionCone; 3]) -> Option<u32> {
 fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<u32> {
     // Each contact's two edges side by side in the lanes of a vector: the operations
     // below are those of the expression trees above, so they round the same way. (Lane
-    // 0 is the edge `n - mu t`, lane 1 `n + mu t`; `x ^ (-0.0)` negates exactly.)
+    // 0 is the edge `n + mu n'`, lane 1 `n - mu n'`, with `n' = (-ny, nx)`; `x ^ -0.0`
+    // negates exactly.)
     let (negate_first, negate_second) = (f64x2::new([-0.0, 0.0]), f64x2::new([0.0, -0.0]));
     let point = scaled.map(|[x, y, ..]| f64x2::new([x, y]));
     let (mut ex, mut ey, mut et) = ([f64x2::ZERO; 3], [f64x2::ZERO; 3], [f64x2::ZERO; 3]);
@@ -769,11 +770,11 @@ fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<u32> {
         }
     }
 
-    // The twelve paired ones, as moments: for contacts d and e, those of d's two edges
-    // about e's point, and the negated moments of e's edges about d's, computed with
-    // `d - e` for `e - d` (negation is exact, and rounding symmetric, so `u` below is
-    // exactly minus the moment of e's edges about d's point). Their positive bits are
-    // `u`'s sign bits.
+    // The twelve paired ones, as moments: for contacts d and e, `v` is minus the moment
+    // of d's two edges about e's point, whose sign is the paired determinant's (see
+    // above). The same expression for e's edges about d's point takes `e - d`; `u` takes
+    // `d - e` instead, and since negation is exact and rounding symmetric, `u` is exactly
+    // its negation: those determinants' positive bits are `u`'s sign bits.
     let mut negated_bits = 0u32;
     for (d, e) in [(0, 1), (1, 2), (2, 0)] {
         let [rx, ry] = (point[d] - point[e]).to_array();
