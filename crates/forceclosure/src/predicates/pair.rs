@@ -235,12 +235,17 @@ mod tests {
     }
 
     #[test]
-    fn the_pair_kernel_gives_the_one_grasp_kernels_signs_bit_for_bit() {
+    fn the_pair_kernel_gives_the_one_grasp_kernels_exact_signs_bit_for_bit() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
         let (mut paired, mut fallback) = (0, 0);
         for _ in 0..20_000 {
             let (a, b) = (some_grasp(&mut rng), some_grasp(&mut rng));
             let single = [three_finger_det_signs(&a), three_finger_det_signs(&b)];
+            for (cones, mask) in [(&a, single[0]), (&b, single[1])] {
+                if let Some(mask) = mask {
+                    assert_signs_are_exact(cones, mask);
+                }
+            }
             assert_eq!(three_finger_det_signs_pair(&a, &b), single, "{a:?} {b:?}");
             assert_eq!(
                 three_finger_det_signs_pair(&b, &a),
