@@ -319,9 +319,9 @@ pub(crate) fn in_range(x: f64) -> bool {
 
 /// The nonzero leaves [`in_range`] accepts are those of magnitude in
 /// `[LEAF_MIN, LEAF_BOUND)`.
-const LEAF_MIN: f64 = f64::from_bits(((1023 - LEAF_EXPONENT_LIMIT) as u64) << 52);
+pub(crate) const LEAF_MIN: f64 = f64::from_bits(((1023 - LEAF_EXPONENT_LIMIT) as u64) << 52);
 /// See [`LEAF_MIN`].
-const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 52);
+pub(crate) const LEAF_BOUND: f64 = f64::from_bits(((1023 + LEAF_EXPONENT_LIMIT) as u64) << 52);
 
 /// [`in_range`] in both lanes at once, as a comparison mask (all bits set: in range), by
 /// four vector comparisons instead of the integer test on each value.

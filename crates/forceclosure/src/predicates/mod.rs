@@ -696,11 +696,38 @@ fn scaled_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) 
 #[inline(never)]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<u32> {
     let raw = kernel_inputs(cones);
-    if usable_as_given(&raw) {
+    if all_nonzero_in_range(&raw) || usable_as_given(&raw) {
         signs_of_scaled(&raw)
     } else {
         signs_of_rescaled(cones)
     }
+}
+
+/// Whether every input's magnitude is in `[LEAF_MIN, LEAF_BOUND)`, zero excluded: the
+/// common case of [`usable_as_given`] (which also admits zero coordinates), by the
+/// smallest and largest magnitudes, two vector operations a pair of values.
+#[inline(always)]
+fn all_nonzero_in_range(raw: &[[f64; 5]; 3]) -> bool {
+    let pairs = [
+        [raw[0][0], raw[0][1]],
+        [raw[0][2], raw[0][3]],
+        [raw[1][0], raw[1][1]],
+        [raw[1][2], raw[1][3]],
+        [raw[2][0], raw[2][1]],
+        [raw[2][2], raw[2][3]],
+        [raw[0][4], raw[1][4]],
+        [raw[2][4], raw[2][4]],
+    ];
+    let (mut smallest, mut largest) = (f64x2::splat(f64::MAX), f64x2::ZERO);
+    for p in pairs {
+        let m = f64x2::new(p).abs();
+        smallest = smallest.fast_min(m);
+        largest = largest.fast_max(m);
+    }
+    (smallest.simd_ge(f64x2::splat(filter::LEAF_MIN))
+        & largest.simd_lt(f64x2::splat(filter::LEAF_BOUND)))
+    .to_bitmask()
+        == 0b11
 }
 
 /// [`three_finger_det_signs`] for inputs out of the filter's range or with a
@@ -1154,6 +1181,46 @@ pub(crate) mod tests {
             assert_signs_are_exact(&cones, mask);
         }
         assert!(certified > 1800, "{certified}");
+    }
+
+    /// The kernel's quick range test is [`usable_as_given`] without zeros, on values at
+    /// and beside the range's ends.
+    #[test]
+    fn the_quick_range_test_is_the_full_one_without_zeros() {
+        use rand::{Rng, SeedableRng};
+        let (lo, hi) = (filter::LEAF_MIN, filter::LEAF_BOUND);
+        let values = [
+            0.0,
+            -0.0,
+            lo,
+            -lo,
+            lo.next_down(),
+            hi.next_down(),
+            -hi.next_down(),
+            hi,
+            1.0,
+            -3.5,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+        ];
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (mut quick, mut full_only) = (0, 0);
+        for _ in 0..20_000 {
+            let mut raw = [[1.0; 5]; 3];
+            // Mostly ordinary values, so that every outcome occurs.
+            for v in raw.iter_mut().flatten() {
+                if rng.random_range(0..8) == 0 {
+                    *v = values[rng.random_range(0..values.len())];
+                }
+            }
+            let no_zero = raw.iter().flatten().all(|&v| v != 0.0);
+            let full = usable_as_given(&raw);
+            assert_eq!(all_nonzero_in_range(&raw), full && no_zero, "{raw:?}");
+            quick += usize::from(full && no_zero);
+            full_only += usize::from(full && !no_zero);
+        }
+        assert!(quick > 1000 && full_only > 1000, "{quick} {full_only}");
     }
 
     /// The kernel's shared bound for the twelve paired determinants, where it matters:
