@@ -933,24 +933,12 @@ mod tests {
     /// include grasps the kernel declined.
     #[test]
     fn signs_one_by_one_are_exact_and_go_past_the_kernel() {
-        use crate::predicates::tests::{assert_signs_are_exact, cone};
-        use rand::{Rng, SeedableRng};
+        use crate::predicates::tests::{assert_signs_are_exact, grasp_near_an_edge_line};
+        use rand::SeedableRng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
         let (mut past_the_kernel, mut certified) = (0, 0);
         for _ in 0..3000 {
-            let offset = 2f64.powi(-rng.random_range(30..60));
-            let mut r = || -> f64 { rng.random_range(-3.0..3.0) };
-            let (x, y, nx, ny, mu) = (r(), r(), r(), r(), r().abs() + 0.01);
-            let (ex, ey) = (nx - mu * ny, ny + mu * nx);
-            let t = r();
-            let near = cone(
-                x + t * ex - offset * ey,
-                y + t * ey + offset * ex,
-                r(),
-                r(),
-                0.5,
-            );
-            let cones = [cone(x, y, nx, ny, mu), near, cone(r(), r(), r(), r(), 0.5)];
+            let cones = grasp_near_an_edge_line(&mut rng, 30..60);
             let w = predicates::FilteredWrenches::new(&cones).expect("in range");
             if let Some(mask) = twenty_signs_one_by_one(&w, &cones) {
                 certified += 1;

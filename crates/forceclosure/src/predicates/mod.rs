@@ -1230,27 +1230,11 @@ pub(crate) mod tests {
     /// the bound (signs certified and grasps declined).
     #[test]
     fn paired_signs_near_the_shared_bound_are_exact_or_declined() {
-        use rand::{Rng, SeedableRng};
+        use rand::SeedableRng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(10);
         let (mut certified, mut declined) = (0, 0);
         for _ in 0..3000 {
-            let offset = 2f64.powi(-rng.random_range(20..70));
-            let mut r = || -> f64 { rng.random_range(-3.0..3.0) };
-            let (x, y, nx, ny, mu) = (r(), r(), r(), r(), r().abs() + 0.01);
-            let (ex, ey) = (nx - mu * ny, ny + mu * nx);
-            let t = r();
-            let on_line = cone(
-                x + t * ex - offset * ey,
-                y + t * ey + offset * ex,
-                r(),
-                r(),
-                0.5,
-            );
-            let cones = [
-                cone(x, y, nx, ny, mu),
-                on_line,
-                cone(r(), r(), r(), r(), 0.5),
-            ];
+            let cones = grasp_near_an_edge_line(&mut rng, 20..70);
             match three_finger_det_signs(&cones) {
                 Some(mask) => {
                     certified += 1;
@@ -1260,6 +1244,28 @@ pub(crate) mod tests {
             }
         }
         assert!(certified > 300 && declined > 300, "{certified} {declined}");
+    }
+
+    /// A random grasp whose second contact lies `2^-k` (`k` drawn from `exponents`) off
+    /// the line of the first contact's edge `n + mu n'`, so that the moment of that edge
+    /// about it is small.
+    pub(crate) fn grasp_near_an_edge_line(
+        rng: &mut impl rand::Rng,
+        exponents: std::ops::Range<i32>,
+    ) -> [FrictionCone; 3] {
+        let offset = 2f64.powi(-rng.random_range(exponents));
+        let mut r = || -> f64 { rng.random_range(-3.0..3.0) };
+        let (x, y, nx, ny, mu) = (r(), r(), r(), r(), r().abs() + 0.01);
+        let (ex, ey) = (nx - mu * ny, ny + mu * nx);
+        let t = r();
+        let near = cone(
+            x + t * ex - offset * ey,
+            y + t * ey + offset * ex,
+            r(),
+            r(),
+            0.5,
+        );
+        [cone(x, y, nx, ny, mu), near, cone(r(), r(), r(), r(), 0.5)]
     }
 
     /// Each of the twenty bits of a kernel's `mask` (see [`triple_bit`]) against the exact
