@@ -817,9 +817,9 @@ fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<u32> {
 
 /// The bit of triple `i < j < k` of six edges (`2c`, `2c + 1` of contact `c`) in
 /// [`three_finger_det_signs`]: the kernel's lane order, so that the two lanes of each of
-/// its vectors fill two consecutive bits. Bits `0..8` are the mixed triples, `4 (i mod 2) + 2 (j mod 2)
-/// + (k mod 2)`; bits `8..20` the paired ones, `{2c, 2c + 1, e}` with `e` an edge of contact
-/// `d`, at `8 + 4 d + 2 [c = d + 2 mod 3] + (e mod 2)`.
+/// its vectors fill two consecutive bits. Bits `0..8` are the mixed triples,
+/// `4 (i mod 2) + 2 (j mod 2) + (k mod 2)`; bits `8..20` the paired ones, `{2c, 2c + 1, e}`
+/// with `e` an edge of contact `d`, at `8 + 4 d + 2 [c = d + 2 mod 3] + (e mod 2)`.
 pub(crate) const fn triple_bit(i: usize, j: usize, k: usize) -> u32 {
     let (ci, cj, ck) = (i / 2, j / 2, k / 2);
     if ci != cj && cj != ck {
