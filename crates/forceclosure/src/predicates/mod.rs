@@ -590,18 +590,6 @@ fn usable_as_given(raw: &[[f64; 5]; 3]) -> bool {
     usable
 }
 
-/// The inputs of [`three_finger_det_signs`] when they are not [`usable_as_given`]: rescaled
-/// as by [`scaled_inputs`], or `None` for a frictionless contact.
-fn frictional_rescaled_inputs(
-    cones: &[FrictionCone; 3],
-    raw: [[f64; 5]; 3],
-) -> Option<[[f64; 5]; 3]> {
-    if raw.iter().any(|c| c[4] == 0.0) {
-        return None;
-    }
-    rescaled_inputs(cones, raw)
-}
-
 /// The inputs `[x, y, nx, ny, mu]` of a three-finger grasp's contacts, as given.
 #[inline(always)]
 fn kernel_inputs(cones: &[FrictionCone; 3]) -> [[f64; 5]; 3] {
@@ -737,7 +725,11 @@ fn all_nonzero_in_range(raw: &[[f64; 5]; 3]) -> bool {
 fn signs_of_rescaled(cones: &[FrictionCone; 3]) -> Option<u32> {
     // The inputs are read again rather than passed: kept alive across the kernel, they
     // would take registers from it.
-    signs_of_scaled(&frictional_rescaled_inputs(cones, kernel_inputs(cones))?)
+    let raw = kernel_inputs(cones);
+    if raw.iter().any(|c| c[4] == 0.0) {
+        return None;
+    }
+    signs_of_scaled(&rescaled_inputs(cones, raw)?)
 }
 
 /// The kernel of [`three_finger_det_signs`] on inputs in the filter's range.
