@@ -1,10 +1,11 @@
 //! Verdicts that explain themselves: [`analyze`] and its parts.
 
-use crate::closure::{self, Decision, DualConfiguration, DualOracle};
+use crate::closure::{self, Decision, DualConfiguration};
 use crate::contact::{FrictionCone, Grasp, Point, Side};
 use crate::dual::{DualPoint, DualSegment};
 use crate::origin::{self, SectionV};
-use crate::predicates::{Dyadic, Sign};
+use crate::predicates::{Dyadic, EdgeId, Sign};
+use crate::three_fingers;
 
 /// How the verdict was reached.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -164,7 +165,7 @@ pub fn is_force_closure(grasp: &Grasp) -> bool {
 /// ```
 pub fn is_force_closure_cones(cones: &[FrictionCone]) -> bool {
     if let Ok(three) = <&[FrictionCone; 3]>::try_from(cones) {
-        if let Some(v) = closure::three_fingers_filtered(three) {
+        if let Some(v) = three_fingers::three_fingers_filtered(three) {
             return v;
         }
     }
@@ -176,10 +177,10 @@ pub(crate) fn exact_sign_split(cones: &[FrictionCone]) -> bool {
     // The coordinate origin almost always qualifies, and the moments about it are then
     // the configuration's: compute them once.
     let mut cfg = DualConfiguration::new(cones, Point::ORIGIN);
-    if (0..cfg.len()).any(|i| cfg.moment(i) == Sign::Zero) {
+    if cfg.origin_on_an_edge_line() {
         cfg = DualConfiguration::new(cones, origin::origin_off_edge_lines(cones));
     }
-    closure::decide_exactly(&mut cfg) == Decision::ForceClosure
+    closure::decide(&mut cfg) == Decision::ForceClosure
 }
 
 /// The generalised test about a chosen reference origin, or `None` when `origin` lies on
@@ -202,10 +203,10 @@ pub fn is_force_closure_about(cones: &[FrictionCone], origin: Point) -> Option<b
         return None;
     }
     let mut cfg = DualConfiguration::new(cones, origin);
-    if (0..cfg.len()).any(|i| cfg.moment(i) == Sign::Zero) {
+    if cfg.origin_on_an_edge_line() {
         return None;
     }
-    Some(closure::decide_exactly(&mut cfg) == Decision::ForceClosure)
+    Some(closure::decide(&mut cfg) == Decision::ForceClosure)
 }
 
 /// The verdict with its explanation: the paper's pipeline, step by step.
@@ -243,7 +244,7 @@ pub fn analyze_cones(cones: &[FrictionCone]) -> Analysis {
         _ => (origin::origin_off_edge_lines(cones), Method::SignSplit),
     };
     let mut cfg = DualConfiguration::new(cones, origin);
-    let decision = closure::decide_exactly(&mut cfg);
+    let decision = closure::decide(&mut cfg);
     let dual_points: Vec<DualPoint> = cones
         .iter()
         .enumerate()
@@ -256,7 +257,10 @@ pub fn analyze_cones(cones: &[FrictionCone]) -> Analysis {
             .filter_map(|(i, k)| DualSegment::of_cone(k, i, origin))
             .collect()
     });
-    let edge_id = |e: usize| (e / 2, Side::BOTH[e % 2]);
+    let edge_id = |e: usize| {
+        let e = EdgeId::from_index(e);
+        (e.contact(), e.side())
+    };
     let condition = match decision {
         Decision::ForceClosure => Condition::Holds,
         Decision::AllSameSign(s) => Condition::AllSameSign(s),
@@ -309,7 +313,10 @@ fn equilibrium(cones: &[FrictionCone], exact: Vec<Dyadic>, origin: Point) -> Equ
         .iter()
         .enumerate()
         .map(|(i, k)| {
-            let (p, m) = (k.edge(Side::Plus), k.edge(Side::Minus));
+            let (p, m) = (
+                k.approximate_edge(Side::Plus),
+                k.approximate_edge(Side::Minus),
+            );
             let (a, b) = (
                 weights.get(2 * i).copied().unwrap_or(0.0),
                 weights.get(2 * i + 1).copied().unwrap_or(0.0),

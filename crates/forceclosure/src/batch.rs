@@ -3,17 +3,17 @@
 //! Each verdict is [`crate::is_force_closure`]'s, so batch results are exact and identical
 //! whatever the thread count. Grasps are taken two at a time: the three-finger kernel on
 //! two grasps side by side keeps every vector lane busy with useful work (see
-//! `predicates::pair`), while one grasp alone spends part of its time moving values
+//! `three_fingers::pair`), while one grasp alone spends part of its time moving values
 //! between lanes.
 
 use crate::analysis::exact_sign_split;
-use crate::closure;
 use crate::contact::Grasp;
+use crate::three_fingers;
 
 /// The verdicts of two grasps: [`crate::is_force_closure`] of each.
 #[inline]
 fn verdict_pair(first: &Grasp, second: &Grasp) -> [bool; 2] {
-    let fast = closure::three_fingers_filtered_pair(first.cones(), second.cones());
+    let fast = three_fingers::three_fingers_filtered_pair(first.cones(), second.cones());
     let verdict = |g: &Grasp, v: Option<bool>| v.unwrap_or_else(|| exact_sign_split(g.cones()));
     [verdict(first, fast[0]), verdict(second, fast[1])]
 }

@@ -183,7 +183,7 @@ impl FrictionCone {
 
     /// The edge direction `n +- mu perp(n)` rounded to `f64` (for display: the predicates
     /// never use this rounded value).
-    pub fn edge(&self, side: Side) -> Point {
+    pub fn approximate_edge(&self, side: Side) -> Point {
         let n = self.contact.normal;
         let (px, py) = (-n.y * self.mu, n.x * self.mu);
         match side {

@@ -48,7 +48,7 @@ impl DualPoint {
             side,
             sign,
             coordinates: (sign != Sign::Zero).then(|| {
-                let e = cone.edge(side);
+                let e = cone.approximate_edge(side);
                 let tau = predicates::approximate_moment(edge, origin);
                 Point::new(e.y / tau, -e.x / tau)
             }),

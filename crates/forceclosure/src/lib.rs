@@ -85,6 +85,9 @@ pub mod quality;
 pub mod reference;
 #[cfg(feature = "sampling")]
 pub mod sampling;
+#[cfg(test)]
+mod test_support;
+mod three_fingers;
 
 pub use analysis::{
     analyze, analyze_cones, is_force_closure, is_force_closure_about, is_force_closure_cones,
@@ -92,6 +95,7 @@ pub use analysis::{
 };
 pub use contact::{Contact, Friction, FrictionCone, Grasp, Point, Side};
 pub use error::{validate_finite, Field, InputError, Location};
+pub use predicates::Sign;
 
 /// The README's Rust example, compiled and run as a doctest so that it stays true.
 #[cfg(doctest)]

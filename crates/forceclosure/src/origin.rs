@@ -51,19 +51,15 @@ pub fn cones_containing(cones: &[FrictionCone], origin: Point) -> Vec<usize> {
         .collect()
 }
 
-fn edge(cone: &FrictionCone, side: Side) -> ConeEdge<'_> {
-    ConeEdge { cone, side }
-}
-
 /// Whether the direction just counter-clockwise of edge `a` lies in the closed orientation
 /// interval of `cone`: `a` lies in `[e-, e+)` taken modulo `pi`.
 fn covers_just_after(a: ConeEdge<'_>, cone: &FrictionCone) -> bool {
-    let to_plus = predicates::edge_cross_sign(a, edge(cone, Side::Plus)); // a x e+
+    let to_plus = predicates::edge_cross_sign(a, ConeEdge::new(cone, Side::Plus)); // a x e+
     if to_plus == Sign::Zero {
         return false;
     }
     // e- x a, as a x e- flipped.
-    let from_minus = predicates::edge_cross_sign(a, edge(cone, Side::Minus)).flip();
+    let from_minus = predicates::edge_cross_sign(a, ConeEdge::new(cone, Side::Minus)).flip();
     // a is inside the double interval iff e- x a and a x e+ are not of opposite signs.
     from_minus.times(to_plus) != Sign::Negative
 }
@@ -72,8 +68,8 @@ fn covers_just_after(a: ConeEdge<'_>, cone: &FrictionCone) -> bool {
 /// interval: `e- x v` and `e+ x v` of one strict sign for each cone.
 pub fn is_free_direction(cones: &[FrictionCone], v: Point) -> bool {
     cones.iter().all(|k| {
-        let m = predicates::direction_side(edge(k, Side::Minus), v);
-        let p = predicates::direction_side(edge(k, Side::Plus), v);
+        let m = predicates::direction_side(ConeEdge::new(k, Side::Minus), v);
+        let p = predicates::direction_side(ConeEdge::new(k, Side::Plus), v);
         m == p && m != Sign::Zero
     })
 }
@@ -103,7 +99,7 @@ fn free_direction_after(cones: &[FrictionCone], start: ConeEdge<'_>) -> Option<P
     let mut first: Option<(ConeEdge<'_>, bool)> = None; // (edge, flipped)
     for k in cones {
         for side in Side::BOTH {
-            let e = edge(k, side);
+            let e = ConeEdge::new(k, side);
             let s = predicates::edge_cross_sign(start, e);
             if s == Sign::Zero {
                 continue;
@@ -127,11 +123,11 @@ fn free_direction_after(cones: &[FrictionCone], start: ConeEdge<'_>) -> Option<P
             });
         }
     }
-    let a = unit(start.cone.edge(start.side));
+    let a = unit(start.cone.approximate_edge(start.side));
     let v = match first {
         None => Point::new(-a.y, a.x),
         Some((e, flipped)) => {
-            let mut w = unit(e.cone.edge(e.side));
+            let mut w = unit(e.cone.approximate_edge(e.side));
             if flipped {
                 w = Point::new(-w.x, -w.y);
             }
@@ -175,7 +171,7 @@ pub fn section_v(cones: &[FrictionCone]) -> SectionV {
     // be representable while a wide one is.
     let mut free_arc = false;
     for k in cones {
-        let Some(direction) = free_direction_after(cones, edge(k, Side::Plus)) else {
+        let Some(direction) = free_direction_after(cones, ConeEdge::new(k, Side::Plus)) else {
             continue;
         };
         free_arc = true;
@@ -214,7 +210,7 @@ fn point_outside_on_line(cones: &[FrictionCone], apex: usize, v: Point) -> Optio
         }
         let cj = k.contact().point();
         for side in Side::BOTH {
-            let e = k.edge(side);
+            let e = k.approximate_edge(side);
             let num = e.x * (cj.y - c0.y) - e.y * (cj.x - c0.x);
             let den = e.x * v.y - e.y * v.x;
             let t = num / den;
@@ -283,7 +279,7 @@ pub fn origin_off_edge_lines(cones: &[FrictionCone]) -> Point {
         cones.iter().all(|k| {
             Side::BOTH
                 .iter()
-                .all(|&side| predicates::moment_sign(edge(k, side), o) != Sign::Zero)
+                .all(|&side| predicates::moment_sign(ConeEdge::new(k, side), o) != Sign::Zero)
         })
     };
     if misses_all(Point::ORIGIN) {

@@ -153,7 +153,7 @@ fn calipers(
 
 #[cfg(test)]
 mod tests {
-    use super::super::{pair_search, DualOracle};
+    use super::super::pair_search;
     use super::*;
     use crate::contact::{Contact, Friction, FrictionCone};
     use crate::origin::origin_off_edge_lines;
@@ -234,7 +234,7 @@ mod tests {
                 continue;
             }
             let by_hulls = separating_edge(&mut cfg, &a, &b);
-            let Ok(by_pairs) = pair_search(&mut cfg, &a, &b);
+            let by_pairs = pair_search(&mut cfg, &a, &b);
             assert_eq!(by_hulls.is_some(), by_pairs.is_some(), "{cones:?}");
             if let Some((p, q, in_a)) = by_hulls {
                 separated += 1;

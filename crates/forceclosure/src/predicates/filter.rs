@@ -53,7 +53,7 @@
 //! operation rounded, the computed value *is* the exact value and its sign is the answer.
 //! Only when something rounded do the big integers decide.
 
-use super::Ring;
+use super::vocabulary::{Ring, Sign};
 
 /// Largest exponent magnitude of a leaf the filter accepts.
 const LEAF_EXPONENT_LIMIT: i32 = 64;
@@ -77,7 +77,7 @@ pub(crate) struct Bounded {
 impl Bounded {
     /// The sign of the exact value, if the error bound certifies it.
     #[inline]
-    pub(crate) fn certified_sign(self) -> Option<super::Sign> {
+    pub(crate) fn certified_sign(self) -> Option<Sign> {
         if !self.is_certifiable() {
             return None;
         }
@@ -110,7 +110,7 @@ impl Bounded {
     }
 
     /// A leaf out of range or an underflow, rather than cancellation, stopped the filter:
-    /// the case `super::wide::Wide` is for.
+    /// the case `super::by_powers::ByPowers` is for.
     #[inline]
     pub(crate) fn is_poisoned(self) -> bool {
         self.roundings >= POISONED
@@ -199,8 +199,7 @@ pub(crate) struct Unrounded {
 impl Unrounded {
     /// The sign of the value, if no operation rounded.
     #[inline]
-    pub(crate) fn exact_sign(self) -> Option<super::Sign> {
-        use super::Sign;
+    pub(crate) fn exact_sign(self) -> Option<Sign> {
         let sign = if self.value > 0.0 {
             Sign::Positive
         } else if self.value < 0.0 {
@@ -364,8 +363,7 @@ pub(crate) const fn threshold(roundings: u32) -> f64 {
 
 /// Sign of `value` if `|value| > factor * magnitude` certifies it (or both are zero).
 #[inline]
-pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Option<super::Sign> {
-    use super::Sign;
+pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Option<Sign> {
     let bound = factor * magnitude;
     if value > bound {
         Some(Sign::Positive)
@@ -378,9 +376,39 @@ pub(crate) fn sign_if_certified(value: f64, magnitude: f64, factor: f64) -> Opti
     }
 }
 
+// ----- Pieces the hand-written filters share (`FilteredEdges`, the three-finger kernel). --
+
+/// A 3x3 determinant by cofactors along the first row, in `f64`, with the same tree on the
+/// magnitudes: the filter's value and magnitude for rows `v` of magnitudes `m`.
+#[inline]
+pub(crate) fn det3_with_magnitude(v: [&[f64; 3]; 3], m: [&[f64; 3]; 3]) -> (f64, f64) {
+    let [a, b, c] = v;
+    let value = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    let [a, b, c] = m;
+    let magnitude = a[0] * (b[1] * c[2] + b[2] * c[1])
+        + a[1] * (b[0] * c[2] + b[2] * c[0])
+        + a[2] * (b[0] * c[1] + b[1] * c[0]);
+    (value, magnitude)
+}
+
+/// The two edge wrenches `(ex, ey, x ey - y ex)` of a contact `[x, y, nx, ny, mu]` and their
+/// common magnitudes: the expression trees of [`super::moment_sign`] and
+/// [`super::wrench_orientation`] (`x`, `y` taken as leaves: coordinates, or differences of
+/// them from an origin, each carrying its one rounding).
+#[inline]
+pub(crate) fn edge_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [f64; 3]) {
+    let (t1, t2) = (mu * ny, mu * nx);
+    let (mx, my) = (nx.abs() + t1.abs(), ny.abs() + t2.abs());
+    let wrench = |ex: f64, ey: f64| [ex, ey, x * ey - y * ex];
+    (
+        [wrench(nx - t1, ny + t2), wrench(nx + t1, ny - t2)],
+        [mx, my, x.abs() * my + y.abs() * mx],
+    )
+}
+
 #[cfg(test)]
 mod tests {
-    use super::super::Sign;
     use super::*;
 
     #[test]

@@ -7,7 +7,7 @@
 //! (subnormals and values near `f64::MAX` included). This is the representation
 //! `shared/design/crates.md` measured as the fastest here for degree-9 signs.
 
-use super::{Ring, Sign};
+use super::vocabulary::{Ring, Sign};
 use dashu_int::IBig;
 use std::cmp::Ordering;
 use std::fmt;

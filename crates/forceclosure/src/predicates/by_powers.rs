@@ -6,21 +6,21 @@
 //! 1,100 bits. Yet such a polynomial is a short sum of *well-scaled* parts: write each leaf
 //! as `r * B^-j` with `B = 2^128` and `r` in `[2^-64, 2^64)` (an exact power-of-two
 //! scaling), and the polynomial becomes `sum_j P_j B^-j`, where each coefficient `P_j` is a
-//! polynomial in the scaled leaves `r` alone. [`Wide`] evaluates the coefficients in any
+//! polynomial in the scaled leaves `r` alone. [`ByPowers`] evaluates the coefficients in any
 //! ring of the filter (each one is an ordinary filtered evaluation, with the filter's own
-//! error analysis), and [`Wide::sign`] decides the sum when its first coefficient that is
+//! error analysis), and [`ByPowers::sign`] decides the sum when its first coefficient that is
 //! not exactly zero outweighs everything after it: the later coefficients are scaled down
 //! by at least `2^-128` each, so this holds except when the leading coefficient itself
 //! nearly cancels.
 //!
 //! Exactly degenerate grasps with tiny friction (integer contacts, `mu = 2^-1070`) are the
 //! case this is for: the `mu`-free coefficient cancels to an exact zero, which
-//! `Wide<Unrounded>` proves, and the next one decides. When a coefficient does not fit
+//! `ByPowers<Unrounded>` proves, and the next one decides. When a coefficient does not fit
 //! ([`MAX_TERMS`] different powers of `B`) or cannot be certified, the evaluation says so
 //! and big integers decide.
 
 use super::filter::{Bounded, Unrounded};
-use super::{Ring, Sign};
+use super::vocabulary::{Ring, Sign};
 use arrayvec::ArrayVec;
 
 /// Most distinct powers of `B = 2^128` one value may hold. A degree-10 polynomial of
@@ -29,7 +29,7 @@ pub(crate) const MAX_TERMS: usize = 5;
 /// `log2 B`.
 const BLOCK_BITS: i32 = 128;
 
-/// A coefficient ring `Wide` can decide a sign from: it must tell a proven zero, a proven
+/// A coefficient ring `ByPowers` can decide a sign from: it must tell a proven zero, a proven
 /// sign with a lower bound on the exact magnitude, and an upper bound on the magnitude.
 pub(crate) trait Coefficient: Ring + Copy {
     /// `false` when the evaluation lost its guarantee (a leaf out of range, an underflow,
@@ -83,7 +83,7 @@ impl Coefficient for Unrounded {
 /// scale); see the module docs. The terms live inline (`arrayvec`), so a value costs no
 /// allocation and an empty slot costs nothing to make.
 #[derive(Clone, Debug)]
-pub(crate) struct Wide<R> {
+pub(crate) struct ByPowers<R> {
     terms: ArrayVec<(i32, R), MAX_TERMS>,
     /// A leaf was not finite or a result needed more than [`MAX_TERMS`] powers.
     failed: bool,
@@ -108,10 +108,10 @@ fn exponent(x: f64) -> i32 {
     }
 }
 
-impl<R: Coefficient> Wide<R> {
+impl<R: Coefficient> ByPowers<R> {
     #[inline]
     fn zero() -> Self {
-        Wide {
+        ByPowers {
             terms: ArrayVec::new(),
             failed: false,
         }
@@ -135,7 +135,7 @@ impl<R: Coefficient> Wide<R> {
     }
 
     fn failed() -> Self {
-        Wide {
+        ByPowers {
             failed: true,
             ..Self::zero()
         }
@@ -209,7 +209,7 @@ fn scaled_upper_bound(mut x: f64, mut k: i32) -> f64 {
     x + f64::MIN_POSITIVE
 }
 
-impl<R: Coefficient> Ring for Wide<R> {
+impl<R: Coefficient> Ring for ByPowers<R> {
     #[inline]
     fn leaf(x: f64) -> Self {
         if x == 0.0 {
@@ -289,8 +289,8 @@ impl<R: Coefficient> Ring for Wide<R> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::Dyadic;
     use super::*;
+    use crate::predicates::Dyadic;
     use proptest::prelude::*;
 
     #[test]
@@ -305,7 +305,7 @@ mod tests {
             f64::MAX,
             2f64.powi(-64),
         ] {
-            let w = Wide::<Unrounded>::leaf(x);
+            let w = ByPowers::<Unrounded>::leaf(x);
             assert_eq!(w.terms.len(), 1, "one term for {x}");
             let (power, c) = w.terms[0];
             let r = c.value();
@@ -330,8 +330,8 @@ mod tests {
             let (one, mu) = (T::leaf(1.0), T::leaf(2f64.powi(-1070)));
             one.add(&mu).mul(&one.sub(&mu)).sub(&one)
         }
-        assert_eq!(poly::<Wide<Unrounded>>().sign(), Some(Sign::Negative));
-        assert_eq!(poly::<Wide<Bounded>>().sign(), None); // the cancelled zero needs proof
+        assert_eq!(poly::<ByPowers<Unrounded>>().sign(), Some(Sign::Negative));
+        assert_eq!(poly::<ByPowers<Bounded>>().sign(), None); // the cancelled zero needs proof
         assert_eq!(poly::<Dyadic>().sign(), Sign::Negative);
     }
 
@@ -398,8 +398,8 @@ mod tests {
                 assert_eq!(s, exact, "{t:?}");
             }
             let wide = [
-                t.eval::<Wide<Bounded>>().sign(),
-                t.eval::<Wide<Unrounded>>().sign(),
+                t.eval::<ByPowers<Bounded>>().sign(),
+                t.eval::<ByPowers<Unrounded>>().sign(),
             ];
             for s in wide.into_iter().flatten() {
                 assert_eq!(s, exact, "{t:?}");

@@ -1,6 +1,6 @@
 //! The three-finger kernel on two grasps at once, for the batch API.
 //!
-//! [`super::three_finger_det_signs`] on one grasp pairs its own lanes in vector registers,
+//! [`three_finger_det_signs`] on one grasp pairs its own lanes in vector registers,
 //! and pays for it in shuffles and broadcasts: the lanes hold different edges, so the
 //! scalar parts of the computation (each contact's edges and magnitudes, the bounds) have
 //! to be spread across them. Two grasps side by side need none of that: every value of
@@ -9,13 +9,16 @@
 //!
 //! Each lane performs exactly the operations of the one-grasp kernel on its own grasp, so
 //! it rounds identically and the two kernels give the same signs, bit for bit (a test
-//! holds them to it, and both to the exact predicate). The one exception is exact: for
-//! the moments of contact `e`'s edges about contact `d`'s point, the one-grasp kernel
-//! computes their negations from `d - e`, where this one takes `e - d`; rounding is
-//! symmetric, so the two values are exact negatives of each other.
+//! holds them to it, and both to the exact predicate). Like the one-grasp kernel, it
+//! takes the moments of contact `e`'s edges about contact `d`'s point as exact negations
+//! computed from `d - e` (the difference the moments of `d`'s edges about `e` already
+//! take): rounding is symmetric, so each is exactly minus the moment itself.
 
-use super::{filter, kernel_inputs, MOMENT_ABOUT_ROUNDINGS};
+use super::kernel::{kernel_inputs, three_finger_det_signs};
+use super::mask::SignMask;
 use crate::contact::FrictionCone;
+use crate::predicates::filter;
+use crate::predicates::polynomials::MOMENT_ABOUT_ROUNDINGS;
 use std::ops::{Add, Mul, Sub};
 use wide::f64x2;
 
@@ -89,7 +92,7 @@ impl Mul for Pair {
     }
 }
 
-/// [`super::three_finger_det_signs`] of two grasps: the same signs, in the same bits, with
+/// [`three_finger_det_signs`] of two grasps: the same signs, in the same bits, with
 /// the same `None`s. Those are the signs of the twenty wrench determinants that
 /// Proposition 3's orientations are read from (degree 7 in the inputs for the eight mixed
 /// ones, under a static bound; degree 3, the moments about a contact point, for the twelve
@@ -101,7 +104,7 @@ impl Mul for Pair {
 pub(crate) fn three_finger_det_signs_pair(
     first: &[FrictionCone; 3],
     second: &[FrictionCone; 3],
-) -> [Option<u32>; 2] {
+) -> [Option<SignMask>; 2] {
     let (a, b) = (kernel_inputs(first), kernel_inputs(second));
     let mut scaled = [[Pair::default(); 5]; 3];
     for c in 0..3 {
@@ -121,8 +124,8 @@ pub(crate) fn three_finger_det_signs_pair(
     }
     if usable.to_bitmask() != 0b11 {
         return [
-            super::three_finger_det_signs(first),
-            super::three_finger_det_signs(second),
+            three_finger_det_signs(first),
+            three_finger_det_signs(second),
         ];
     }
 
@@ -187,8 +190,8 @@ pub(crate) fn three_finger_det_signs_pair(
     let certain = smallest_mixed.greater(static_bound) & smallest_paired.greater(paired_bound);
     let positive = sign_bits ^ ((1 << 40) - 1) ^ negated_bits;
     [
-        (certain & 1 != 0).then(|| even_bits(positive)),
-        (certain & 2 != 0).then(|| even_bits(positive >> 1)),
+        (certain & 1 != 0).then(|| SignMask::from_positive_bits(even_bits(positive))),
+        (certain & 2 != 0).then(|| SignMask::from_positive_bits(even_bits(positive >> 1))),
     ]
 }
 
@@ -206,9 +209,8 @@ fn even_bits(x: u64) -> u32 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::tests::{assert_signs_are_exact, cone};
-    use super::super::three_finger_det_signs;
     use super::*;
+    use crate::test_support::{assert_signs_are_exact, cone};
     use rand::{Rng, SeedableRng};
 
     /// Grasps of several kinds: ordinary, on small integer grids (exact zeros), with a

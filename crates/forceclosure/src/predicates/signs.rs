@@ -1,0 +1,230 @@
+//! The public predicates, each the sign of one polynomial of [`super::polynomials`],
+//! decided in stages that stop at the first one that can prove it (the module docs of
+//! [`super`]).
+
+use super::by_powers::ByPowers;
+use super::dyadic::Dyadic;
+use super::filter::{self, Bounded};
+use super::polynomials::{
+    det3, dual_coordinate_difference, dual_turn_numerator, edge_cross, edge_cross_direction,
+    moment, wrench, wrench_det_about_first,
+};
+use super::vocabulary::{Axis, ConeEdge, Ring, Sign};
+use crate::contact::{Point, Side};
+use std::cell::Cell;
+
+thread_local! {
+    static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
+    static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
+    /// Which wide filter to try first (see `exact_sign!`).
+    static UNROUNDED_FIRST: Cell<bool> = const { Cell::new(false) };
+}
+
+/// How many predicate evaluations on this thread the error-bounded `f64` filter could not
+/// decide, since the thread started: each went on to the exact stages (the check that `f64`
+/// did not round, the filter by powers of `2^128` for inputs far out of range, big
+/// integers). [`exact_evaluations`] counts the last stage alone.
+///
+/// ```
+/// use forceclosure::{predicates, Grasp};
+/// // The edge (2, 1) of the first contact passes through the second contact (2, 1): its
+/// // moment about that point is (-2)(1) - (-1)(2), a cancelled zero no error bound can
+/// // certify.
+/// let g = Grasp::from_values(0.5, [[0.0, 0.0, 2.0, 0.0], [2.0, 1.0, -1.0, 0.0], [1.0, -2.0, 0.0, 1.0]])?;
+/// let before = predicates::filter_misses();
+/// forceclosure::is_force_closure(&g);
+/// assert!(predicates::filter_misses() > before);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn filter_misses() -> u64 {
+    FILTER_MISSES.with(Cell::get)
+}
+
+/// How many predicate evaluations on this thread needed big-integer arithmetic (neither
+/// the error-bounded filter nor the check that `f64` did not round could decide), since the
+/// thread started. Read it before and after a call to see
+/// whether that call needed the exact path.
+///
+/// ```
+/// use forceclosure::{predicates, Grasp};
+/// let g = Grasp::from_values(0.5, [[1.0, 0.0, -1.0, 0.0], [-1.0, 1.0, 1.0, -1.0], [-1.0, -1.0, 1.0, 1.0]])?;
+/// let before = predicates::exact_evaluations();
+/// forceclosure::is_force_closure(&g);
+/// assert_eq!(predicates::exact_evaluations(), before); // small integers: the filter decides
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn exact_evaluations() -> u64 {
+    EXACT_EVALUATIONS.with(Cell::get)
+}
+
+/// Sign of `poly` evaluated exactly: the error-bounded filter first; when it misses, `f64`
+/// that proves it did not round (exact zeros from cancellation), or, when a leaf was out of
+/// the filter's range, the same two filters by powers of `2^128` (the `by_powers` module); big
+/// integers last.
+macro_rules! exact_sign {
+    ($poly:ident ( $($arg:expr),* )) => {{
+        let filtered = $poly::<Bounded>($($arg),*);
+        match filtered.certified_sign() {
+            Some(s) => s,
+            None => {
+                FILTER_MISSES.with(|c| c.set(c.get() + 1));
+                let decided = if filtered.is_poisoned() {
+                    // Whichever of the two decided last on this thread goes first: the
+                    // signs of one grasp tend to be alike (all cancelled zeros on integer
+                    // contacts, all plain signs on others), and either order is exact.
+                    let bounded = || $poly::<ByPowers<Bounded>>($($arg),*).sign();
+                    let unrounded = || $poly::<ByPowers<filter::Unrounded>>($($arg),*).sign();
+                    if UNROUNDED_FIRST.with(Cell::get) {
+                        unrounded().or_else(|| {
+                            let s = bounded();
+                            UNROUNDED_FIRST.with(|c| c.set(s.is_none()));
+                            s
+                        })
+                    } else {
+                        bounded().or_else(|| {
+                            let s = unrounded();
+                            UNROUNDED_FIRST.with(|c| c.set(s.is_some()));
+                            s
+                        })
+                    }
+                } else {
+                    $poly::<filter::Unrounded>($($arg),*).exact_sign()
+                };
+                decided.unwrap_or_else(|| {
+                    EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
+                    $poly::<Dyadic>($($arg),*).sign()
+                })
+            }
+        }
+    }};
+}
+
+/// Sign of the moment of an edge about `origin`: `tau = (c - o) x e` (degree 3).
+///
+/// This is the paper's *sign of moment* (Section IV): positive when the force turns
+/// counter-clockwise about `o`. Zero exactly when the edge's line of action passes through
+/// `o`, the case Lemma 2 excludes.
+///
+/// ```
+/// use forceclosure::{predicates::{moment_sign, ConeEdge, Sign}, Contact, Friction, FrictionCone, Point, Side};
+/// let cone = FrictionCone::new(Contact::new([1.0, 0.0], [0.0, 1.0])?, Friction::new(0.5)?);
+/// let e = ConeEdge { cone: &cone, side: Side::Plus };
+/// assert_eq!(moment_sign(e, Point::ORIGIN), Sign::Positive);
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn moment_sign(edge: ConeEdge<'_>, origin: Point) -> Sign {
+    exact_sign!(moment(edge, origin))
+}
+
+/// Sign of `e_a x e_b` for two cone edges (degree 4): the order of their directions.
+pub fn edge_cross_sign(a: ConeEdge<'_>, b: ConeEdge<'_>) -> Sign {
+    exact_sign!(edge_cross(a, b))
+}
+
+/// Sign of `e x v` for a cone edge and a given direction `v` (degree 3).
+pub fn direction_side(edge: ConeEdge<'_>, v: Point) -> Sign {
+    exact_sign!(edge_cross_direction(edge, v))
+}
+
+/// Sign of `det[w_a; w_b; w_c]` for three primitive edge wrenches (degree 7).
+///
+/// The determinant does not depend on the reference origin (moving the origin is a
+/// unimodular map of wrench space, notes section 3), so this predicate takes none. The
+/// orientation of the three *dual points* about an origin `o` is this sign times the three
+/// signs of moment about `o`.
+///
+/// When two of the edges bound one cone the determinant factors (notes section 3, the
+/// paired determinants): `det[w+; w-; w] = -2 mu |n|^2 * ((c' - c) x e)`, the moment of the
+/// third edge about the shared contact point `c`. The wrenches of the pair are forces at `c`,
+/// so moving the moment origin to `c` (a unimodular shear) zeroes their moments, and
+/// `e+ x e- = -2 mu |n|^2`. The sign is then that of a degree-3 moment, which stays cheap
+/// where the degree-7 polynomial would need big integers: with a tiny `mu`, every term of
+/// the polynomial carries `mu`, and its `mu`-free part only cancels to zero.
+pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> Sign {
+    // det is alternating: bring the pair to the front, counting the transposition.
+    let pair = if a.cone == b.cone {
+        Some((a, b, c, Sign::Positive))
+    } else if b.cone == c.cone {
+        Some((b, c, a, Sign::Positive))
+    } else if a.cone == c.cone {
+        Some((a, c, b, Sign::Negative))
+    } else {
+        None
+    };
+    match pair {
+        Some((p, q, r, parity)) => paired_orientation(p, q, r).times(parity),
+        None => exact_sign!(wrench_det_about_first(a, b, c)),
+    }
+}
+
+/// `sign det[w_p; w_q; w_r]` for two edges `p`, `q` of one cone, by the factorisation above.
+fn paired_orientation(p: ConeEdge<'_>, q: ConeEdge<'_>, r: ConeEdge<'_>) -> Sign {
+    if p.side == q.side || p.cone.mu() == 0.0 {
+        return Sign::Zero; // two equal rows
+    }
+    let about_pair = moment_sign(r, p.cone.contact().point()).flip();
+    match p.side {
+        Side::Plus => about_pair,
+        Side::Minus => about_pair.flip(),
+    }
+}
+
+/// Sign of `X_a tau_b - X_b tau_a` for two cone edges, their moments `tau` about `origin`
+/// and their dual coordinate numerators `X` along `axis` (`ey` for [`Axis::X`], `-ex` for
+/// [`Axis::Y`]): degree 5.
+///
+/// The dual point of an edge about `o` is `(ey, -ex) / tau` (Definition 4), so its
+/// coordinate along `axis` compares as `sign(x_a - x_b) = this * sign(tau_a) * sign(tau_b)`:
+/// the order the convex hulls of the d-finger test sort by.
+///
+/// ```
+/// use forceclosure::predicates::{dual_coordinate_order, Axis, ConeEdge, Sign};
+/// use forceclosure::{Contact, Friction, FrictionCone, Point, Side};
+/// let cone = |x: f64| FrictionCone::new(Contact::new([x, -1.0], [0.0, 1.0]).unwrap(), Friction::new(0.0).unwrap());
+/// let (near, far) = (cone(1.0), cone(2.0));
+/// let e = |k| ConeEdge { cone: k, side: Side::Plus };
+/// // Dual points (1/x, 0): the nearer contact has the larger first coordinate.
+/// let s = dual_coordinate_order(e(&near), e(&far), Point::ORIGIN, Axis::X);
+/// assert_eq!(s, Sign::Positive); // both moments positive, so 1/1 > 1/2
+/// assert_eq!(dual_coordinate_order(e(&near), e(&far), Point::ORIGIN, Axis::Y), Sign::Zero);
+/// ```
+pub fn dual_coordinate_order(a: ConeEdge<'_>, b: ConeEdge<'_>, origin: Point, axis: Axis) -> Sign {
+    exact_sign!(dual_coordinate_difference(a, b, origin, axis))
+}
+
+/// Sign of `det[w_1; w_2; w_4] tau_3 - det[w_1; w_2; w_3] tau_4` for four cone edges, the
+/// moments `tau` about `origin`: degree 10.
+///
+/// For the dual points `d_i` about `origin` this is `sign((d_2 - d_1) x (d_4 - d_3))` times
+/// the four signs of moment, since `orient(d_1, d_2, d) = det[w_1; w_2; w] /
+/// (tau_1 tau_2 tau)` (notes, section 3) and `(d_2 - d_1) x (d_4 - d_3) = orient(d_1, d_2,
+/// d_4) - orient(d_1, d_2, d_3)`. Positive means `d_4` lies further left of the directed
+/// line `d_1 d_2` than `d_3` does: the comparison that walks the rotating calipers of the
+/// d-finger test.
+pub fn dual_turn(edges: [ConeEdge<'_>; 4], origin: Point) -> Sign {
+    exact_sign!(dual_turn_numerator(edges, origin))
+}
+
+/// The primitive wrench of an edge about the coordinate origin, exactly.
+pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
+    wrench::<Dyadic>(edge)
+}
+
+/// `det[a; b; c]` of exact 3-vectors.
+pub fn exact_det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
+    det3(a, b, c)
+}
+
+/// The cross product `a x b` of exact 3-vectors.
+pub fn exact_cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
+    [
+        a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
+        a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
+        a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
+    ]
+}
+
+/// `f64` approximation of the moment about `origin`, for display.
+pub fn approximate_moment(edge: ConeEdge<'_>, origin: Point) -> f64 {
+    moment::<Bounded>(edge, origin).value()
+}
