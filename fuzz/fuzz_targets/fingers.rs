@@ -3,7 +3,8 @@
 //! ulps, and on arbitrary bit patterns: the reference's verdict and an exact witness.
 #![no_main]
 
-use forceclosure::{analyze_cones, is_force_closure_cones, reference, Contact, Friction, FrictionCone};
+use forceclosure::{analyze_cones, is_force_closure_cones, Contact, Friction, FrictionCone};
+use forceclosure_reference as reference;
 use libfuzzer_sys::fuzz_target;
 
 fn value(mode: u8, bytes: &[u8]) -> f64 {

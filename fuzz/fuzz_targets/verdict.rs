@@ -3,7 +3,8 @@
 //! alone and from the batch API (which decides grasps in pairs).
 #![no_main]
 
-use forceclosure::{analyze, batch, is_force_closure, reference, Grasp, InputError};
+use forceclosure::{analyze, batch, is_force_closure, Grasp, InputError};
+use forceclosure_reference as reference;
 use libfuzzer_sys::fuzz_target;
 
 fn values(data: &[u8]) -> [f64; 13] {

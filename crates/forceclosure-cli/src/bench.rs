@@ -2,7 +2,8 @@
 
 use crate::input::contacts_of;
 use anyhow::{bail, Result};
-use forceclosure::{batch, predicates, reference, FrictionCone, Grasp};
+use forceclosure::{batch, predicates, FrictionCone, Grasp};
+use forceclosure_reference as reference;
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::io::Write as _;

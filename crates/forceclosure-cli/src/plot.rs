@@ -315,7 +315,10 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
     let mut g_clip = Group::new().set("clip-path", "url(#clip-primal)");
     for (i, k) in cones.iter().enumerate() {
         let c = k.contact().point();
-        let (ep, em) = (unit(k.approximate_edge(Side::Plus)), unit(k.approximate_edge(Side::Minus)));
+        let (ep, em) = (
+            unit(k.approximate_edge(Side::Plus)),
+            unit(k.approximate_edge(Side::Minus)),
+        );
         let tip = |e: Point, s: f64| Point::new(c.x + s * len * e.x, c.y + s * len * e.y);
         // The double-sided cone, light, both ways; the friction cone, stronger, inward.
         g_clip = g_clip.add(polygon(&v, &[c, tip(ep, -1.6), tip(em, -1.6)], CONE, 0.08));

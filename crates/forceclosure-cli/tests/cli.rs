@@ -1,7 +1,8 @@
 //! The `forceclosure` binary end to end: files, flags, formats, bad input, exit codes.
 
 use assert_cmd::Command;
-use forceclosure::{reference, Grasp};
+use forceclosure::Grasp;
+use forceclosure_reference as reference;
 use std::io::Write;
 
 fn bin() -> Command {

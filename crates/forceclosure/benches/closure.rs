@@ -2,9 +2,9 @@
 //! exact reference.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use forceclosure::{
-    is_force_closure, is_force_closure_cones, reference, sampling, Contact, Friction, FrictionCone,
-    Grasp,
+    is_force_closure, is_force_closure_cones, sampling, Contact, Friction, FrictionCone, Grasp,
 };
+use forceclosure_reference as reference;
 use rand::{Rng, SeedableRng};
 use std::hint::black_box;
 

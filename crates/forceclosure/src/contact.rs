@@ -87,6 +87,15 @@ impl Contact {
     pub fn normal(&self) -> Point {
         self.normal
     }
+
+    /// The contact at the same point with another normal, which the caller guarantees is
+    /// finite and nonzero (a normal of a valid contact turned or negated, say).
+    pub(crate) fn with_normal(self, normal: Point) -> Contact {
+        Contact {
+            point: self.point,
+            normal,
+        }
+    }
 }
 
 /// A Coulomb friction coefficient `mu >= 0`, finite. `-0.0` is accepted and means zero.

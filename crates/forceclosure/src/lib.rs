@@ -44,8 +44,8 @@
 //! Past the paper: cones containing the origin, wide cones (`atan(mu) >= pi/6`), edge
 //! lines through the origin, `mu = 0` and every degenerate placement are decided by the
 //! sign-split generalisation of the design notes (section 5), which is also what the fast
-//! [`is_force_closure`] runs. [`reference::salisbury_roth`] is an independent exact
-//! brute-force check.
+//! [`is_force_closure`] runs. The `forceclosure-reference` crate is an independent exact
+//! brute-force check (Salisbury-Roth) that the tests hold every verdict and witness to.
 //!
 //! ## Past three fingers
 //!
@@ -82,7 +82,6 @@ pub mod friction;
 pub mod origin;
 pub mod predicates;
 pub mod quality;
-pub mod reference;
 #[cfg(feature = "sampling")]
 pub mod sampling;
 #[cfg(test)]

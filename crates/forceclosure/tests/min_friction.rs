@@ -4,7 +4,8 @@ mod common;
 
 use common::gen;
 use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
-use forceclosure::{reference, Contact, Friction, FrictionCone};
+use forceclosure::{Contact, Friction, FrictionCone};
+use forceclosure_reference as reference;
 use rand::SeedableRng;
 
 fn reference_at(contacts: &[Contact], mu: f64) -> bool {

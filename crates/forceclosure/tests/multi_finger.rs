@@ -5,7 +5,8 @@
 mod common;
 
 use common::gen;
-use forceclosure::{is_force_closure_cones, reference, Contact, Friction, FrictionCone};
+use forceclosure::{is_force_closure_cones, Contact, Friction, FrictionCone};
+use forceclosure_reference as reference;
 use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
 

@@ -7,11 +7,11 @@ use forceclosure::analysis::{Condition, Method, Witness};
 use forceclosure::dual::{double_cone_contains, DualPoint, DualSegment};
 use forceclosure::origin::{outside_all_cones, section_v, SectionV};
 use forceclosure::predicates::Sign;
-use forceclosure::reference::{self, Exact};
 use forceclosure::{
     analyze, is_force_closure, Contact, Field, Friction, FrictionCone, Grasp, InputError, Point,
     Side,
 };
+use forceclosure_reference::{self as reference, Exact};
 
 fn grasp(mu: f64, c: [[f64; 4]; 3]) -> Grasp {
     Grasp::from_values(mu, c).expect("valid grasp")

@@ -5,7 +5,8 @@ mod common;
 
 use common::{check_witness, read_dataset_rows, DATASET};
 use forceclosure::origin::SectionV;
-use forceclosure::{analyze, is_force_closure, predicates, reference, Grasp};
+use forceclosure::{analyze, is_force_closure, predicates, Grasp};
+use forceclosure_reference as reference;
 use std::collections::BTreeMap;
 
 #[derive(Default, Debug)]

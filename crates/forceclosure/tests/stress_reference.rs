@@ -5,7 +5,8 @@
 mod common;
 
 use common::gen;
-use forceclosure::{analyze, batch, is_force_closure, reference, Grasp};
+use forceclosure::{analyze, batch, is_force_closure, Grasp};
+use forceclosure_reference as reference;
 use rand::SeedableRng;
 use rayon::prelude::*;
 use std::collections::BTreeMap;

@@ -6,8 +6,8 @@ pub mod gen;
 
 use forceclosure::analysis::Analysis;
 use forceclosure::predicates::Dyadic;
-use forceclosure::reference::{self, Exact};
 use forceclosure::FrictionCone;
+use forceclosure_reference::{self as reference, Exact};
 
 pub const DATASET: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),

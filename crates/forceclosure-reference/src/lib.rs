@@ -1,10 +1,16 @@
-//! An independent exact reference: the Salisbury-Roth test by brute force.
+//! # forceclosure-reference
+//!
+//! An independent exact reference for the `forceclosure` crate: the Salisbury-Roth test
+//! by brute force, and an exact check of the certificates its analysis returns. The
+//! library's tests, fuzz targets and benchmarks check it against this crate; the library
+//! itself never calls it.
 //!
 //! Force closure holds iff the primitive wrenches positively span `R^3` (Salisbury and
 //! Roth, 1983: the origin strictly inside their convex hull). This module decides that
 //! with no dual plane, no filter and no shared arithmetic: every number is an exact
 //! [`Exact`] dyadic over `num_bigint`, a different big-number crate from the one the
-//! predicates fall back to, with its own code.
+//! library's predicates fall back to, with its own code. Only the input types and the
+//! [`Analysis`] it checks come from the library.
 //!
 //! If the wrenches have rank 3 their dual cone `D = {c : c . w >= 0 for all w}` is pointed,
 //! so `D != {0}` iff it has an extreme ray, and every extreme ray is parallel to
@@ -12,16 +18,16 @@
 //! every such pair, `c = w_i x w_j` has dot products `c . w_k` of both signs. This costs
 //! `O(m^3)` for `m` wrenches: a reference, not the product.
 
-use crate::analysis::{Analysis, Witness};
-use crate::contact::FrictionCone;
-use crate::predicates::Dyadic;
+use forceclosure::analysis::{Analysis, Witness};
+use forceclosure::predicates::Dyadic;
+use forceclosure::FrictionCone;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// An exact number of the reference: `mantissa * 2^exponent` over `num_bigint`, written
-/// separately from the predicates' [`crate::predicates::Dyadic`] so that the two share no
+/// separately from the predicates' [`forceclosure::predicates::Dyadic`] so that the two share no
 /// arithmetic code.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Exact {
@@ -202,10 +208,11 @@ pub fn positively_span(ws: &[[Exact; 3]]) -> bool {
 }
 
 /// The Salisbury-Roth verdict for friction cones: exact, independent of the dual-plane
-/// code, and slow (use [`crate::is_force_closure`] for speed).
+/// code, and slow (use [`forceclosure::is_force_closure`] for speed).
 ///
 /// ```
-/// use forceclosure::{reference, Grasp};
+/// use forceclosure::Grasp;
+/// use forceclosure_reference as reference;
 /// let g = Grasp::from_values(0.5, [[1.0, 0.0, -1.0, 0.0], [-1.0, 1.0, 1.0, -1.0], [-1.0, -1.0, 1.0, 1.0]])?;
 /// assert_eq!(reference::salisbury_roth(g.cones()), forceclosure::is_force_closure(&g));
 /// # Ok::<(), forceclosure::InputError>(())
@@ -237,7 +244,8 @@ impl From<&Dyadic> for Exact {
 /// A description of what fails; an `Ok` is a proof of the verdict.
 ///
 /// ```
-/// use forceclosure::{analyze, reference, Grasp};
+/// use forceclosure::{analyze, Grasp};
+/// use forceclosure_reference as reference;
 /// let g = Grasp::from_values(0.3, [[10.0, 2.0, 0.0, 1.0], [11.0, 4.0, -1.0, -1.0], [9.0, 4.0, 1.0, -1.0]])?;
 /// assert_eq!(reference::check_witness(g.cones(), &analyze(&g)), Ok(()));
 /// # Ok::<(), forceclosure::InputError>(())
@@ -282,5 +290,6 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
                 None => Ok(()),
             }
         }
+        _ => Err("a kind of witness this checker does not know".into()),
     }
 }
