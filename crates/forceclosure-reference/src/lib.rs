@@ -235,10 +235,11 @@ impl From<&Dyadic> for Exact {
     }
 }
 
-/// Checks the witness of an [`Analysis`] exactly, in this module's arithmetic and against
-/// its own wrenches: strictly positive weights whose weighted wrench sum is exactly zero
-/// for a force-closure verdict, or a nonzero `c` with `c . w >= 0` for every primitive
-/// wrench otherwise.
+/// Checks the witness of an [`Analysis`] exactly, in this crate's arithmetic and against
+/// its own wrenches: for a force-closure verdict, strictly positive weights whose
+/// weighted wrench sum is exactly zero and three edges with independent wrenches (see
+/// [`check_equilibrium`]); otherwise a nonzero `c` with `c . w >= 0` for every primitive
+/// wrench.
 ///
 /// # Errors
 /// A description of what fails; an `Ok` is a proof of the verdict.
@@ -257,25 +258,9 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
             if !a.force_closure {
                 return Err("an equilibrium witness for a grasp that is not force closure".into());
             }
-            let l: Vec<Exact> = eq.exact_weights().iter().map(Exact::from).collect();
-            if l.len() != ws.len() {
-                return Err(format!("{} weights for {} wrenches", l.len(), ws.len()));
-            }
-            if let Some(i) = l.iter().position(|x| x.signum() <= 0) {
-                return Err(format!("weight {i} is not strictly positive"));
-            }
-            for axis in 0..3 {
-                let s = l
-                    .iter()
-                    .zip(&ws)
-                    .fold(Exact::zero_value(), |acc, (x, w)| &acc + &(x * &w[axis]));
-                if s.signum() != 0 {
-                    return Err(format!(
-                        "the weighted wrench sum has a nonzero component {axis}"
-                    ));
-                }
-            }
-            Ok(())
+            let weights: Vec<Exact> = eq.exact_weights().iter().map(Exact::from).collect();
+            let spanning = eq.spanning_edges().map(|e| e.index());
+            check_equilibrium(&ws, &weights, spanning)
         }
         Witness::Unresisted(u) => {
             if a.force_closure {
@@ -292,4 +277,70 @@ pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String>
         }
         _ => Err("a kind of witness this checker does not know".into()),
     }
+}
+
+/// Checks a certificate of force closure for the wrenches `ws`: `weights`, one per
+/// wrench, all strictly positive, with `sum weights_k w_k = 0` exactly, and three wrenches
+/// `spanning` with `det[w_a; w_b; w_c] != 0`.
+///
+/// Both halves are needed. The balanced positive combination puts `-w_k` in the cone of
+/// the others for every `k`, so the conic hull of the wrenches equals their linear span;
+/// the nonzero determinant makes that span `R^3`. Without it, two opposed frictionless
+/// fingers (wrenches `w` and `-w`, weights `1, 1`) would pass.
+///
+/// # Errors
+/// A description of the first part that fails.
+///
+/// ```
+/// use forceclosure_reference::{check_equilibrium, Exact};
+/// let w = |x: f64, y: f64, t: f64| [x, y, t].map(Exact::from_f64);
+/// let one = || Exact::from_f64(1.0);
+/// // A pinch without friction balances, but spans a line only.
+/// let pinch = [w(1.0, 0.0, 0.0), w(-1.0, 0.0, 0.0)];
+/// assert!(check_equilibrium(&pinch, &[one(), one()], [0, 1, 1]).is_err());
+/// // The six wrenches +-e_x, +-e_y, +-e_t balance and span.
+/// let six = [w(1.0, 0.0, 0.0), w(-1.0, 0.0, 0.0), w(0.0, 1.0, 0.0), w(0.0, -1.0, 0.0), w(0.0, 0.0, 1.0), w(0.0, 0.0, -1.0)];
+/// let weights: Vec<Exact> = (0..6).map(|_| one()).collect();
+/// assert_eq!(check_equilibrium(&six, &weights, [0, 2, 4]), Ok(()));
+/// ```
+pub fn check_equilibrium(
+    ws: &[[Exact; 3]],
+    weights: &[Exact],
+    spanning: [usize; 3],
+) -> Result<(), String> {
+    if weights.len() != ws.len() {
+        return Err(format!(
+            "{} weights for {} wrenches",
+            weights.len(),
+            ws.len()
+        ));
+    }
+    if let Some(i) = weights.iter().position(|x| x.signum() <= 0) {
+        return Err(format!("weight {i} is not strictly positive"));
+    }
+    for axis in 0..3 {
+        let s = weights
+            .iter()
+            .zip(ws)
+            .fold(Exact::zero_value(), |acc, (x, w)| &acc + &(x * &w[axis]));
+        if s.signum() != 0 {
+            return Err(format!(
+                "the weighted wrench sum has a nonzero component {axis}"
+            ));
+        }
+    }
+    let [a, b, c] = spanning;
+    if [a, b, c].iter().any(|&i| i >= ws.len()) {
+        return Err(format!(
+            "spanning edges {spanning:?} out of range for {} wrenches",
+            ws.len()
+        ));
+    }
+    if dot(&cross(&ws[a], &ws[b]), &ws[c]).signum() == 0 {
+        return Err(format!(
+            "the wrenches of edges {spanning:?} are linearly dependent: the balanced weights \
+             alone do not prove that the wrenches span R^3"
+        ));
+    }
+    Ok(())
 }

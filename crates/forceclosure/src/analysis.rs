@@ -43,6 +43,7 @@ pub enum Condition {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Equilibrium {
     exact: Vec<Dyadic>,
+    spanning: [EdgeId; 3],
     /// The weights `lambda_k > 0` of the edges (`e+`, `e-` per contact), rounded, for
     /// display. Their scale is arbitrary.
     pub weights: Vec<f64>,
@@ -61,6 +62,14 @@ impl Equilibrium {
     /// The exact weights, in the order of [`Equilibrium::weights`].
     pub fn exact_weights(&self) -> &[Dyadic] {
         &self.exact
+    }
+
+    /// Three edges whose primitive wrenches have a nonzero determinant: the other half of
+    /// the certificate. Balanced strictly positive weights alone only show that the conic
+    /// hull of the wrenches is a linear subspace (two opposed frictionless fingers have
+    /// them); three independent wrenches in it make that subspace all of `R^3`.
+    pub fn spanning_edges(&self) -> [EdgeId; 3] {
+        self.spanning
     }
 }
 
@@ -270,8 +279,16 @@ pub fn analyze_cones(cones: &[FrictionCone]) -> Analysis {
         },
     };
     let witness = if decision == Decision::ForceClosure {
-        let exact = closure::equilibrium_weights(&mut cfg).unwrap_or_default();
-        Witness::Equilibrium(equilibrium(cones, exact, origin))
+        // A force-closure decision always has one (the tests check every witness against
+        // the reference); the empty fallback would fail that check, never pass it.
+        let (exact, spanning) =
+            closure::equilibrium_weights(&mut cfg).unwrap_or_else(|| (Vec::new(), [0, 1, 2]));
+        Witness::Equilibrium(equilibrium(
+            cones,
+            exact,
+            spanning.map(EdgeId::from_index),
+            origin,
+        ))
     } else {
         let exact = closure::unresisted_wrench(&mut cfg, decision, origin).unwrap_or([
             Dyadic::ZERO,
@@ -295,7 +312,12 @@ pub fn analyze_cones(cones: &[FrictionCone]) -> Analysis {
     }
 }
 
-fn equilibrium(cones: &[FrictionCone], exact: Vec<Dyadic>, origin: Point) -> Equilibrium {
+fn equilibrium(
+    cones: &[FrictionCone],
+    exact: Vec<Dyadic>,
+    spanning: [EdgeId; 3],
+    origin: Point,
+) -> Equilibrium {
     // Normalise the display weights so the largest is 1; the exact ones keep their scale.
     let raw: Vec<f64> = exact.iter().map(Dyadic::to_f64).collect();
     let top = raw.iter().fold(0.0f64, |m, w| m.max(w.abs()));
@@ -341,6 +363,7 @@ fn equilibrium(cones: &[FrictionCone], exact: Vec<Dyadic>, origin: Point) -> Equ
     });
     Equilibrium {
         exact,
+        spanning,
         weights,
         forces,
         meeting_point,

@@ -70,18 +70,23 @@ pub(crate) fn unresisted_wrench(
 }
 
 /// Strictly positive weights `lambda` with `sum lambda_k w_k = 0`, exactly, for a
-/// configuration that is force closure.
+/// configuration that is force closure, and three edges whose wrenches have a nonzero
+/// determinant: together the certificate (the balanced combination makes the conic hull
+/// a linear subspace, and the three independent wrenches make that subspace `R^3`).
 ///
 /// For each edge `j`, `-w_j` lies in the cone of the other wrenches (force closure), hence
 /// (Caratheodory) in the cone of three linearly independent ones; Cramer's rule, scaled by
 /// `|det|`, gives nonnegative dyadic weights with weight `|det| > 0` on `w_j`. The sum over
 /// all `j` is strictly positive everywhere. The triples are found with the cached signs;
 /// only the chosen ones are evaluated exactly.
-pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec<Dyadic>> {
+pub(crate) fn equilibrium_weights(
+    cfg: &mut DualConfiguration<'_>,
+) -> Option<(Vec<Dyadic>, [usize; 3])> {
     let n = cfg.len();
     let ws: Vec<[Dyadic; 3]> = (0..n).map(|i| exact_wrench(cfg.edge(i))).collect();
     cfg.remember_all_dets();
     let mut lambda = vec![Dyadic::ZERO; n];
+    let mut spanning = None;
     for j in 0..n {
         let others: Vec<usize> = (0..n).filter(|&i| i != j).collect();
         let mut found = None;
@@ -109,6 +114,7 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
             }
         }
         let (a, b, c, d) = found?;
+        spanning.get_or_insert([a, b, c]);
         let flip = |v: Dyadic| if d == Sign::Negative { v } else { v.neg() };
         let det_abc = exact_det3(&ws[a], &ws[b], &ws[c]);
         let abs_d = if d == Sign::Negative {
@@ -124,5 +130,5 @@ pub(crate) fn equilibrium_weights(cfg: &mut DualConfiguration<'_>) -> Option<Vec
         lambda[b] = &lambda[b] + &beta;
         lambda[c] = &lambda[c] + &gamma;
     }
-    Some(lambda)
+    Some((lambda, spanning?))
 }
