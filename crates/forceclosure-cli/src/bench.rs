@@ -222,7 +222,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         }
     }
     let fallback_rate = fallbacks as f64 / n as f64;
-    let hard = hard_cases(subset);
+    let hard = forceclosure::sampling::hard_cases(subset);
     let hard_agree = hard
         .iter()
         .all(|g| forceclosure::is_force_closure(g) == reference::salisbury_roth(g.cones()));
@@ -337,30 +337,6 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         bail!("the dual-plane test and the reference disagree");
     }
     Ok(())
-}
-
-/// Grasps where the filter cannot decide: each grasp rounded to an integer grid with
-/// `mu` in quarters (exact degeneracies), and each with `mu` scaled by `2^-1070` (edges that
-/// round in `f64`, signs spanning every exponent).
-fn hard_cases(grasps: &[Grasp]) -> Vec<Grasp> {
-    let remap = |g: &Grasp, f: &dyn Fn([f64; 4]) -> [f64; 4], mu: f64| {
-        let c = g.cones().map(|k| {
-            let (p, n) = (k.contact().point(), k.contact().normal());
-            f([p.x, p.y, n.x, n.y])
-        });
-        Grasp::from_values(mu, c).ok()
-    };
-    let grid = |[x, y, nx, ny]: [f64; 4]| [x.round(), y.round(), nx.round() + 1.0, ny.round()];
-    grasps
-        .iter()
-        .flat_map(|g| {
-            [
-                remap(g, &grid, (g.mu() * 4.0).round() / 4.0),
-                remap(g, &|c| c, g.mu() * 2f64.powi(-1070)),
-            ]
-        })
-        .flatten()
-        .collect()
 }
 
 /// Writes `n` seeded random grasps as CSV in the data-set layout, in chunks so that memory

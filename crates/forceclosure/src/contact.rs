@@ -283,3 +283,11 @@ impl Grasp {
         self.cones[0].mu
     }
 }
+
+impl AsRef<[FrictionCone]> for Grasp {
+    /// The three friction cones, as the slice the d-finger functions and [`crate::batch`]
+    /// take.
+    fn as_ref(&self) -> &[FrictionCone] {
+        &self.cones
+    }
+}

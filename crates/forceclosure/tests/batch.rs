@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::gen;
+use forceclosure::sampling::stress;
 use forceclosure::{batch, is_force_closure, Grasp};
 use rand::SeedableRng;
 
@@ -12,7 +12,7 @@ fn grasps(n: usize, seed: u64) -> Vec<Grasp> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(n);
     while out.len() < n {
-        let (_, (mu, cs)) = gen::any_grasp(&mut rng, 3);
+        let (_, (mu, cs)) = stress::any_grasp(&mut rng, 3);
         if let Ok(g) = Grasp::from_values(mu, [cs[0], cs[1], cs[2]]) {
             out.push(g);
         }

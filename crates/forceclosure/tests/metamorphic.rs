@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::gen;
+use forceclosure::sampling::stress;
 use forceclosure::{is_force_closure, is_force_closure_about, Grasp, Point};
 use rand::{Rng, SeedableRng};
 
@@ -34,7 +34,7 @@ fn samples(seed: u64, n: usize) -> Vec<(&'static str, Raw)> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(n);
     while out.len() < n {
-        let (f, (mu, cs)) = gen::any_grasp(&mut rng, 3);
+        let (f, (mu, cs)) = stress::any_grasp(&mut rng, 3);
         let r = (mu, [cs[0], cs[1], cs[2]]);
         if verdict(&r).is_some() {
             out.push((f, r));

@@ -2,8 +2,8 @@
 
 mod common;
 
-use common::gen;
 use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
+use forceclosure::sampling::stress;
 use forceclosure::{Contact, Friction, FrictionCone};
 use forceclosure_reference as reference;
 use rand::SeedableRng;
@@ -22,7 +22,7 @@ fn brackets_are_adjacent_and_certified_by_the_reference() {
     let mut calls = 0;
     for i in 0..3000 {
         let d = 2 + i % 4;
-        let (_, (_, cs)) = gen::any_grasp(&mut rng, d);
+        let (_, (_, cs)) = stress::any_grasp(&mut rng, d);
         let Ok(contacts) = cs
             .iter()
             .map(|c| Contact::new([c[0], c[1]], [c[2], c[3]]))

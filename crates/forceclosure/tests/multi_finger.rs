@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::gen;
+use forceclosure::sampling::stress;
 use forceclosure::{is_force_closure_cones, Contact, Friction, FrictionCone};
 use forceclosure_reference as reference;
 use rand::{Rng, SeedableRng};
@@ -36,7 +36,7 @@ fn d_fingers_match_the_reference() {
             let mut t = [[0usize; 2]; 13];
             for _ in 0..chunk.min(n - c * chunk) {
                 let d = rng.random_range(2..=12);
-                let (family, (mu, cs)) = gen::any_grasp(&mut rng, d);
+                let (family, (mu, cs)) = stress::any_grasp(&mut rng, d);
                 // Own friction per contact half of the time.
                 let mus: Vec<f64> = (0..d)
                     .map(|_| {
@@ -148,7 +148,7 @@ fn d_finger_verdicts_survive_exact_transforms() {
     let mut checked = 0;
     for _ in 0..10_000 {
         let d = rng.random_range(2..=12);
-        let (_, (mu, cs)) = gen::any_grasp(&mut rng, d);
+        let (_, (mu, cs)) = stress::any_grasp(&mut rng, d);
         let mus: Vec<f64> = (0..d)
             .map(|_| mu * f64::from(rng.random_range(1..=4)) / 2.0)
             .collect();

@@ -4,8 +4,8 @@
 
 mod common;
 
-use common::gen;
 use forceclosure::quality::{quality, QualityFrame};
+use forceclosure::sampling::stress;
 use forceclosure::{is_force_closure_cones, Contact, Friction, FrictionCone, Point};
 use rand::SeedableRng;
 
@@ -77,7 +77,7 @@ fn epsilon_measures_match_a_brute_force_hull() {
     let mut checked = 0;
     while checked < 300 {
         let d = 3 + checked % 2;
-        let (mu, cs) = gen::grasp(&mut rng, "general", d);
+        let (mu, cs) = stress::grasp(&mut rng, "general", d);
         let cones: Vec<FrictionCone> = cs
             .iter()
             .map(|c| {

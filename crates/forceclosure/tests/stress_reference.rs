@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::gen;
+use forceclosure::sampling::stress;
 use forceclosure::{analyze, batch, is_force_closure, Grasp};
 use forceclosure_reference as reference;
 use rand::SeedableRng;
@@ -30,7 +30,7 @@ fn three_finger_verdicts_match_the_reference() {
             // Every valid grasp with its reference verdict, for the batch API below.
             let mut checked = Vec::new();
             for i in 0..chunk.min(n - c * chunk) {
-                let (family, (mu, cs)) = gen::any_grasp(&mut rng, 3);
+                let (family, (mu, cs)) = stress::any_grasp(&mut rng, 3);
                 let t = tally.entry(family).or_default();
                 let contacts = [cs[0], cs[1], cs[2]];
                 let Ok(g) = Grasp::from_values(mu, contacts) else {

@@ -2,8 +2,6 @@
 //! the reference's rational arithmetic (never the predicates' own).
 #![allow(dead_code)]
 
-pub mod gen;
-
 use forceclosure::analysis::Analysis;
 use forceclosure::predicates::Dyadic;
 use forceclosure::FrictionCone;

@@ -1,13 +1,17 @@
 //! Grasp generators that stress the boundary: exact degeneracies on small integer grids
 //! with dyadic friction, exactly concurrent edges, one-ulp perturbations of those, huge and
 //! tiny scales, cones around the origin, wide cones, and friction so small (down to
-//! subnormal) that `n +- mu perp(n)` rounds to `n`.
+//! subnormal) that `n +- mu perp(n)` rounds to `n`. The tests hold the library to its
+//! reference on these; they are raw values, since some are invalid on purpose (a normal
+//! scaled to zero, say) and the tests check that validation says so.
 
+use super::random_contacts;
 use rand::Rng;
 
-/// `mu` then `[x, y, nx, ny]` per contact.
+/// `mu` then `[x, y, nx, ny]` per contact, not validated.
 pub type Raw = (f64, Vec<[f64; 4]>);
 
+/// The families, by name.
 pub const FAMILIES: &[&str] = &[
     "general",
     "grid",
@@ -34,26 +38,21 @@ fn nonzero_normal<R: Rng>(rng: &mut R, r: i32) -> [f64; 2] {
     }
 }
 
-/// One grasp of `fingers` contacts from the named family.
+/// One grasp of `fingers` contacts from the family named `family`, one of [`FAMILIES`].
+///
+/// # Panics
+/// On a name that is not in [`FAMILIES`].
+///
+/// ```
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let (mu, contacts) = forceclosure::sampling::stress::grasp(&mut rng, "grid", 4);
+/// assert_eq!(contacts.len(), 4);
+/// assert!(mu >= 0.0 && contacts.iter().flatten().all(|v| v.fract() == 0.0));
+/// ```
 pub fn grasp<R: Rng>(rng: &mut R, family: &str, fingers: usize) -> Raw {
     match family {
-        "general" => {
-            let span = if rng.random_bool(0.5) { 1.0 } else { 10.0 };
-            let mu = (rng.random_range(0.05f64.ln()..2.0f64.ln())).exp();
-            let cs = (0..fingers)
-                .map(|_| {
-                    let a: f64 = rng.random_range(0.0..std::f64::consts::TAU);
-                    let len = rng.random_range(0.1..3.0);
-                    [
-                        rng.random_range(-span..span),
-                        rng.random_range(-span..span),
-                        len * a.cos(),
-                        len * a.sin(),
-                    ]
-                })
-                .collect();
-            (mu, cs)
-        }
+        "general" => random_contacts(rng, fingers),
         "grid" => {
             let mu = DYADIC_MU[rng.random_range(0..DYADIC_MU.len())];
             let r = rng.random_range(1..=3);

@@ -1,0 +1,91 @@
+//! Seeded random grasps for benchmarks and tests (feature `sampling`): every grasp
+//! generator of the project lives here.
+//!
+//! * [`random_grasps`], [`random_grasp`], [`random_contacts`]: the public data set's
+//!   `random` class: points uniform in `[-1, 1]^2` or `[-10, 10]^2` (half each), normals in
+//!   uniformly random directions with random lengths in `[0.1, 3]`, and `mu` log-uniform
+//!   in `[0.05, 2]`, shared by the contacts.
+//! * [`hard_cases`]: variants of given grasps that the floating-point filter cannot decide.
+//! * [`stress`]: families that stress the boundary, for the agreement tests.
+
+pub mod stress;
+
+use crate::contact::Grasp;
+use rand::{Rng, SeedableRng};
+
+/// `n` grasps from the seed `seed`; the same seed always gives the same grasps.
+///
+/// ```
+/// let a = forceclosure::sampling::random_grasps(100, 7);
+/// assert_eq!(a, forceclosure::sampling::random_grasps(100, 7));
+/// ```
+pub fn random_grasps(n: usize, seed: u64) -> Vec<Grasp> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        if let Ok(g) = random_grasp(&mut rng) {
+            out.push(g);
+        }
+    }
+    out
+}
+
+/// One grasp of the distribution above.
+///
+/// # Errors
+/// Never for this distribution (every value is finite and every normal nonzero); the
+/// `Result` is [`Grasp::from_values`]'s.
+pub fn random_grasp<R: Rng>(rng: &mut R) -> Result<Grasp, crate::InputError> {
+    let (mu, contacts) = random_contacts(rng, 3);
+    Grasp::from_values(mu, [contacts[0], contacts[1], contacts[2]])
+}
+
+/// `mu` and `fingers` contacts `[x, y, nx, ny]` of the distribution above (the stress
+/// families' `general`).
+pub fn random_contacts<R: Rng>(rng: &mut R, fingers: usize) -> (f64, Vec<[f64; 4]>) {
+    let span = if rng.random_bool(0.5) { 1.0 } else { 10.0 };
+    let mu = rng.random_range(0.05f64.ln()..2.0f64.ln()).exp();
+    let contacts = (0..fingers)
+        .map(|_| {
+            let angle: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+            let len = rng.random_range(0.1..3.0);
+            [
+                rng.random_range(-span..span),
+                rng.random_range(-span..span),
+                len * angle.cos(),
+                len * angle.sin(),
+            ]
+        })
+        .collect();
+    (mu, contacts)
+}
+
+/// Grasps where the filter cannot decide, two from each of `grasps`: rounded to an
+/// integer grid with `mu` in quarters (exact degeneracies), and with `mu` scaled by
+/// `2^-1070` (edges that round in `f64`, signs spanning every exponent). A rounded
+/// variant whose normal rounds to zero is left out.
+///
+/// ```
+/// let hard = forceclosure::sampling::hard_cases(&forceclosure::sampling::random_grasps(10, 3));
+/// assert!((10..=20).contains(&hard.len()));
+/// ```
+pub fn hard_cases(grasps: &[Grasp]) -> Vec<Grasp> {
+    let remap = |g: &Grasp, f: &dyn Fn([f64; 4]) -> [f64; 4], mu: f64| {
+        let c = g.cones().map(|k| {
+            let (p, n) = (k.contact().point(), k.contact().normal());
+            f([p.x, p.y, n.x, n.y])
+        });
+        Grasp::from_values(mu, c).ok()
+    };
+    let grid = |[x, y, nx, ny]: [f64; 4]| [x.round(), y.round(), nx.round() + 1.0, ny.round()];
+    grasps
+        .iter()
+        .flat_map(|g| {
+            [
+                remap(g, &grid, (g.mu() * 4.0).round() / 4.0),
+                remap(g, &|c| c, g.mu() * 2f64.powi(-1070)),
+            ]
+        })
+        .flatten()
+        .collect()
+}
