@@ -9,7 +9,7 @@ const ROWS: usize = 50_000;
 
 fn csv_text() -> Vec<u8> {
     let mut out = Vec::new();
-    forceclosure_cli::bench::sample(ROWS, 3, &mut out).expect("in memory");
+    forceclosure_cli::sample::sample(ROWS, 3, &mut out).expect("in memory");
     out
 }
 

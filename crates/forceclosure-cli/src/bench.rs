@@ -338,28 +338,3 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     }
     Ok(())
 }
-
-/// Writes `n` seeded random grasps as CSV in the data-set layout, in chunks so that memory
-/// stays bounded. `f64` values print in their shortest round-trip form.
-pub fn sample(n: usize, seed: u64, mut out: impl std::io::Write) -> Result<()> {
-    use rand::SeedableRng;
-    writeln!(out, "id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y")?;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let mut line = String::new();
-    let mut i = 0;
-    while i < n {
-        let Ok(g) = forceclosure::sampling::random_grasp(&mut rng) else {
-            continue;
-        };
-        line.clear();
-        write!(line, "s{i},{:?}", g.mu())?;
-        for k in g.cones() {
-            let (p, m) = (k.contact().point(), k.contact().normal());
-            write!(line, ",{:?},{:?},{:?},{:?}", p.x, p.y, m.x, m.y)?;
-        }
-        writeln!(out, "{line}")?;
-        i += 1;
-    }
-    out.flush()?;
-    Ok(())
-}

@@ -1,6 +1,6 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{contacts_of, CsvBlocks, Format, JsonlBlocks, Record};
+use crate::input::{contacts_of, Cones, CsvBlocks, Format, JsonlBlocks, Record};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
@@ -52,11 +52,16 @@ pub struct Verdict {
 
 /// The verdict for one record, with no extras.
 pub fn evaluate(record: Record) -> Verdict {
-    evaluate_with(record, Extras::default())
+    let force_closure = record
+        .cones
+        .as_ref()
+        .is_ok_and(|cones| forceclosure::is_force_closure_cones(cones));
+    evaluate_with(record, force_closure, Extras::default())
 }
 
-/// The verdict for one record, with the extras asked for.
-pub fn evaluate_with(record: Record, extras: Extras) -> Verdict {
+/// The row for one record whose verdict, when it is valid, is `force_closure`, with the
+/// extras asked for.
+fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
     let min_mu = match (&record.cones, extras.min_mu) {
         (Ok(cones), true) => Some(forceclosure::friction::min_friction(&contacts_of(cones))),
         _ => None,
@@ -70,9 +75,7 @@ pub fn evaluate_with(record: Record, extras: Extras) -> Verdict {
     };
     Verdict {
         id: record.id,
-        outcome: record
-            .cones
-            .map(|cones| forceclosure::is_force_closure_cones(&cones)),
+        outcome: record.cones.map(|_| force_closure),
         min_mu,
         quality,
     }
@@ -247,8 +250,15 @@ fn decide_and_format(
 ) -> Result<(Vec<u8>, Summary)> {
     let mut w = VerdictWriter::rows_only(Vec::new(), format, extras)?;
     let mut summary = Summary::default();
+    // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the rows.
+    let valid: Vec<&Cones> = records
+        .iter()
+        .filter_map(|r| r.cones.as_ref().ok())
+        .collect();
+    let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
     for r in records {
-        let v = evaluate_with(r, extras);
+        let force_closure = r.cones.is_ok() && verdicts.next().unwrap_or(false);
+        let v = evaluate_with(r, force_closure, extras);
         match v.outcome {
             Ok(true) => summary.force_closure += 1,
             Ok(false) => summary.not_force_closure += 1,

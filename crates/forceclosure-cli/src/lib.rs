@@ -7,3 +7,4 @@ pub mod check;
 pub mod explain;
 pub mod input;
 pub mod plot;
+pub mod sample;

@@ -5,7 +5,7 @@
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
 
-use forceclosure_cli::{bench, check, explain, input, plot};
+use forceclosure_cli::{bench, check, explain, input, plot, sample};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
@@ -178,11 +178,11 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench(a) => bench::run(a.grasps, a.seed, a.json, a.data.as_deref()),
         Command::Sample(a) => match a.output.as_deref() {
             None | Some("-") => {
-                bench::sample(a.grasps, a.seed, BufWriter::new(io::stdout().lock()))
+                sample::sample(a.grasps, a.seed, BufWriter::new(io::stdout().lock()))
             }
             Some(path) => {
                 let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
-                bench::sample(a.grasps, a.seed, BufWriter::new(f))
+                sample::sample(a.grasps, a.seed, BufWriter::new(f))
             }
         },
         Command::Explain(a) => {

@@ -202,6 +202,55 @@ impl FrictionCone {
     }
 }
 
+/// Friction cones from raw numbers, validated, for any number of contacts: `contacts`
+/// holds `[x, y, nx, ny]` per contact, and `mu` either one coefficient shared by all
+/// contacts or one per contact. The collection is yours to choose (a `Vec`, a small
+/// vector).
+///
+/// # Errors
+/// The first invalid value, contact by contact (its point and normal, then its friction
+/// coefficient), with the 1-based contact number; a shared `mu` is reported without one.
+/// [`InputError::FrictionCount`] when `mu` holds neither one value nor one per contact.
+///
+/// ```
+/// use forceclosure::{cones_from_values, FrictionCone};
+/// let square: Vec<FrictionCone> = cones_from_values(
+///     &[[0.5, -1.0, 0.0, 1.0], [-0.5, 1.0, 0.0, -1.0], [-1.0, 0.5, 1.0, 0.0], [1.0, -0.5, -1.0, 0.0]],
+///     &[0.0],
+/// )?;
+/// assert!(forceclosure::is_force_closure_cones(&square));
+/// let e = cones_from_values::<Vec<_>>(&[[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0]], &[0.5, 0.5]).unwrap_err();
+/// assert_eq!(e.to_string(), "contact 2: the normal is zero (nx = 0.0, ny = 0.0); give the inward normal direction");
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn cones_from_values<C: FromIterator<FrictionCone>>(
+    contacts: &[[f64; 4]],
+    mu: &[f64],
+) -> Result<C, InputError> {
+    let shared = match mu.len() {
+        1 => Some(Friction::new(mu[0])),
+        n if n == contacts.len() => None,
+        got => {
+            return Err(InputError::FrictionCount {
+                contacts: contacts.len(),
+                got,
+            })
+        }
+    };
+    contacts
+        .iter()
+        .enumerate()
+        .map(|(i, &[x, y, nx, ny])| {
+            let contact = Contact::new([x, y], [nx, ny]).map_err(|e| e.for_contact(i + 1))?;
+            let friction = match &shared {
+                Some(f) => f.clone()?,
+                None => Friction::new(mu[i]).map_err(|e| e.for_contact(i + 1))?,
+            };
+            Ok(FrictionCone::new(contact, friction))
+        })
+        .collect()
+}
+
 /// The largest absolute coordinate of the contact points (0 for none): the grasp's size
 /// for choosing scales.
 pub(crate) fn extent(cones: &[FrictionCone]) -> f64 {

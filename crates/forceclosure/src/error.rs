@@ -122,6 +122,14 @@ pub enum InputError {
         /// The negative value.
         value: f64,
     },
+    /// A grasp's friction coefficients were neither one shared value nor one per contact.
+    #[error("expected one friction coefficient or one per contact ({contacts}), got {got}")]
+    FrictionCount {
+        /// How many contacts were given.
+        contacts: usize,
+        /// How many friction coefficients were given.
+        got: usize,
+    },
     /// A grasp was given a number of contacts the called function does not take.
     #[error("expected {expected} contacts, got {got}")]
     ContactCount {

@@ -92,7 +92,7 @@ pub use analysis::{
     analyze, analyze_cones, is_force_closure, is_force_closure_about, is_force_closure_cones,
     Analysis,
 };
-pub use contact::{Contact, Friction, FrictionCone, Grasp, Point, Side};
+pub use contact::{cones_from_values, Contact, Friction, FrictionCone, Grasp, Point, Side};
 pub use error::{validate_finite, Field, InputError, Location};
 pub use predicates::Sign;
 

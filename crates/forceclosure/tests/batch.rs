@@ -55,3 +55,34 @@ fn the_stream_reads_at_most_one_grasp_ahead() {
     assert_eq!(verdicts.next(), Some(is_force_closure(&all[2])));
     assert_eq!(taken.get(), 4);
 }
+
+/// Grasps of 2 to 6 fingers, as vectors of cones, interleaved with three-finger ones so
+/// that pairs of every kind meet: each gets `is_force_closure_cones`'s verdict.
+#[test]
+fn batches_of_mixed_finger_counts_give_each_grasps_own_verdict() {
+    use forceclosure::{is_force_closure_cones, Contact, Friction, FrictionCone};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(43);
+    let mut all: Vec<Vec<FrictionCone>> = Vec::new();
+    while all.len() < 3000 {
+        let fingers = [2, 3, 3, 4, 5, 6][all.len() % 6];
+        let (_, (mu, cs)) = stress::any_grasp(&mut rng, fingers);
+        let cones: Result<Vec<FrictionCone>, _> = cs
+            .iter()
+            .map(|&[x, y, nx, ny]| {
+                Ok::<_, forceclosure::InputError>(FrictionCone::new(
+                    Contact::new([x, y], [nx, ny])?,
+                    Friction::new(mu)?,
+                ))
+            })
+            .collect();
+        if let Ok(cones) = cones {
+            all.push(cones);
+        }
+    }
+    let one_by_one: Vec<bool> = all.iter().map(|k| is_force_closure_cones(k)).collect();
+    let closure = one_by_one.iter().filter(|&&v| v).count();
+    assert!(closure > 300 && closure < all.len() - 300, "{closure}");
+    assert_eq!(batch::is_force_closure_all(&all), one_by_one);
+    assert_eq!(batch::par_is_force_closure_all(&all), one_by_one);
+    assert_eq!(batch::verdicts(&all).collect::<Vec<_>>(), one_by_one);
+}

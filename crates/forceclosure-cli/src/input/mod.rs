@@ -1,0 +1,78 @@
+//! Reading grasps: CSV in the data-set layout, JSON Lines, and contacts given as flags.
+//!
+//! Every record read becomes either validated friction cones or an error message naming
+//! the line and the field; nothing is dropped. Validation is the library's
+//! ([`forceclosure::cones_from_values`]); this module knows the file formats:
+//!
+//! * `number`: one field as an `f64`, and the message when it is not one;
+//! * `csv`: the header's layout, records split by hand or by the `csv` crate, and
+//!   [`CsvBlocks`], CSV in blocks parsed on all threads;
+//! * `jsonl`: one JSON object a line, and [`JsonlBlocks`];
+//! * `blocks`: what both block readers share (reading whole lines, pieces on threads);
+//! * `sequential`: [`Records`], one record at a time from either format;
+//! * `flags`: a contact given as `x,y,nx,ny` on the command line.
+
+mod blocks;
+mod csv;
+mod flags;
+mod jsonl;
+mod number;
+mod sequential;
+
+pub use self::csv::CsvBlocks;
+pub(crate) use self::csv::CONTACT_FIELDS;
+pub use flags::parse_contact_flag;
+pub use jsonl::JsonlBlocks;
+pub use number::{number_message, parse_number, quote_field, NumberError};
+pub use sequential::Records;
+
+use forceclosure::{Contact, FrictionCone, InputError};
+
+/// Input formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Comma-separated values with a header (the public data set's layout).
+    Csv,
+    /// One JSON object per line.
+    Jsonl,
+}
+
+impl Format {
+    /// The format a file name implies, if any.
+    pub fn from_path(path: &str) -> Option<Format> {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".csv") {
+            Some(Format::Csv)
+        } else if lower.ends_with(".jsonl") || lower.ends_with(".ndjson") {
+            Some(Format::Jsonl)
+        } else {
+            None
+        }
+    }
+}
+
+/// A grasp's cones: three (the common case) without a heap allocation.
+pub type Cones = smallvec::SmallVec<[FrictionCone; 3]>;
+
+/// A grasp's id: short ids (up to 23 bytes) without a heap allocation.
+pub type Id = smol_str::SmolStr;
+
+/// One grasp as read: its id, and the cones or what is wrong (naming the line).
+#[derive(Debug)]
+pub struct Record {
+    /// The `id` column or field, or `line-N` when there is none.
+    pub id: Id,
+    /// The validated cones, or what is wrong, naming the line and the field.
+    pub cones: Result<Cones, String>,
+}
+
+/// Validates contacts given as `[x, y, nx, ny]` with their friction coefficients; `mus`
+/// holds one shared value or one per contact ([`forceclosure::cones_from_values`]).
+pub fn validate(contacts: &[[f64; 4]], mus: &[f64]) -> Result<Cones, InputError> {
+    forceclosure::cones_from_values(contacts, mus)
+}
+
+/// The contacts of validated cones, without their friction (for `min_friction`).
+pub fn contacts_of(cones: &[FrictionCone]) -> Vec<Contact> {
+    cones.iter().map(|k| *k.contact()).collect()
+}
