@@ -11,6 +11,10 @@ fn bin() -> Command {
 
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/grasps.csv");
 const EXAMPLES_JSONL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/grasps.jsonl");
+const FIXTURES: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../forceclosure/tests/fixtures/grasps.csv"
+);
 const DATASET: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../../../shared/data/grasps-public.csv"
@@ -76,6 +80,28 @@ fn bundled_examples_match_the_independent_reference() {
     }
     assert_eq!(n, out.len());
     assert!(n >= 10);
+}
+
+/// The library's labelled fixture corpus through the command: every row's verdict is
+/// its label (written by the independent reference), and the extra columns of the
+/// corpus (`class`, `expected`) are ignored.
+#[test]
+fn the_fixture_corpus_gets_its_labels_through_the_command() {
+    let out = rows(&stdout_of(bin().args(["check", FIXTURES])));
+    let mut rd = csv::Reader::from_path(FIXTURES).unwrap();
+    let labels: Vec<(String, String)> = rd
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            (r[0].to_string(), r[15].to_string())
+        })
+        .collect();
+    assert!(labels.len() >= 3000);
+    assert_eq!(out.len(), labels.len());
+    for ((id, fc, msg), (label_id, label)) in out.iter().zip(&labels) {
+        assert_eq!(id, label_id);
+        assert_eq!(fc, label, "{id}: {msg}");
+    }
 }
 
 #[test]

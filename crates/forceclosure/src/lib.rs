@@ -38,7 +38,7 @@
 //! | Lemma 2, a cone as a dual segment | [`dual::DualSegment::of_cone`] |
 //! | Lemma 3, concurrent positively spanning forces | [`analysis::Equilibrium`] (the witness is such a triple) |
 //! | Proposition 3, the test | [`analyze`], [`analysis::Method::Proposition3`] |
-//! | Section IV-C, polygon against segment | `closure::three_fingers_filtered` (four to twelve orientations); for any number of fingers `closure::hulls` (monotone-chain hulls and rotating calipers, `O(d log d)`) |
+//! | Section IV-C, polygon against segment | [`is_force_closure`]: the signs of the twenty wrench determinants, read line by line, and Proposition 3's four to twelve orientations when the fast kernel declines; for any number of fingers [`is_force_closure_cones`] (monotone-chain hulls and rotating calipers, `O(d log d)`) |
 //! | Section V, moving the origin | [`origin::section_v`], [`origin::SectionV`] |
 //!
 //! Past the paper: cones containing the origin, wide cones (`atan(mu) >= pi/6`), edge
@@ -59,11 +59,15 @@
 //!   volume of the L1 wrench hull.
 //! * [`batch`]: slices and streams of grasps, in order, optionally on all cores; the
 //!   three-finger kernel runs on two grasps at once there (one per vector lane), about a
-//!   fifth faster a grasp than one [`is_force_closure`] call at a time.
+//!   faster a grasp than one [`is_force_closure`] call at a time (figures in the
+//!   repository's `bench/README.md`).
 //!
 //! ## References
 //!
-//! * The paper in `shared/paper/`: Definition 4, Lemmas 2 and 3, Proposition 3, Section V.
+//! * *Geometric Reformulation of 3-Fingered Force-Closure Condition*: Definition 4,
+//!   Lemmas 2 and 3, Proposition 3, Section V.
+//! * The design notes, `docs/dual-plane-notes.md` in the repository ("the notes" in these
+//!   docs): the exact semantics, the sign-split statement and its proof.
 //! * J. K. Salisbury and B. Roth, *Kinematic and force analysis of articulated hands*, 1983.
 //! * J. R. Shewchuk, *Adaptive Precision Floating-Point Arithmetic and Fast Robust
 //!   Geometric Predicates*, 1997; N. J. Higham, *Accuracy and Stability of Numerical

@@ -202,3 +202,66 @@ pub fn any_grasp<R: Rng>(rng: &mut R, fingers: usize) -> (&'static str, Raw) {
     let f = FAMILIES[rng.random_range(0..FAMILIES.len())];
     (f, grasp(rng, f, fingers))
 }
+
+/// `fingers` contacts on the edges of a random convex polygon (vertices on a small
+/// integer grid, in counter-clockwise order), each at a random dyadic point of its edge
+/// with the edge's inward normal `perp(b - a)` (exact: a difference of inputs), and `mu`
+/// from the dyadic set or random.
+///
+/// ```
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+/// let (_, contacts) = forceclosure::sampling::stress::polygon_grasp(&mut rng, 3);
+/// assert!(contacts.iter().all(|c| c[2] != 0.0 || c[3] != 0.0));
+/// ```
+pub fn polygon_grasp<R: Rng>(rng: &mut R, fingers: usize) -> Raw {
+    // Vertices at increasing angles on a circle of radius 8, rounded to the grid: convex
+    // once repeated and reflex vertices are dropped by the hull below.
+    let n = rng.random_range(3..=8);
+    let mut angles: Vec<f64> = (0..n)
+        .map(|_| rng.random_range(0.0..std::f64::consts::TAU))
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    let points: Vec<[f64; 2]> = angles
+        .iter()
+        .map(|a| [(8.0 * a.cos()).round(), (8.0 * a.sin()).round()])
+        .collect();
+    let hull = convex_hull(&points);
+    let hull = if hull.len() >= 3 {
+        hull
+    } else {
+        vec![[0.0, 0.0], [4.0, 0.0], [0.0, 4.0]]
+    };
+    let mu = if rng.random_bool(0.5) {
+        DYADIC_MU[rng.random_range(0..DYADIC_MU.len())]
+    } else {
+        rng.random_range(0.05..1.5)
+    };
+    let contacts = (0..fingers)
+        .map(|_| {
+            let i = rng.random_range(0..hull.len());
+            let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+            let t = [b[0] - a[0], b[1] - a[1]];
+            let s = f64::from(rng.random_range(0..=16)) / 16.0;
+            [a[0] + s * t[0], a[1] + s * t[1], -t[1], t[0]]
+        })
+        .collect();
+    (mu, contacts)
+}
+
+/// The vertices of the convex hull of integer points, counter-clockwise: the library's
+/// monotone chain, with turns exact on small integers.
+fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut p = points.to_vec();
+    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    p.dedup();
+    let turns_left = |a: usize, b: usize, c: usize| {
+        let (o, a, b) = (p[a], p[b], p[c]);
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]) > 0.0
+    };
+    let sorted: Vec<usize> = (0..p.len()).collect();
+    crate::closure::hulls::monotone_chain(&sorted, turns_left)
+        .into_iter()
+        .map(|i| p[i])
+        .collect()
+}

@@ -93,30 +93,30 @@ fn all_in_range(values: &[[f64; 5]; 3]) -> bool {
 /// `m_k(c)` being the moment of edge `k` about the contact point `c` (degree 3, the
 /// filter of [`moment_sign`] about `c`, [`MOMENT_ABOUT_ROUNDINGS`]): its sign, flipped, is
 /// the determinant's, when `mu_c > 0`. The twelve share one bound: the per-moment bound
-/// of [`FilteredWrenches::moment_sign_about`], `gamma (|x - ox| M_y + |y - oy| M_x)`, with
+/// of [`super::filtered::FilteredWrenches::moment_sign_about`], `gamma (|x - ox| M_y + |y - oy| M_x)`, with
 /// each factor replaced by its largest over the grasp (the spread `max x - min x` of the
 /// contacts' coordinates, and the largest computed edge magnitudes `X`, `Y`). Rounding to
 /// nearest is monotone, so each computed operation on larger operands gives a result at
 /// least as large, and the shared bound is at least every moment's own: a moment above it
 /// is above its own bound. (`max x - min x` is one of the differences the moments take,
-/// so it stays in the filter's range.) Per-moment bounds cost 30 instructions a grasp.
+/// so it stays in the filter's range.) Per-moment bounds would cost more instructions
+/// than the rest of the mixed determinants' test (`bench/README.md`).
 ///
 /// The other eight take one edge of each contact and are full determinants, under one
 /// bound (a *static* filter in Shewchuk's sense): with `X`, `Y`, `T` the largest computed
 /// magnitudes of the three wrench components, the exact magnitude of such a determinant
 /// is at most `6 X Y T / (1 - u)^8` (six products of one entry from each column; the
 /// entries' magnitudes carry 2, 2 and 4 roundings), and its error at most `gamma_13` times
-/// that ([`DET_ROUNDINGS`]), below `78.1 u X Y T`. `80 u X Y T`, rounded in three products,
+/// that ([`crate::predicates::polynomials::DET_ROUNDINGS`]), below `78.1 u X Y T`. `80 u X Y T`, rounded in three products,
 /// stays above it.
 /// Determinants that are small next to the grasp's scale fail this test and are left to
-/// the per-determinant bound of [`FilteredWrenches::det_sign`].
+/// the per-determinant bound of [`super::filtered::FilteredWrenches::det_sign`].
 ///
 /// Layout: each contact's two edges are the two lanes of an `f64x2`, so every vector the
 /// kernel computes holds two determinants of one kind and its sign bits (`movmskpd`)
 /// are two consecutive bits of the result. The kernel is inlined into both branches of
 /// the range test rather than run once on their merged inputs: the merged inputs went
-/// through memory, and the whole call measured about 6 ns slower (42.7-44.4 against
-/// 36.6-38.2 ns).
+/// through memory, and the whole call measured slower (`bench/README.md`).
 #[inline(never)]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<SignMask> {
     let raw = kernel_inputs(cones);
