@@ -3,7 +3,7 @@
 #![no_main]
 
 use forceclosure_cli::check::{self, VerdictWriter};
-use forceclosure_cli::input::{CsvBlocks, Format, JsonlBlocks, Records};
+use forceclosure_cli::input::{CsvBlocks, Format, JsonlBlocks, RecordBlocks, Records};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

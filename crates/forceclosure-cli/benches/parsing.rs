@@ -2,7 +2,9 @@
 //! sequential reader, JSON Lines, and `check` end to end into a sink.
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use forceclosure_cli::check::{self, Extras};
-use forceclosure_cli::input::{parse_number, CsvBlocks, Format, JsonlBlocks, Records};
+use forceclosure_cli::input::{
+    parse_number, CsvBlocks, Format, JsonlBlocks, RecordBlocks, Records,
+};
 use std::hint::black_box;
 
 const ROWS: usize = 50_000;

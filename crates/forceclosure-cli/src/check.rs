@@ -1,6 +1,6 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{contacts_of, Cones, CsvBlocks, Format, JsonlBlocks, Record};
+use crate::input::{contacts_of, Cones, CsvBlocks, Format, JsonlBlocks, Record, RecordBlocks};
 use anyhow::{Context, Result};
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{Quality, QualityFrame};
@@ -269,31 +269,6 @@ fn decide_and_format(
     Ok((w.into_inner()?, summary))
 }
 
-/// Where the records come from: blocks of CSV or JSON Lines, parsed on all threads.
-enum Chunks<R: Read> {
-    Csv(Box<CsvBlocks<R>>),
-    Jsonl(JsonlBlocks<R>),
-}
-
-impl<R: Read> Chunks<R> {
-    fn next_parts<T: Send>(
-        &mut self,
-        work: impl Fn(Vec<Record>) -> T + Sync,
-    ) -> Result<Option<Vec<T>>> {
-        match self {
-            Chunks::Csv(b) => b.next_parts(work),
-            Chunks::Jsonl(b) => b.next_parts(work),
-        }
-    }
-
-    fn position(&self) -> u64 {
-        match self {
-            Chunks::Csv(b) => b.position(),
-            Chunks::Jsonl(b) => b.position(),
-        }
-    }
-}
-
 /// Counts for the summary line.
 #[derive(Default)]
 pub struct Summary {
@@ -315,10 +290,20 @@ pub fn run<R: Read, W: Write>(
     out_format: Format,
     extras: Extras,
 ) -> Result<Summary> {
-    let mut source = match in_format {
-        Format::Csv => Chunks::Csv(Box::new(CsvBlocks::new(input)?)),
-        Format::Jsonl => Chunks::Jsonl(JsonlBlocks::new(input)),
-    };
+    match in_format {
+        Format::Csv => stream(CsvBlocks::new(input)?, size, output, out_format, extras),
+        Format::Jsonl => stream(JsonlBlocks::new(input), size, output, out_format, extras),
+    }
+}
+
+/// [`run`] on a block reader of either format.
+fn stream<W: Write>(
+    mut source: impl RecordBlocks,
+    size: Option<u64>,
+    output: W,
+    out_format: Format,
+    extras: Extras,
+) -> Result<Summary> {
     let mut out = VerdictWriter::with_extras(output, out_format, extras)?
         .into_inner()
         .context("cannot write the output")?;

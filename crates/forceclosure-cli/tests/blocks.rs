@@ -2,7 +2,7 @@
 //! verdicts, same messages with the same line numbers, across blocks, pieces, blank and
 //! CRLF lines, bad rows, and a switch to sequential reading when a quote appears.
 
-use forceclosure_cli::input::{CsvBlocks, Format, Record, Records};
+use forceclosure_cli::input::{CsvBlocks, Format, Record, RecordBlocks, Records};
 use rand::{Rng, SeedableRng};
 
 const HEADER: &str = "id,mu,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\n";

@@ -88,3 +88,24 @@ pub(super) fn parse_in_pieces<T: Send>(
         .collect();
     (parsed, line)
 }
+
+/// A reader of records in blocks, parsed on all threads: [`super::CsvBlocks`] and
+/// [`super::JsonlBlocks`].
+pub trait RecordBlocks {
+    /// Bytes consumed so far, for progress.
+    fn position(&self) -> u64;
+
+    /// `work` applied to the records of the next block part by part, on all threads, in
+    /// order; `None` at the end. A part is the records of one piece of the block, so that
+    /// a piece is parsed and worked on in one task, while its records are in cache, and no
+    /// record moves between threads.
+    fn next_parts<T: Send>(
+        &mut self,
+        work: impl Fn(Vec<Record>) -> T + Sync,
+    ) -> Result<Option<Vec<T>>>;
+
+    /// The records of the next block, in order; `None` at the end.
+    fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
+        Ok(self.next_parts(|records| records)?.map(flatten))
+    }
+}

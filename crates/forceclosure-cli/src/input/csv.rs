@@ -2,7 +2,7 @@
 //! [`CsvBlocks`], which reads a stream in blocks parsed on all threads.
 
 use super::blocks::{
-    fill, flatten, in_tasks, parse_in_pieces, take_block, BLOCK, CHUNK_RECORDS, LONGEST_LINE,
+    fill, in_tasks, parse_in_pieces, take_block, RecordBlocks, BLOCK, CHUNK_RECORDS, LONGEST_LINE,
 };
 use super::number::{number_message, parse_number};
 use super::{validate, Format, Id, Record, Records};
@@ -318,26 +318,17 @@ impl<R: Read> CsvBlocks<R> {
             sequential: None,
         })
     }
+}
 
-    /// Bytes consumed so far, for progress.
-    pub fn position(&self) -> u64 {
+impl<R: Read> RecordBlocks for CsvBlocks<R> {
+    fn position(&self) -> u64 {
         match &self.sequential {
             Some(s) => self.consumed + s.position(),
             None => self.consumed,
         }
     }
 
-    /// The records of the next block, in order; `None` at the end.
-    pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
-        Ok(self.next_parts(|records| records)?.map(flatten))
-    }
-
-    /// `work` applied to the records of the next block part by part, on all threads, in
-    /// order; `None` at the end. A part is the records of one piece of the block (or a run
-    /// of 1,024 rows once reading is sequential), so that a piece is parsed and
-    /// worked on in one task, while its records are in cache, and no record moves between
-    /// threads.
-    pub fn next_parts<T: Send>(
+    fn next_parts<T: Send>(
         &mut self,
         work: impl Fn(Vec<Record>) -> T + Sync,
     ) -> Result<Option<Vec<T>>> {

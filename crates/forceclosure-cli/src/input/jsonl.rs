@@ -1,7 +1,7 @@
 //! JSON Lines: one grasp object a line, and [`JsonlBlocks`], which reads a stream in
 //! blocks parsed on all threads.
 
-use super::blocks::{fill, flatten, parse_in_pieces, take_block, BLOCK};
+use super::blocks::{fill, parse_in_pieces, take_block, RecordBlocks, BLOCK};
 use super::number::{number_message, parse_number};
 use super::{validate, Id, Record};
 use anyhow::Result;
@@ -27,20 +27,14 @@ impl<R: Read> JsonlBlocks<R> {
             consumed: 0,
         }
     }
+}
 
-    /// Bytes consumed so far, for progress.
-    pub fn position(&self) -> u64 {
+impl<R: Read> RecordBlocks for JsonlBlocks<R> {
+    fn position(&self) -> u64 {
         self.consumed
     }
 
-    /// The records of the next block, in order; `None` at the end.
-    pub fn next_block(&mut self) -> Result<Option<Vec<Record>>> {
-        Ok(self.next_parts(|records| records)?.map(flatten))
-    }
-
-    /// `work` applied to the records of the next block that holds any, piece by piece on
-    /// all threads, in order (as [`CsvBlocks::next_parts`]); `None` at the end.
-    pub fn next_parts<T: Send>(
+    fn next_parts<T: Send>(
         &mut self,
         work: impl Fn(Vec<Record>) -> T + Sync,
     ) -> Result<Option<Vec<T>>> {

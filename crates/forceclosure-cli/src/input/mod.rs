@@ -21,6 +21,7 @@ mod sequential;
 
 pub use self::csv::CsvBlocks;
 pub(crate) use self::csv::CONTACT_FIELDS;
+pub use blocks::RecordBlocks;
 pub use flags::parse_contact_flag;
 pub use jsonl::JsonlBlocks;
 pub use number::{number_message, parse_number, quote_field, NumberError};
