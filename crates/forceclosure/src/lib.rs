@@ -94,11 +94,13 @@ mod three_fingers;
 
 pub use analysis::{
     analyze, analyze_cones, is_force_closure, is_force_closure_about, is_force_closure_cones,
-    Analysis,
+    Analysis, Condition, Method, Witness,
 };
 pub use contact::{cones_from_values, Contact, Friction, FrictionCone, Grasp, Point, Side};
+pub use dual::{DualPoint, DualSegment};
 pub use error::{validate_finite, Field, InputError, Location};
-pub use predicates::Sign;
+pub use origin::SectionV;
+pub use predicates::{Dyadic, EdgeId, Sign};
 
 /// The README's Rust example, compiled and run as a doctest so that it stays true.
 #[cfg(doctest)]

@@ -4,7 +4,7 @@
 
 use super::{Decision, DualConfiguration};
 use crate::contact::Point;
-use crate::predicates::{exact_cross3, exact_det3, exact_wrench, Dyadic, Sign};
+use crate::predicates::{cross3, det3, wrench, Dyadic, Sign};
 
 /// The external wrench the grasp cannot resist, exactly: a nonzero `c` with `c . w >= 0`
 /// for every primitive wrench `w` (about the coordinate origin), read off a decision that
@@ -14,7 +14,7 @@ pub(crate) fn unresisted_wrench(
     decision: Decision,
     origin: Point,
 ) -> Option<[Dyadic; 3]> {
-    let w = |cfg: &DualConfiguration<'_>, i: usize| exact_wrench(cfg.edge(i));
+    let w = |cfg: &DualConfiguration<'_>, i: usize| wrench(cfg.edge(i));
     match decision {
         Decision::ForceClosure => None,
         Decision::AllSameSign(s) => {
@@ -37,7 +37,7 @@ pub(crate) fn unresisted_wrench(
             // the cross product is frame independent because the origin map is unimodular).
             let sigma = cfg.moment(p).times(cfg.moment(q));
             let sigma = if positive_left { sigma } else { sigma.flip() };
-            let c = exact_cross3(&w(cfg, p), &w(cfg, q));
+            let c = cross3(&w(cfg, p), &w(cfg, q));
             Some(if sigma == Sign::Negative {
                 c.map(|v| v.neg())
             } else {
@@ -50,7 +50,7 @@ pub(crate) fn unresisted_wrench(
             let ws: Vec<[Dyadic; 3]> = (0..n).map(|i| w(cfg, i)).collect();
             for i in 0..n {
                 for j in i + 1..n {
-                    let c = exact_cross3(&ws[i], &ws[j]);
+                    let c = cross3(&ws[i], &ws[j]);
                     if c.iter().any(|v| v.sign() != Sign::Zero) {
                         return Some(c);
                     }
@@ -63,7 +63,7 @@ pub(crate) fn unresisted_wrench(
                 e
             };
             (0..3)
-                .map(|k| exact_cross3(&ws[0], &unit(k)))
+                .map(|k| cross3(&ws[0], &unit(k)))
                 .find(|c| c.iter().any(|v| v.sign() != Sign::Zero))
         }
     }
@@ -83,7 +83,7 @@ pub(crate) fn equilibrium_weights(
     cfg: &mut DualConfiguration<'_>,
 ) -> Option<(Vec<Dyadic>, [usize; 3])> {
     let n = cfg.len();
-    let ws: Vec<[Dyadic; 3]> = (0..n).map(|i| exact_wrench(cfg.edge(i))).collect();
+    let ws: Vec<[Dyadic; 3]> = (0..n).map(|i| wrench(cfg.edge(i))).collect();
     cfg.remember_all_dets();
     let mut lambda = vec![Dyadic::ZERO; n];
     let mut spanning = None;
@@ -116,15 +116,15 @@ pub(crate) fn equilibrium_weights(
         let (a, b, c, d) = found?;
         spanning.get_or_insert([a, b, c]);
         let flip = |v: Dyadic| if d == Sign::Negative { v } else { v.neg() };
-        let det_abc = exact_det3(&ws[a], &ws[b], &ws[c]);
+        let det_abc = det3(&ws[a], &ws[b], &ws[c]);
         let abs_d = if d == Sign::Negative {
             det_abc.neg()
         } else {
             det_abc
         };
-        let alpha = flip(exact_det3(&ws[j], &ws[b], &ws[c]));
-        let beta = flip(exact_det3(&ws[a], &ws[j], &ws[c]));
-        let gamma = flip(exact_det3(&ws[a], &ws[b], &ws[j]));
+        let alpha = flip(det3(&ws[j], &ws[b], &ws[c]));
+        let beta = flip(det3(&ws[a], &ws[j], &ws[c]));
+        let gamma = flip(det3(&ws[a], &ws[b], &ws[j]));
         lambda[j] = &lambda[j] + &abs_d;
         lambda[a] = &lambda[a] + &alpha;
         lambda[b] = &lambda[b] + &beta;

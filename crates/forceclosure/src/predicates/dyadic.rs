@@ -7,7 +7,8 @@
 //! (subnormals and values near `f64::MAX` included). This is the representation
 //! `shared/design/crates.md` measured as the fastest here for degree-9 signs.
 
-use super::vocabulary::{Ring, Sign};
+use super::polynomials;
+use super::vocabulary::{ConeEdge, Ring, Sign};
 use dashu_int::IBig;
 use std::cmp::Ordering;
 use std::fmt;
@@ -225,6 +226,27 @@ impl fmt::Display for Dyadic {
             write!(f, "{}*2^{}", self.mantissa, self.exponent)
         }
     }
+}
+
+// ----- Exact vectors: the witnesses are built from these. ---------------------------
+
+/// The primitive wrench of an edge about the coordinate origin, exactly.
+pub fn wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
+    polynomials::wrench::<Dyadic>(edge)
+}
+
+/// `det[a; b; c]` of exact 3-vectors.
+pub fn det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
+    polynomials::det3(a, b, c)
+}
+
+/// The cross product `a x b` of exact 3-vectors.
+pub fn cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
+    [
+        a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
+        a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
+        a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
+    ]
 }
 
 #[cfg(test)]

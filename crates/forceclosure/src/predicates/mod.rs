@@ -54,12 +54,11 @@ pub(crate) mod polynomials;
 mod signs;
 mod vocabulary;
 
-pub use dyadic::Dyadic;
+pub use dyadic::{cross3, det3, wrench, Dyadic};
 pub(crate) use edge_signs::EdgeSigns;
 pub use signs::{
     approximate_moment, direction_side, dual_coordinate_order, dual_turn, edge_cross_sign,
-    exact_cross3, exact_det3, exact_evaluations, exact_wrench, filter_misses, moment_sign,
-    wrench_orientation,
+    exact_evaluations, filter_misses, moment_sign, wrench_orientation,
 };
 pub use vocabulary::{Axis, ConeEdge, EdgeId, Sign};
 

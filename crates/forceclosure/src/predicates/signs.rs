@@ -6,10 +6,10 @@ use super::by_powers::ByPowers;
 use super::dyadic::Dyadic;
 use super::filter::{self, Bounded};
 use super::polynomials::{
-    det3, dual_coordinate_difference, dual_turn_numerator, edge_cross, edge_cross_direction,
-    moment, wrench, wrench_det_about_first,
+    dual_coordinate_difference, dual_turn_numerator, edge_cross, edge_cross_direction, moment,
+    wrench_det_about_first,
 };
-use super::vocabulary::{Axis, ConeEdge, Ring, Sign};
+use super::vocabulary::{Axis, ConeEdge, Sign};
 use crate::contact::{Point, Side};
 use std::cell::Cell;
 
@@ -203,25 +203,6 @@ pub fn dual_coordinate_order(a: ConeEdge<'_>, b: ConeEdge<'_>, origin: Point, ax
 /// d-finger test.
 pub fn dual_turn(edges: [ConeEdge<'_>; 4], origin: Point) -> Sign {
     exact_sign!(dual_turn_numerator(edges, origin))
-}
-
-/// The primitive wrench of an edge about the coordinate origin, exactly.
-pub fn exact_wrench(edge: ConeEdge<'_>) -> [Dyadic; 3] {
-    wrench::<Dyadic>(edge)
-}
-
-/// `det[a; b; c]` of exact 3-vectors.
-pub fn exact_det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
-    det3(a, b, c)
-}
-
-/// The cross product `a x b` of exact 3-vectors.
-pub fn exact_cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
-    [
-        a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
-        a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
-        a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
-    ]
 }
 
 /// `f64` approximation of the moment about `origin`, for display.

@@ -4,6 +4,7 @@
 
 use super::filter::Bounded;
 use super::polynomials::*;
+use super::polynomials::{det3, wrench};
 use super::*;
 use crate::contact::{FrictionCone, Point, Side};
 use crate::test_support::cone;
