@@ -163,7 +163,7 @@ impl FilteredEdges {
         let (t3, t4) = (self.value[e[2]][2], self.value[e[3]][2]);
         let (p, q) = (d124 * t3, d123 * t4);
         let underflow =
-            |x: f64, a: f64, b: f64| x.abs() < f64::MIN_POSITIVE && a != 0.0 && b != 0.0;
+            |x: f64, a: f64, b: f64| x.abs() <= f64::MIN_POSITIVE && a != 0.0 && b != 0.0;
         if underflow(p, d124, t3) || underflow(q, d123, t4) {
             return None;
         }

@@ -38,9 +38,27 @@
 //! `2^-900`, and every magnitude below `2^450`. A leaf outside that range marks the whole
 //! evaluation as uncertain and the exact path decides. Polynomials of higher degree (the
 //! degree-10 [`super::dual_turn`]) can reach `2^-1160` that way, so a product that comes out
-//! below the smallest normal number from nonzero factors also marks the evaluation
-//! uncertain. (Sums and differences never lose accuracy to underflow: a subnormal sum of
-//! floats is exact.) Magnitudes stay below `2^700` for degree 10.
+//! at or below the smallest normal number from nonzero factors also marks the evaluation
+//! uncertain ("at": an exact product just below it rounds up to it, with a relative error
+//! of `1 / (2^53 - 1)`, above `u`). (Sums and differences never lose accuracy to
+//! underflow: a subnormal sum of floats is exact.) Magnitudes stay below `2^700` for
+//! degree 10.
+//!
+//! # What each stage is proved for
+//!
+//! * [`Bounded`]: leaves zero or of magnitude in `[2^-64, 2^64)`, any tree of `+`, `-`, `*`
+//!   with at most 64 roundings on a path (every predicate here has at most 21), every
+//!   product's computed value above the smallest normal number or an exact zero, every
+//!   magnitude finite. Outside that it declines (poisoned), whatever the degree.
+//! * [`Unrounded`]: any finite leaves and any degree. A sum is exact when TwoSum's error
+//!   term is zero (in the subnormal range too); a product when its factors' odd
+//!   significands fit in 53 bits and its computed value is finite and above the smallest
+//!   normal number (or a factor is an exact zero). Anything else declines.
+//! * `ByPowers` (the `by_powers` module): any finite leaves, split into at most
+//!   `MAX_TERMS` powers of `2^128` per value; each coefficient is one of the two stages
+//!   above on leaves scaled into `[2^-64, 2^64)`, so their ranges apply to the scaled
+//!   leaves.
+//! * `Dyadic`: exact on every finite input; the stage that never declines.
 
 //!
 //! # Exact zeros
@@ -49,7 +67,8 @@
 //! such zeros are what exactly degenerate grasps on integer grids are made of. So when the
 //! bound cannot decide, [`Unrounded`] evaluates the polynomial once more in `f64`, checking
 //! each operation for exactness: a sum by the error term of Knuth's TwoSum, a product by
-//! the significant bits of its factors (at most 53 together, and a normal result). If no
+//! the significant bits of its factors (at most 53 together, and a result above the
+//! smallest normal number). If no
 //! operation rounded, the computed value *is* the exact value and its sign is the answer.
 //! Only when something rounded do the big integers decide.
 
@@ -176,7 +195,10 @@ impl Ring for Bounded {
     #[inline]
     fn mul(&self, o: &Self) -> Self {
         let value = self.value * o.value;
-        let underflow = value.abs() < f64::MIN_POSITIVE && self.value != 0.0 && o.value != 0.0;
+        // `<=`, not `<`: an exact product just below the smallest normal number can round up
+        // to it, with a relative error above `u`; one that rounds to more is normal and
+        // obeys the model (rounding is monotone).
+        let underflow = value.abs() <= f64::MIN_POSITIVE && self.value != 0.0 && o.value != 0.0;
         Bounded {
             value,
             magnitude: self.magnitude * o.magnitude,
@@ -298,11 +320,13 @@ impl Ring for Unrounded {
             };
         }
         let value = self.value * o.value;
-        // A product of odd significands that fits in 53 bits, in a normal, finite result,
-        // is held exactly.
+        // A product of odd significands that fits in 53 bits is held exactly when the
+        // exact product is a finite normal number. A computed product above the smallest
+        // normal number proves that (rounding is monotone); one equal to it does not, since
+        // an exact product just below it can round up to it.
         let fits = product_fits(self.value, o.value)
             && value.is_finite()
-            && value.abs() >= f64::MIN_POSITIVE;
+            && value.abs() > f64::MIN_POSITIVE;
         Unrounded {
             value,
             exact: self.exact && o.exact && fits,
@@ -410,6 +434,58 @@ pub(crate) fn edge_wrenches(&[x, y, nx, ny, mu]: &[f64; 5]) -> ([[f64; 3]; 2], [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `(2 - 2^-52) * 2^-1023`, exactly `(2^53 - 1) 2^-1075`: just below the smallest normal
+    /// number, an odd multiple of half the subnormal spacing, so a tie that rounds to
+    /// exactly `f64::MIN_POSITIVE`. Both factors' odd significands fit in 53 bits together.
+    fn the_tie() -> (f64, f64) {
+        let (a, b) = (2.0 - f64::EPSILON, 2f64.powi(-1023));
+        assert_eq!(
+            a * b,
+            f64::MIN_POSITIVE,
+            "the product rounds up to the smallest normal"
+        );
+        (a, b)
+    }
+
+    /// The tie must not pass as exact: if it did, subtracting `MIN_POSITIVE` would "prove"
+    /// a zero that is really `-2^-1075`.
+    #[test]
+    fn unrounded_refuses_a_product_that_rounds_up_to_the_smallest_normal() {
+        let (a, b) = the_tie();
+        let p = Unrounded::leaf(a).mul(&Unrounded::leaf(b));
+        assert_eq!(p.exact_sign(), None);
+        let d = p.sub(&Unrounded::leaf(f64::MIN_POSITIVE));
+        assert_eq!(d.exact_sign(), None);
+        // Just above the boundary, a product of fitting significands is exact as before.
+        let q = Unrounded::leaf(1.5).mul(&Unrounded::leaf(2f64.powi(-1021)));
+        assert_eq!(
+            (q.value(), q.exact_sign()),
+            (1.5 * 2f64.powi(-1021), Some(Sign::Positive))
+        );
+    }
+
+    /// The bounded filter reaches the same tie only through products of in-range leaves
+    /// (degree 18 here): its underflow guard must poison it, since that rounding is a
+    /// relative error of `1 / (2^53 - 1)`, above the `u` the analysis assumes.
+    #[test]
+    fn bounded_poisons_a_product_that_rounds_up_to_the_smallest_normal() {
+        let product = |last: f64| {
+            let mut factors = vec![2f64.powi(-63); 16];
+            factors.extend([2.0 - f64::EPSILON, last]);
+            assert!(factors.iter().all(|&x| in_range(x)));
+            factors
+                .iter()
+                .fold(Bounded::leaf(1.0), |acc, &x| acc.mul(&Bounded::leaf(x)))
+        };
+        // Every partial product is normal until the last, the tie.
+        let p = product(2f64.powi(-15));
+        assert_eq!(p.value(), f64::MIN_POSITIVE);
+        assert!(p.is_poisoned() && p.certified_sign().is_none());
+        // With a last factor twice as large the exact product is normal: certified.
+        let q = product(2f64.powi(-14));
+        assert!(!q.is_poisoned() && q.certified_sign() == Some(Sign::Positive));
+    }
 
     #[test]
     fn the_lane_range_tests_are_the_scalar_ones() {
