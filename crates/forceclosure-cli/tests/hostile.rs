@@ -274,3 +274,47 @@ fn carriage_returns_alone_end_lines_too() {
         "a,true,\nb,error,\"line 1: expected 14 fields as in the header, found 3\"\n",
     );
 }
+
+/// Header names match in any letter case; the block reader and the sequential one (a
+/// quoted field switches to it) agree.
+#[test]
+fn header_names_in_any_letter_case() {
+    let upper = HEADER.to_ascii_uppercase();
+    ok(format!("{upper}\na,{T}\n"), "a,true,\n");
+    ok(format!("{upper}\n\"a\",{T}\n"), "a,true,\n");
+    let mixed = HEADER.replace("p2x", "P2x").replace("mu", "Mu");
+    ok(format!("{mixed}\na,{T}\n"), "a,true,\n");
+}
+
+/// A shared `mu` beside per-contact `mu1 ... mu3` used to be settled silently in favour of
+/// the per-contact columns: now the header is refused, naming the columns.
+#[test]
+fn shared_and_per_contact_mu_together_are_refused() {
+    let header = HEADER.replace("id,mu,", "id,mu,mu1,mu2,mu3,");
+    let (code, out, err) = check(format!(
+        "{header}\na,0.3,1,1,1,10,2,0,1,11,4,-1,-1,9,4,1,-1\n"
+    ));
+    assert_eq!(code, Some(1), "{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(
+        err.contains("both a shared mu column and per-contact mu1, mu2, mu3 columns"),
+        "{err}"
+    );
+    // One per-contact column is enough to conflict.
+    let header = HEADER.replace("id,mu,", "id,mu,mu2,");
+    let (code, _, err) = check(format!("{header}\na,0.3,1,{T}\n"));
+    assert_eq!(code, Some(1));
+    assert!(err.contains("per-contact mu2 columns"), "{err}");
+}
+
+/// Two columns of one name (in any letter case) are refused, naming both fields.
+#[test]
+fn a_column_named_twice_is_refused() {
+    let header = HEADER.replace("p1y", "P1X");
+    let (code, _, err) = check(format!("{header}\na,{T}\n"));
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("the column p1x twice (fields 3 and 4"),
+        "{err}"
+    );
+}

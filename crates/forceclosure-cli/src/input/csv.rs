@@ -28,11 +28,28 @@ pub(super) struct CsvLayout {
 
 impl CsvLayout {
     pub(super) fn from_header(header: &csv::StringRecord) -> Result<CsvLayout> {
-        let find = |name: &str| header.iter().position(|h| h.trim() == name);
+        // Column names match in any letter case (`P1X` is `p1x`), so a name may appear at
+        // most once.
+        let find = |name: &str| -> Result<Option<usize>> {
+            let mut at = (0..header.len()).filter(|&i| {
+                header
+                    .get(i)
+                    .is_some_and(|h| h.trim().eq_ignore_ascii_case(name))
+            });
+            let first = at.next();
+            if let (Some(a), Some(b)) = (first, at.next()) {
+                bail!(
+                    "the header has the column {name} twice (fields {} and {}; names match in any letter case)",
+                    a + 1,
+                    b + 1
+                );
+            }
+            Ok(first)
+        };
         let mut contacts = Vec::new();
         for i in 1.. {
             let names = CONTACT_FIELDS.map(|f| f.column(Some(i)));
-            let cols: Vec<Option<usize>> = names.iter().map(|n| find(n)).collect();
+            let cols = names.iter().map(|n| find(n)).collect::<Result<Vec<_>>>()?;
             if cols.iter().all(Option::is_none) {
                 break;
             }
@@ -43,7 +60,7 @@ impl CsvLayout {
                 );
             }
             let c = [cols[0], cols[1], cols[2], cols[3]].map(|c| c.unwrap_or(0));
-            contacts.push((c, find(&Field::Mu.column(Some(i)))));
+            contacts.push((c, find(&Field::Mu.column(Some(i)))?));
         }
         if contacts.is_empty() {
             bail!(
@@ -52,14 +69,26 @@ impl CsvLayout {
                 header.iter().take(8).collect::<Vec<_>>()
             );
         }
-        let mu = find(&Field::Mu.column(None));
+        let mu = find(&Field::Mu.column(None))?;
+        let own: Vec<String> = (1..=contacts.len())
+            .filter(|&i| contacts[i - 1].1.is_some())
+            .map(|i| Field::Mu.column(Some(i)))
+            .collect();
+        if mu.is_some() && !own.is_empty() {
+            bail!(
+                "the header has both a shared mu column and per-contact {} columns: keep \
+                 one (mu for all contacts, or mu1 ... mu{} for each)",
+                own.join(", "),
+                contacts.len()
+            );
+        }
         if mu.is_none() {
             if let Some(i) = contacts.iter().position(|(_, m)| m.is_none()) {
                 bail!("the header has no mu column and no mu{} column", i + 1);
             }
         }
         Ok(CsvLayout {
-            id: find("id"),
+            id: find("id")?,
             mu,
             contacts,
             width: header.len(),
