@@ -104,5 +104,5 @@ pub use predicates::{Dyadic, EdgeId, Sign};
 
 /// The README's Rust example, compiled and run as a doctest so that it stays true.
 #[cfg(doctest)]
-#[doc = include_str!("../../../README.md")]
+#[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
