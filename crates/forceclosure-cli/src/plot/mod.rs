@@ -10,11 +10,17 @@ use forceclosure::analysis::{Analysis, Condition, Witness};
 use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
 use forceclosure::{FrictionCone, Point, Side};
-use svg::node::element::{Circle, ClipPath, Definitions, Group, Line, Polygon, Rectangle, Text};
+mod draw;
+
+use draw::{
+    cross_mark, dot, frame, hull, line, place_labels, polygon, text, through, torque_mark, unit,
+    View,
+};
+use svg::node::element::{ClipPath, Definitions, Group, Line, Rectangle};
 use svg::Document;
 
 const WIDTH: f64 = 1120.0;
-const HEIGHT: f64 = 650.0;
+const HEIGHT: f64 = 670.0;
 const PANEL: f64 = 480.0;
 const TOP: f64 = 70.0;
 const LEFT_X: f64 = 40.0;
@@ -24,273 +30,6 @@ const NEGATIVE: &str = "#e6550d";
 const CONE: &str = "#6a9f58";
 const WITNESS: &str = "#2ca02c";
 const SEPARATOR: &str = "#d62728";
-
-/// A square viewport mapping a data box onto a panel, y up.
-struct View {
-    x0: f64,
-    y0: f64,
-    scale: f64,
-    left: f64,
-    cx: f64,
-    cy: f64,
-}
-
-impl View {
-    fn fit(points: &[Point], left: f64) -> View {
-        let finite: Vec<Point> = points
-            .iter()
-            .copied()
-            .filter(|p| p.x.is_finite() && p.y.is_finite())
-            .collect();
-        let (mut lo, mut hi) = (
-            Point::new(f64::MAX, f64::MAX),
-            Point::new(f64::MIN, f64::MIN),
-        );
-        for p in &finite {
-            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-        }
-        if finite.is_empty() {
-            lo = Point::new(-1.0, -1.0);
-            hi = Point::new(1.0, 1.0);
-        }
-        let span = (hi.x - lo.x).max(hi.y - lo.y);
-        let span = if span > 0.0 && span.is_finite() {
-            span * 1.3
-        } else {
-            2.0
-        };
-        let (cx, cy) = ((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0);
-        View {
-            x0: cx - span / 2.0,
-            y0: cy - span / 2.0,
-            scale: PANEL / span,
-            left,
-            cx,
-            cy,
-        }
-    }
-
-    fn span(&self) -> f64 {
-        PANEL / self.scale
-    }
-
-    fn map(&self, p: Point) -> (f64, f64) {
-        let x = self.left + (p.x - self.x0) * self.scale;
-        let y = TOP + PANEL - (p.y - self.y0) * self.scale;
-        // Keep wild points drawable: clamp far outside the panel.
-        (x.clamp(-1e5, 1e5), y.clamp(-1e5, 1e5))
-    }
-
-    fn contains(&self, p: Point) -> bool {
-        p.x >= self.x0
-            && p.x <= self.x0 + self.span()
-            && p.y >= self.y0
-            && p.y <= self.y0 + self.span()
-    }
-}
-
-fn line(v: &View, a: Point, b: Point, color: &str, width: f64, dash: Option<&str>) -> Line {
-    let (x1, y1) = v.map(a);
-    let (x2, y2) = v.map(b);
-    let mut l = Line::new()
-        .set("x1", x1)
-        .set("y1", y1)
-        .set("x2", x2)
-        .set("y2", y2)
-        .set("stroke", color)
-        .set("stroke-width", width);
-    if let Some(d) = dash {
-        l = l.set("stroke-dasharray", d);
-    }
-    l
-}
-
-/// The line through `p` with direction `d`, long enough to cross the whole panel.
-fn through(v: &View, p: Point, d: Point, color: &str, width: f64, dash: &str) -> Line {
-    let d = unit(d);
-    let far = 3.0 * v.span();
-    line(
-        v,
-        Point::new(p.x - far * d.x, p.y - far * d.y),
-        Point::new(p.x + far * d.x, p.y + far * d.y),
-        color,
-        width,
-        Some(dash),
-    )
-}
-
-fn text(x: f64, y: f64, s: &str, size: f64, anchor: &str) -> Text {
-    Text::new(s)
-        .set("x", x)
-        .set("y", y)
-        .set("font-family", "DejaVu Sans, Arial, sans-serif")
-        .set("font-size", size)
-        .set("text-anchor", anchor)
-}
-
-fn dot(v: &View, p: Point, r: f64, color: &str) -> Circle {
-    let (x, y) = v.map(p);
-    Circle::new()
-        .set("cx", x)
-        .set("cy", y)
-        .set("r", r)
-        .set("fill", color)
-}
-
-fn cross_mark(v: &View, p: Point, color: &str, name: &str) -> Group {
-    let (x, y) = v.map(p);
-    Group::new()
-        .add(
-            Line::new()
-                .set("x1", x - 6.0)
-                .set("y1", y - 6.0)
-                .set("x2", x + 6.0)
-                .set("y2", y + 6.0)
-                .set("stroke", color)
-                .set("stroke-width", 2),
-        )
-        .add(
-            Line::new()
-                .set("x1", x - 6.0)
-                .set("y1", y + 6.0)
-                .set("x2", x + 6.0)
-                .set("y2", y - 6.0)
-                .set("stroke", color)
-                .set("stroke-width", 2),
-        )
-        .add(text(x + 8.0, y - 8.0, name, 13.0, "start").set("fill", color))
-}
-
-fn polygon(v: &View, pts: &[Point], fill: &str, opacity: f64) -> Polygon {
-    let coords: Vec<String> = pts
-        .iter()
-        .map(|&p| {
-            let (x, y) = v.map(p);
-            format!("{x:.2},{y:.2}")
-        })
-        .collect();
-    Polygon::new()
-        .set("points", coords.join(" "))
-        .set("fill", fill)
-        .set("fill-opacity", opacity)
-        .set("stroke", fill)
-        .set("stroke-width", 1)
-}
-
-/// Convex hull for display (monotone chain in f64; the decision never uses it).
-fn hull(mut pts: Vec<Point>) -> Vec<Point> {
-    pts.retain(|p| p.x.is_finite() && p.y.is_finite());
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    pts.dedup();
-    if pts.len() < 3 {
-        return pts;
-    }
-    let cross =
-        |o: Point, a: Point, b: Point| (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-    let mut lower: Vec<Point> = Vec::new();
-    for &p in &pts {
-        while lower.len() >= 2 && cross(lower[lower.len() - 2], lower[lower.len() - 1], p) <= 0.0 {
-            lower.pop();
-        }
-        lower.push(p);
-    }
-    let mut upper: Vec<Point> = Vec::new();
-    for &p in pts.iter().rev() {
-        while upper.len() >= 2 && cross(upper[upper.len() - 2], upper[upper.len() - 1], p) <= 0.0 {
-            upper.pop();
-        }
-        upper.push(p);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
-}
-
-fn frame(v: &View, title: &str, xname: &str, yname: &str) -> Group {
-    let mut g = Group::new().add(
-        Rectangle::new()
-            .set("x", v.left)
-            .set("y", TOP)
-            .set("width", PANEL)
-            .set("height", PANEL)
-            .set("fill", "white")
-            .set("stroke", "#444")
-            .set("stroke-width", 1),
-    );
-    g = g.add(
-        text(v.left + PANEL / 2.0, TOP - 12.0, title, 16.0, "middle").set("font-weight", "bold"),
-    );
-    // Axes through the origin when it is in view, with the extent as tick labels.
-    let span = v.span();
-    if v.x0 <= 0.0 && 0.0 <= v.x0 + span {
-        g = g.add(line(
-            v,
-            Point::new(0.0, v.y0),
-            Point::new(0.0, v.y0 + span),
-            "#bbb",
-            1.0,
-            None,
-        ));
-    }
-    if v.y0 <= 0.0 && 0.0 <= v.y0 + span {
-        g = g.add(line(
-            v,
-            Point::new(v.x0, 0.0),
-            Point::new(v.x0 + span, 0.0),
-            "#bbb",
-            1.0,
-            None,
-        ));
-    }
-    let fmt = |x: f64| format!("{:.3}", x);
-    g = g
-        .add(text(v.left, TOP + PANEL + 16.0, &fmt(v.x0), 11.0, "start"))
-        .add(text(
-            v.left + PANEL,
-            TOP + PANEL + 16.0,
-            &fmt(v.x0 + span),
-            11.0,
-            "end",
-        ))
-        .add(text(
-            v.left + PANEL / 2.0,
-            TOP + PANEL + 16.0,
-            xname,
-            12.0,
-            "middle",
-        ))
-        .add(
-            text(v.left - 4.0, TOP + PANEL, &fmt(v.y0), 11.0, "end").set(
-                "transform",
-                format!("rotate(-90 {} {})", v.left - 4.0, TOP + PANEL),
-            ),
-        )
-        .add(
-            text(v.left - 4.0, TOP + 40.0, &fmt(v.y0 + span), 11.0, "end").set(
-                "transform",
-                format!("rotate(-90 {} {})", v.left - 4.0, TOP + 40.0),
-            ),
-        )
-        .add(
-            text(v.left - 6.0, TOP + PANEL / 2.0, yname, 12.0, "middle").set(
-                "transform",
-                format!("rotate(-90 {} {})", v.left - 6.0, TOP + PANEL / 2.0),
-            ),
-        );
-    g
-}
-
-fn unit(p: Point) -> Point {
-    let n = p.x.hypot(p.y);
-    if n > 0.0 && n.is_finite() {
-        Point::new(p.x / n, p.y / n)
-    } else {
-        let s = p.x.abs().max(p.y.abs());
-        Point::new(p.x / s, p.y / s)
-    }
-}
 
 fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
     let mut pts: Vec<Point> = cones.iter().map(|k| k.contact().point()).collect();
@@ -313,7 +52,7 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
     let len = v.span() * 0.35;
     let g = frame(&v, "Primal plane: contacts and friction cones", "x", "y");
     let mut g_clip = Group::new().set("clip-path", "url(#clip-primal)");
-    for (i, k) in cones.iter().enumerate() {
+    for k in cones {
         let c = k.contact().point();
         let (ep, em) = (
             unit(k.approximate_edge(Side::Plus)),
@@ -334,10 +73,12 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
             None,
         ));
         g_clip = g_clip.add(dot(&v, c, 4.5, "#111"));
-        let (x, y) = v.map(c);
-        g_clip = g_clip.add(
-            text(x - 8.0, y + 16.0, &format!("{}", i + 1), 14.0, "end").set("font-weight", "bold"),
-        );
+    }
+    // Contact numbers, kept apart when contacts nearly coincide.
+    let names: Vec<String> = (1..=cones.len()).map(|i| i.to_string()).collect();
+    let at: Vec<(f64, f64)> = cones.iter().map(|k| v.map(k.contact().point())).collect();
+    for (name, (x, y, anchor)) in names.iter().zip(place_labels(&at, &names, 14.0)) {
+        g_clip = g_clip.add(text(x, y, name, 14.0, anchor).set("font-weight", "bold"));
     }
     g_clip = g_clip.add(cross_mark(&v, Point::ORIGIN, "#000", "O"));
     if let SectionV::Moved { origin, .. } = &a.section_v {
@@ -362,6 +103,10 @@ fn primal(cones: &[FrictionCone], a: &Analysis) -> Group {
                 let n2 = fx * fx + fy * fy;
                 let p = Point::new(-t * fy / n2, t * fx / n2);
                 g_clip = g_clip.add(through(&v, p, f, SEPARATOR, 1.5, "8,4"));
+            } else if pure_torque(a) {
+                // A pure torque has no line of action: a curved arrow with its sense, around
+                // the reference origin (a torque is the same about every point).
+                g_clip = g_clip.add(torque_mark(v.map(a.origin), t > 0.0, SEPARATOR));
             }
         }
         _ => {}
@@ -411,26 +156,33 @@ fn dual(a: &Analysis) -> Group {
             }
         }
     }
-    for d in &a.dual_points {
-        if let Some(p) = d.coordinates {
-            let color = if d.sign == Sign::Positive {
-                POSITIVE
-            } else {
-                NEGATIVE
-            };
-            g_clip = g_clip.add(dot(&v, p, 4.0, color));
-            let (x, y) = v.map(p);
-            g_clip = g_clip.add(
-                text(
-                    x + 6.0,
-                    y - 6.0,
-                    &format!("{}{}", d.contact + 1, d.side.symbol()),
-                    12.0,
-                    "start",
-                )
-                .set("fill", color),
-            );
+    // Dots first, then their labels placed so that clustered points' labels stay apart.
+    let shown: Vec<_> = a
+        .dual_points
+        .iter()
+        .filter_map(|d| d.coordinates.map(|p| (d, p)))
+        .collect();
+    let color_of = |s: Sign| {
+        if s == Sign::Positive {
+            POSITIVE
+        } else {
+            NEGATIVE
         }
+    };
+    for (d, p) in &shown {
+        g_clip = g_clip.add(dot(&v, *p, 4.0, color_of(d.sign)));
+    }
+    let names: Vec<String> = shown
+        .iter()
+        .map(|(d, _)| format!("{}{}", d.contact + 1, d.side.symbol()))
+        .collect();
+    let at: Vec<(f64, f64)> = shown.iter().map(|(_, p)| v.map(*p)).collect();
+    for (((d, _), name), (x, y, anchor)) in shown
+        .iter()
+        .zip(&names)
+        .zip(place_labels(&at, &names, 12.0))
+    {
+        g_clip = g_clip.add(text(x, y, name, 12.0, anchor).set("fill", color_of(d.sign)));
     }
     match (&a.condition, &a.witness) {
         (Condition::Separated { through: ends }, _) => {
@@ -459,6 +211,14 @@ fn dual(a: &Analysis) -> Group {
     g.add(g_clip)
 }
 
+/// Whether the witness is an external torque with no force part.
+fn pure_torque(a: &Analysis) -> bool {
+    match &a.witness {
+        Witness::Unresisted(u) => u.exact()[..2].iter().all(|x| x.sign() == Sign::Zero),
+        _ => false,
+    }
+}
+
 fn legend(a: &Analysis) -> Group {
     let item = |x: f64, y: f64, color: &str, width: f64, dashed: bool, label: &str| {
         let mut l = Line::new()
@@ -475,17 +235,27 @@ fn legend(a: &Analysis) -> Group {
             .add(l)
             .add(text(x + 34.0, y + 4.0, label, 12.0, "start"))
     };
-    let (y1, y2) = (TOP + PANEL + 40.0, TOP + PANEL + 62.0);
+    let (y1, y2) = (TOP + PANEL + 58.0, TOP + PANEL + 80.0);
+    // Say only what is drawn: a line of action or a torque arrow, and a dual line only
+    // when a line separates the hulls.
+    let separated = matches!(a.condition, Condition::Separated { .. });
     let (witness_label, color) = if a.force_closure {
         (
-            "witness: concurrent lines of action; dot: where the hulls meet",
+            "witness: concurrent lines of action; dot: where the hulls meet".to_string(),
             WITNESS,
         )
     } else {
-        (
-            "witness: external force it cannot resist; separating dual line",
-            SEPARATOR,
-        )
+        let what = if pure_torque(a) {
+            "witness: a torque it cannot resist (curved arrow: its sense)"
+        } else {
+            "witness: line of action of a force it cannot resist"
+        };
+        let dual = if separated {
+            "; dashed dual line: the separating line"
+        } else {
+            ""
+        };
+        (format!("{what}{dual}"), SEPARATOR)
     };
     Group::new()
         .add(item(
@@ -512,7 +282,7 @@ fn legend(a: &Analysis) -> Group {
             false,
             "dual segment, moment - (hull shaded)",
         ))
-        .add(item(LEFT_X, y2, color, 2.0, true, witness_label))
+        .add(item(LEFT_X, y2, color, 2.0, true, &witness_label))
         .add(text(
             LEFT_X + 660.0,
             y2 + 4.0,
