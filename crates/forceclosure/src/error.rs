@@ -16,6 +16,16 @@ pub enum Field {
     NormalY,
     /// The friction coefficient.
     Mu,
+    /// The x coordinate of the start of the edge a contact lies on.
+    EdgeStartX,
+    /// The y coordinate of the start of the edge.
+    EdgeStartY,
+    /// The x coordinate of the end of the edge.
+    EdgeEndX,
+    /// The y coordinate of the end of the edge.
+    EdgeEndY,
+    /// The contact's parameter `s` along its edge.
+    EdgeParameter,
 }
 
 impl Field {
@@ -27,6 +37,11 @@ impl Field {
             Field::NormalX => "nx",
             Field::NormalY => "ny",
             Field::Mu => "mu",
+            Field::EdgeStartX => "ax",
+            Field::EdgeStartY => "ay",
+            Field::EdgeEndX => "bx",
+            Field::EdgeEndY => "by",
+            Field::EdgeParameter => "s",
         }
     }
 
@@ -53,6 +68,11 @@ impl fmt::Display for Field {
             Field::NormalX => "normal x",
             Field::NormalY => "normal y",
             Field::Mu => "friction coefficient mu",
+            Field::EdgeStartX => "edge start x",
+            Field::EdgeStartY => "edge start y",
+            Field::EdgeEndX => "edge end x",
+            Field::EdgeEndY => "edge end y",
+            Field::EdgeParameter => "edge parameter s",
         })
     }
 }
@@ -122,6 +142,20 @@ pub enum InputError {
         /// The negative value.
         value: f64,
     },
+    /// The edge a contact lies on has coinciding ends, so it has no direction and no normal.
+    #[error("contact {}: the edge has zero length (its start and end coincide)", .contact.map_or("?".to_string(), |c| c.to_string()))]
+    DegenerateEdge {
+        /// The 1-based contact number, if known.
+        contact: Option<usize>,
+    },
+    /// A contact's parameter along its edge lies outside `[0, 1]`.
+    #[error("{at}: is {value:?}; a contact's parameter along its edge must lie in [0, 1]")]
+    ParameterOutOfRange {
+        /// Where.
+        at: Location,
+        /// The parameter as given.
+        value: f64,
+    },
     /// A grasp's friction coefficients were neither one shared value nor one per contact.
     #[error("expected one friction coefficient or one per contact ({contacts}), got {got}")]
     FrictionCount {
@@ -171,6 +205,13 @@ impl InputError {
                 at: relocate(at),
                 value,
             },
+            InputError::DegenerateEdge { .. } => InputError::DegenerateEdge {
+                contact: Some(number),
+            },
+            InputError::ParameterOutOfRange { at, value } => InputError::ParameterOutOfRange {
+                at: relocate(at),
+                value,
+            },
             other => other,
         }
     }
@@ -180,7 +221,8 @@ impl InputError {
         match self {
             InputError::NotANumber { at }
             | InputError::Infinite { at, .. }
-            | InputError::NegativeFriction { at, .. } => Some(*at),
+            | InputError::NegativeFriction { at, .. }
+            | InputError::ParameterOutOfRange { at, .. } => Some(*at),
             _ => None,
         }
     }

@@ -81,6 +81,7 @@ pub mod batch;
 mod closure;
 pub mod contact;
 pub mod dual;
+pub mod edge_contact;
 pub mod error;
 pub mod friction;
 pub mod origin;
@@ -88,6 +89,7 @@ pub mod predicates;
 pub mod quality;
 #[cfg(feature = "sampling")]
 pub mod sampling;
+pub mod synthesis;
 #[cfg(test)]
 mod test_support;
 mod three_fingers;
@@ -98,6 +100,7 @@ pub use analysis::{
 };
 pub use contact::{cones_from_values, Contact, Friction, FrictionCone, Grasp, Point, Side};
 pub use dual::{DualPoint, DualSegment};
+pub use edge_contact::EdgeContact;
 pub use error::{validate_finite, Field, InputError, Location};
 pub use origin::SectionV;
 pub use predicates::{Dyadic, EdgeId, Sign};

@@ -50,6 +50,7 @@ mod by_powers;
 mod dyadic;
 mod edge_signs;
 pub(crate) mod filter;
+pub mod on_edges;
 pub(crate) mod polynomials;
 mod signs;
 mod vocabulary;

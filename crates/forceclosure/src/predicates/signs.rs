@@ -2,9 +2,7 @@
 //! decided in stages that stop at the first one that can prove it (the module docs of
 //! [`super`]).
 
-use super::by_powers::ByPowers;
-use super::dyadic::Dyadic;
-use super::filter::{self, Bounded};
+use super::filter::Bounded;
 use super::polynomials::{
     dual_coordinate_difference, dual_turn_numerator, edge_cross, edge_cross_direction, moment,
     wrench_det_about_first,
@@ -14,10 +12,10 @@ use crate::contact::{Point, Side};
 use std::cell::Cell;
 
 thread_local! {
-    static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
-    static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
+    pub(super) static EXACT_EVALUATIONS: Cell<u64> = const { Cell::new(0) };
+    pub(super) static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
     /// Which wide filter to try first (see `exact_sign!`).
-    static UNROUNDED_FIRST: Cell<bool> = const { Cell::new(false) };
+    pub(super) static UNROUNDED_FIRST: Cell<bool> = const { Cell::new(false) };
 }
 
 /// How many predicate evaluations on this thread the error-bounded `f64` filter could not
@@ -63,41 +61,42 @@ pub fn exact_evaluations() -> u64 {
 /// integers last.
 macro_rules! exact_sign {
     ($poly:ident ( $($arg:expr),* )) => {{
-        let filtered = $poly::<Bounded>($($arg),*);
+        let filtered = $poly::<$crate::predicates::filter::Bounded>($($arg),*);
         match filtered.certified_sign() {
             Some(s) => s,
             None => {
-                FILTER_MISSES.with(|c| c.set(c.get() + 1));
+                $crate::predicates::signs::FILTER_MISSES.with(|c| c.set(c.get() + 1));
                 let decided = if filtered.is_poisoned() {
                     // Whichever of the two decided last on this thread goes first: the
                     // signs of one grasp tend to be alike (all cancelled zeros on integer
                     // contacts, all plain signs on others), and either order is exact.
-                    let bounded = || $poly::<ByPowers<Bounded>>($($arg),*).sign();
-                    let unrounded = || $poly::<ByPowers<filter::Unrounded>>($($arg),*).sign();
-                    if UNROUNDED_FIRST.with(Cell::get) {
+                    let bounded = || $poly::<$crate::predicates::by_powers::ByPowers<$crate::predicates::filter::Bounded>>($($arg),*).sign();
+                    let unrounded = || $poly::<$crate::predicates::by_powers::ByPowers<$crate::predicates::filter::Unrounded>>($($arg),*).sign();
+                    if $crate::predicates::signs::UNROUNDED_FIRST.with(::std::cell::Cell::get) {
                         unrounded().or_else(|| {
                             let s = bounded();
-                            UNROUNDED_FIRST.with(|c| c.set(s.is_none()));
+                            $crate::predicates::signs::UNROUNDED_FIRST.with(|c| c.set(s.is_none()));
                             s
                         })
                     } else {
                         bounded().or_else(|| {
                             let s = unrounded();
-                            UNROUNDED_FIRST.with(|c| c.set(s.is_some()));
+                            $crate::predicates::signs::UNROUNDED_FIRST.with(|c| c.set(s.is_some()));
                             s
                         })
                     }
                 } else {
-                    $poly::<filter::Unrounded>($($arg),*).exact_sign()
+                    $poly::<$crate::predicates::filter::Unrounded>($($arg),*).exact_sign()
                 };
                 decided.unwrap_or_else(|| {
-                    EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
-                    $poly::<Dyadic>($($arg),*).sign()
+                    $crate::predicates::signs::EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
+                    $poly::<$crate::predicates::Dyadic>($($arg),*).sign()
                 })
             }
         }
     }};
 }
+pub(super) use exact_sign;
 
 /// Sign of the moment of an edge about `origin`: `tau = (c - o) x e` (degree 3).
 ///
