@@ -1,7 +1,7 @@
 //! The measures as they were first computed, kept as the tests' oracle on small grasps:
-//! every triple of points for the L1 facets (`O(n^4)`), every pair of edges of different
-//! contacts for the L-infinity facets with a full support function each (`O(n^3)`), and
-//! every triple's plane tested against every point for the volume.
+//! every triple of points for the L1 facets (`O(n^4)`) and every triple's plane tested
+//! against every point for the volume. (The L-infinity enumeration is still the product's
+//! method for a few contacts: `linf::epsilon_by_enumeration`.)
 
 use super::{cross, dot, norm, sub, W};
 
@@ -25,38 +25,6 @@ pub(super) fn epsilon_of_points(points: &[W]) -> f64 {
                     best = best.min(h / len);
                 }
             }
-        }
-    }
-    best.max(0.0)
-}
-
-/// The L-infinity measure over the Minkowski sum of `conv{0, w+, w-}`.
-pub(super) fn epsilon_of_sum(w: &[[W; 2]]) -> f64 {
-    let support = |v: &W| -> f64 {
-        w.iter()
-            .map(|[p, m]| 0.0f64.max(dot(v, p)).max(dot(v, m)))
-            .sum()
-    };
-    // Edges of each summand: w+, w-, w+ - w- (a segment when mu = 0).
-    let edges: Vec<Vec<W>> = w.iter().map(|[p, m]| vec![*p, *m, sub(p, m)]).collect();
-    let mut candidates: Vec<W> = w.iter().map(|[p, m]| cross(p, m)).collect();
-    for i in 0..edges.len() {
-        for j in i + 1..edges.len() {
-            for a in &edges[i] {
-                for b in &edges[j] {
-                    candidates.push(cross(a, b));
-                }
-            }
-        }
-    }
-    let mut best = f64::INFINITY;
-    for v in candidates {
-        let len = norm(&v);
-        if len == 0.0 || !len.is_finite() {
-            continue;
-        }
-        for v in [v, [-v[0], -v[1], -v[2]]] {
-            best = best.min(support(&v) / len);
         }
     }
     best.max(0.0)

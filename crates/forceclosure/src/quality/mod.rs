@@ -32,7 +32,8 @@
 //!   the attaining vertices kept up to date (`O(d log d)` per edge, `O(d^2 log d)` in
 //!   all), and the candidates it ranks lowest get the full support function. This is the
 //!   same set of directions as trying every pair of edges with a full support function
-//!   each (`O(d^3)`), which the tests keep as the oracle.
+//!   each (`O(d^3)`), which is faster up to about fifty contacts and is used there; the
+//!   tests hold the sweep to it.
 //!
 //! Contact points far from 1 (up to `f64::MAX`) are scaled by a power of two first, which
 //! changes no measure (torques are divided by `L`, which scales alike) and keeps every
@@ -45,9 +46,9 @@ use crate::contact::{FrictionCone, Point};
 #[cfg(test)]
 mod brute;
 mod hull;
-mod sweep;
+mod linf;
 
-use sweep::epsilon_of_sum;
+use linf::epsilon_of_sum;
 
 /// Where moments are taken and how torques are scaled to forces.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]

@@ -1,6 +1,6 @@
 //! The measures against known solids and against the brute-force oracle.
 
-use super::sweep::support_of_sum;
+use super::linf::{epsilon_by_enumeration, epsilon_by_sweep, support_of_sum};
 use super::*;
 use rand::{Rng, SeedableRng};
 
@@ -127,8 +127,8 @@ fn the_fast_measures_equal_the_brute_force_ones_on_small_grasps() {
             closure += 1;
             let (l1_slow, linf, linf_slow) = (
                 brute::epsilon_of_points(&points),
-                epsilon_of_sum(&w),
-                brute::epsilon_of_sum(&w),
+                epsilon_by_sweep(&w),
+                epsilon_by_enumeration(&w),
             );
             assert!(close(l1, l1_slow), "L1 {l1} against {l1_slow}: {cones:?}");
             assert!(

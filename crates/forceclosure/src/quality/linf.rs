@@ -1,4 +1,7 @@
-//! The L-infinity measure by great-circle sweeps (see the module docs of [`super`]).
+//! The L-infinity measure: by enumerating candidate facet normals with a full support
+//! function each (`O(d^3)`, fastest up to about fifty contacts), or by great-circle
+//! sweeps (`O(d^2 log d)`, see the module docs of [`super`]); both take the same
+//! directions.
 
 use super::{cross, dot, norm, sub, W};
 
@@ -15,10 +18,61 @@ pub(super) fn support_of_sum(w: &[[W; 2]], v: &W) -> f64 {
 /// and then any of them is as good.
 const SWEEP_FINALISTS: usize = 64;
 
+/// Up to this many contacts the enumeration is faster than the sweep (measured: 280 µs
+/// against 720 at 24 contacts, 4.2 ms against 2.8 at 64).
+const ENUMERATION_CONTACTS: usize = 48;
+
+/// The L-infinity measure over the Minkowski sum of `conv{0, w+, w-}`: by enumeration for
+/// a few contacts, by sweeps beyond.
+pub(super) fn epsilon_of_sum(w: &[[W; 2]]) -> f64 {
+    if w.len() <= ENUMERATION_CONTACTS {
+        epsilon_by_enumeration(w)
+    } else {
+        epsilon_by_sweep(w)
+    }
+}
+
+/// The L-infinity measure by enumeration: the summands' face normals and the cross products of
+/// every two edges of different summands, each with the full support function.
+pub(super) fn epsilon_by_enumeration(w: &[[W; 2]]) -> f64 {
+    let support = |v: &W| -> f64 {
+        w.iter()
+            .map(|[p, m]| 0.0f64.max(dot(v, p)).max(dot(v, m)))
+            .sum()
+    };
+    // Edges of each summand: w+, w-, w+ - w- (a segment when mu = 0).
+    let edges: Vec<Vec<W>> = w.iter().map(|[p, m]| vec![*p, *m, sub(p, m)]).collect();
+    let mut candidates: Vec<W> = w.iter().map(|[p, m]| cross(p, m)).collect();
+    for i in 0..edges.len() {
+        for j in i + 1..edges.len() {
+            for a in &edges[i] {
+                for b in &edges[j] {
+                    candidates.push(cross(a, b));
+                }
+            }
+        }
+    }
+    let mut best = f64::INFINITY;
+    for v in candidates {
+        let len = norm(&v);
+        if len == 0.0 || !len.is_finite() {
+            continue;
+        }
+        for v in [v, [-v[0], -v[1], -v[2]]] {
+            best = best.min(support(&v) / len);
+        }
+    }
+    best.max(0.0)
+}
+
+/// Below this many circles the sweep runs on the calling thread.
+#[cfg(feature = "parallel")]
+const PARALLEL_CIRCLES: usize = 96;
+
 /// The L-infinity measure over the Minkowski sum of `conv{0, w+, w-}` (see the module
 /// docs): face normals of the summands with the full support function, and the great
 /// circle of each summand edge swept in angular order.
-pub(super) fn epsilon_of_sum(w: &[[W; 2]]) -> f64 {
+pub(super) fn epsilon_by_sweep(w: &[[W; 2]]) -> f64 {
     let mut best = f64::INFINITY;
     let consider = |v: &W, best: &mut f64| {
         let len = norm(v);
@@ -47,13 +101,16 @@ pub(super) fn epsilon_of_sum(w: &[[W; 2]]) -> f64 {
         }
         finalists
     };
+    // Threads pay for themselves only on many circles (a thousand contacts: 3,000).
     #[cfg(feature = "parallel")]
-    let finalists = {
+    let finalists = if circles.len() > PARALLEL_CIRCLES {
         use rayon::prelude::*;
         circles
             .par_chunks(32)
             .map(sweep_some)
             .reduce(Finalists::default, Finalists::merge)
+    } else {
+        sweep_some(&circles)
     };
     #[cfg(not(feature = "parallel"))]
     let finalists = sweep_some(&circles);
