@@ -63,18 +63,27 @@ fn on_exact_points_the_test_agrees_with_the_librarys() {
     assert!(seen[0] > 1000 && seen[1] > 1000, "{seen:?}");
 }
 
-/// The reference's exact wrenches of edge contacts: `e = perp(t) -+ mu t`, the point
-/// `a + s t`, all in its own arithmetic.
+/// The cone edges `[e+, e-]` of an edge contact, `perp(t) -+ mu t` with `t = b - a`, in
+/// the reference's arithmetic.
+fn exact_forces(c: &EdgeContact) -> [[Exact; 2]; 2] {
+    let q = Exact::from_f64;
+    let (a, b) = (c.start(), c.end());
+    let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
+    let mu = q(c.mu());
+    let (mtx, mty) = (&mu * &tx, &mu * &ty);
+    [[&(-&ty) - &mtx, &tx - &mty], [&mtx - &ty, &tx + &mty]]
+}
+
+/// The reference's verdict on the exact wrenches of edge contacts: the cone edges of
+/// [`exact_forces`] at the point `a + s t`, all in its own arithmetic.
 fn reference_verdict(contacts: &[EdgeContact]) -> bool {
     let q = Exact::from_f64;
     let mut ws = Vec::new();
     for c in contacts {
-        let (a, b) = (c.start(), c.end());
-        let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
-        let (mu, s) = (q(c.mu()), q(c.parameter()));
-        let (px, py) = (&q(a.x) + &(&s * &tx), &q(a.y) + &(&s * &ty));
-        let (mtx, mty) = (&mu * &tx, &mu * &ty);
-        for (ex, ey) in [(&(-&ty) - &mtx, &tx - &mty), (&mtx - &ty, &tx + &mty)] {
+        let (a, b, s) = (c.start(), c.end(), q(c.parameter()));
+        let px = &q(a.x) + &(&s * &(&q(b.x) - &q(a.x)));
+        let py = &q(a.y) + &(&s * &(&q(b.y) - &q(a.y)));
+        for [ex, ey] in exact_forces(c) {
             let tau = &(&px * &ey) - &(&py * &ex);
             ws.push([ex, ey, tau]);
         }
@@ -123,11 +132,7 @@ fn two_fingers_follow_nguyens_condition() {
         let contacts = integer_edges(&mut rng, 2);
         let cross = |u: &[Exact; 2], v: &[Exact; 2]| (&(&u[0] * &v[1]) - &(&u[1] * &v[0])).signum();
         let inside = |c: &EdgeContact, toward: &EdgeContact, sense: f64| {
-            let (a, b) = (c.start(), c.end());
-            let t = [&q(b.x) - &q(a.x), &q(b.y) - &q(a.y)];
-            let mu = q(c.mu());
-            let plus = [&(-&t[1]) - &(&mu * &t[0]), &t[0] - &(&mu * &t[1])];
-            let minus = [&(&mu * &t[0]) - &t[1], &t[0] + &(&mu * &t[1])];
+            let [plus, minus] = exact_forces(c);
             let (p, r) = (c.approximate_point(), toward.approximate_point());
             let d = [q(sense * (r.x - p.x)), q(sense * (r.y - p.y))];
             // Strictly between e- (clockwise side) and e+ (counter-clockwise side).
