@@ -51,6 +51,7 @@ mod dyadic;
 mod edge_signs;
 pub(crate) mod filter;
 pub mod on_edges;
+pub mod plane;
 pub(crate) mod polynomials;
 mod signs;
 mod vocabulary;

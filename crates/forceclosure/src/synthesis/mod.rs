@@ -36,6 +36,10 @@
 //! The other diagonal proves nothing: its corners can hold while the inside does not (the
 //! tests show such a box).
 
+mod polygon;
+
+pub use polygon::{Polygon, PolygonError};
+
 use crate::edge_contact::EdgeContact;
 use crate::predicates::on_edges::{
     force_cross_sign, force_dot_sign, pair_certificate_sign, triple_certificate_sign, EdgeForce,
