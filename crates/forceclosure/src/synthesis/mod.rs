@@ -37,8 +37,10 @@
 //! tests show such a box).
 
 mod polygon;
+mod region;
 
 pub use polygon::{Polygon, PolygonError};
+pub use region::{feasibility, greedy_icr, Feasibility, Icr, IcrError, Impossibility};
 
 use crate::edge_contact::EdgeContact;
 use crate::predicates::on_edges::{
@@ -63,6 +65,25 @@ use crate::predicates::{EdgeId, Sign};
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn is_force_closure_on_edges(contacts: &[EdgeContact]) -> bool {
+    classify(contacts, true) == Standing::ForceClosure
+}
+
+/// Where a grasp on edges stands (module docs): the forces do not span the plane, or the
+/// parameters lie in `D`, or in `U` (both possible at once), or the grasp is force closure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Standing {
+    NotSpanning,
+    /// `in_d`: no circuit has `A > 0`; `in_u`: none has `A < 0`.
+    Stuck {
+        in_d: bool,
+        in_u: bool,
+    },
+    ForceClosure,
+}
+
+/// The [`Standing`] of a grasp; with `stop_early` the search for circuits ends as soon as
+/// both signs are found (enough for the verdict, not for `Stuck`'s two flags).
+pub(crate) fn classify(contacts: &[EdgeContact], stop_early: bool) -> Standing {
     let n = 2 * contacts.len();
     let force = |i: usize| {
         let e = EdgeId::from_index(i);
@@ -88,44 +109,54 @@ pub fn is_force_closure_on_edges(contacts: &[EdgeContact]) -> bool {
         side(Sign::Positive) && side(Sign::Negative)
     });
     if !spans {
-        return false;
+        return Standing::NotSpanning;
     }
     let (mut above, mut below) = (false, false);
     let mut record = |s: Sign| {
         above |= s == Sign::Positive;
         below |= s == Sign::Negative;
-        above && below
+        stop_early && above && below
     };
-    for i in 0..n {
-        for j in i + 1..n {
-            if c(i, j) == Sign::Zero
-                && force_dot_sign(force(i), force(j)) == Sign::Negative
-                && record(pair_certificate_sign(force(i), force(j)))
-            {
-                return true;
+    'search: {
+        for i in 0..n {
+            for j in i + 1..n {
+                if c(i, j) == Sign::Zero
+                    && force_dot_sign(force(i), force(j)) == Sign::Negative
+                    && record(pair_certificate_sign(force(i), force(j)))
+                {
+                    break 'search;
+                }
             }
         }
-    }
-    for i in 0..n {
-        for j in i + 1..n {
-            for k in j + 1..n {
-                // lambda = (e_j x e_k, e_k x e_i, e_i x e_j), all of one strict sign.
-                let signs = [c(j, k), c(k, i), c(i, j)];
-                let orientation = if signs == [Sign::Positive; 3] {
-                    Sign::Positive
-                } else if signs == [Sign::Negative; 3] {
-                    Sign::Negative
-                } else {
-                    continue;
-                };
-                let a = triple_certificate_sign(force(i), force(j), force(k)).times(orientation);
-                if record(a) {
-                    return true;
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    // lambda = (e_j x e_k, e_k x e_i, e_i x e_j), all of one strict sign.
+                    let signs = [c(j, k), c(k, i), c(i, j)];
+                    let orientation = if signs == [Sign::Positive; 3] {
+                        Sign::Positive
+                    } else if signs == [Sign::Negative; 3] {
+                        Sign::Negative
+                    } else {
+                        continue;
+                    };
+                    let a =
+                        triple_certificate_sign(force(i), force(j), force(k)).times(orientation);
+                    if record(a) {
+                        break 'search;
+                    }
                 }
             }
         }
     }
-    false
+    if above && below {
+        Standing::ForceClosure
+    } else {
+        Standing::Stuck {
+            in_d: !above,
+            in_u: !below,
+        }
+    }
 }
 
 /// Why a box of edge parameters could not be tested.

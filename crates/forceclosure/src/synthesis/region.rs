@@ -1,0 +1,238 @@
+//! Regions of edge parameters for one tuple of edges: whether any grasp on them holds
+//! (with an exact proof when none does), and independent contact regions grown greedily
+//! on the grid of parameters `m / 2^k`, strictly inside the edges.
+
+use super::{classify, Standing};
+use crate::edge_contact::EdgeContact;
+
+/// Whether a tuple of edges carries a force-closure grasp.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Feasibility {
+    /// This grasp is force closure: its parameters, on the grid.
+    Possible(Vec<f64>),
+    /// No grasp on these edges, at any parameters in `[0, 1]`, is force closure.
+    Impossible(Impossibility),
+    /// The grid points searched hold no force-closure grasp, and no proof says there is
+    /// none between them.
+    NotFound,
+}
+
+/// Why no grasp on a tuple of edges is force closure: each is an exact proof.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Impossibility {
+    /// The edges' friction cones do not positively span the plane, whatever the
+    /// parameters.
+    ForcesDoNotSpan,
+    /// The parameters `(1, ..., 1)` lie in the down-set `D`, so every parameter vector
+    /// does: some point has no force turning counter-clockwise about it.
+    EveryGraspTurnsOneWay,
+    /// The parameters `(0, ..., 0)` lie in the up-set `U`, so every parameter vector does.
+    EveryGraspTurnsTheOtherWay,
+}
+
+/// An independent contact region: every grasp with parameters in `[lower, upper]` is force
+/// closure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Icr {
+    /// The lower corner's parameters, one per finger.
+    pub lower: Vec<f64>,
+    /// The upper corner's parameters.
+    pub upper: Vec<f64>,
+    /// The smallest width, as length along its edge: `min_i (upper_i - lower_i) |b_i - a_i|`
+    /// (rounded).
+    pub width: f64,
+}
+
+/// At most this many grid points are tried when looking for a force-closure grasp.
+const SEARCH_POINTS: usize = 4096;
+
+/// Whether some grasp on the edges of `edges` (their parameters are ignored) is force
+/// closure: first the exact proofs that none is (module docs of [`super`]: the forces do
+/// not span, the top corner is in `D`, the bottom corner in `U`), then grid points
+/// `m / 2^level`, strictly inside the edges, level by level up to `bits`, at most 4,096 of
+/// them.
+///
+/// ```
+/// use forceclosure::synthesis::{feasibility, Feasibility, Impossibility, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let f = Friction::new(0.3)?;
+/// let on = |edges: &[usize]| -> Vec<_> { edges.iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect() };
+/// assert!(matches!(feasibility(&on(&[0, 1, 2]), 8), Feasibility::Possible(_)));
+/// // Two fingers on one side push the same way.
+/// assert_eq!(feasibility(&on(&[0, 0]), 8), Feasibility::Impossible(Impossibility::ForcesDoNotSpan));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn feasibility(edges: &[EdgeContact], bits: u32) -> Feasibility {
+    let at = |s: f64| -> Vec<EdgeContact> { edges.iter().map(|c| c.at(s)).collect() };
+    match classify(&at(1.0), false) {
+        Standing::NotSpanning => return Feasibility::Impossible(Impossibility::ForcesDoNotSpan),
+        Standing::Stuck { in_d: true, .. } => {
+            return Feasibility::Impossible(Impossibility::EveryGraspTurnsOneWay)
+        }
+        _ => {}
+    }
+    if let Standing::Stuck { in_u: true, .. } = classify(&at(0.0), false) {
+        return Feasibility::Impossible(Impossibility::EveryGraspTurnsTheOtherWay);
+    }
+    let d = edges.len();
+    let mut tried = 0;
+    for level in 1..=bits.min(52) {
+        let steps = (1u64 << level) - 1;
+        // Only the points new at this level (some coordinate odd), while the budget lasts.
+        let count = steps.checked_pow(d as u32).unwrap_or(u64::MAX);
+        if count > SEARCH_POINTS as u64 {
+            break;
+        }
+        for index in 0..count {
+            let mut rest = index;
+            let m: Vec<u64> = (0..d)
+                .map(|_| {
+                    let m = rest % steps + 1;
+                    rest /= steps;
+                    m
+                })
+                .collect();
+            if level > 1 && m.iter().all(|&m| m % 2 == 0) {
+                continue;
+            }
+            tried += 1;
+            if tried > SEARCH_POINTS {
+                return Feasibility::NotFound;
+            }
+            let s: Vec<f64> = m
+                .iter()
+                .map(|&m| m as f64 / (1u64 << level) as f64)
+                .collect();
+            let grasp: Vec<EdgeContact> = edges.iter().zip(&s).map(|(c, &s)| c.at(s)).collect();
+            if classify(&grasp, true) == Standing::ForceClosure {
+                return Feasibility::Possible(s);
+            }
+        }
+    }
+    Feasibility::NotFound
+}
+
+/// Why no region could be grown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum IcrError {
+    /// The seed does not have one parameter per edge.
+    #[error("the seed has {seed} parameters for {edges} edges")]
+    Dimensions {
+        /// Parameters given.
+        seed: usize,
+        /// Edges.
+        edges: usize,
+    },
+    /// A seed parameter is not a grid point strictly inside its edge.
+    #[error("seed parameter {finger} is not m / 2^{bits} with 0 < m < 2^{bits}")]
+    OffGrid {
+        /// The 1-based finger.
+        finger: usize,
+        /// The grid's bits.
+        bits: u32,
+    },
+    /// The seed grasp is not force closure.
+    #[error("the seed grasp is not force closure")]
+    NotForceClosure,
+}
+
+/// An independent contact region grown around `seed` on the grid `m / 2^bits` (strictly
+/// inside the edges): starting from the seed alone, the narrowest finger's region grows
+/// by one grid step, down if the lower corner stays force closure, else up if the upper
+/// one does, until no finger's can. Every box on the way is certified by its two corners
+/// (module docs of [`super`]), and the result is maximal: moving any face outward by one
+/// step loses the certificate. (Not the widest region on the grid: a greedy search.)
+///
+/// # Errors
+/// [`IcrError`] for a seed of the wrong length, off the grid, or not force closure.
+///
+/// ```
+/// use forceclosure::synthesis::{greedy_icr, box_is_force_closure, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let f = Friction::new(0.3)?;
+/// let edges: Vec<_> = [0, 1, 2].iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect();
+/// let icr = greedy_icr(&edges, &[0.5, 0.5, 0.5], 6)?;
+/// assert!(icr.width > 0.0);
+/// assert_eq!(box_is_force_closure(&edges, &icr.lower, &icr.upper), Ok(true));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn greedy_icr(edges: &[EdgeContact], seed: &[f64], bits: u32) -> Result<Icr, IcrError> {
+    if seed.len() != edges.len() {
+        return Err(IcrError::Dimensions {
+            seed: seed.len(),
+            edges: edges.len(),
+        });
+    }
+    let bits = bits.min(52);
+    let scale = (1u64 << bits) as f64;
+    let top = (1u64 << bits) - 1;
+    let mut lower = Vec::with_capacity(seed.len());
+    for (i, &s) in seed.iter().enumerate() {
+        let m = s * scale;
+        if !(m.fract() == 0.0 && m >= 1.0 && m <= top as f64) {
+            return Err(IcrError::OffGrid {
+                finger: i + 1,
+                bits,
+            });
+        }
+        lower.push(m as u64);
+    }
+    let mut upper = lower.clone();
+    let holds = |m: &[u64]| {
+        let grasp: Vec<EdgeContact> = edges
+            .iter()
+            .zip(m)
+            .map(|(c, &m)| c.at(m as f64 / scale))
+            .collect();
+        classify(&grasp, true) == Standing::ForceClosure
+    };
+    if !holds(&lower) {
+        return Err(IcrError::NotForceClosure);
+    }
+    let lengths: Vec<f64> = edges
+        .iter()
+        .map(|c| {
+            let (a, b) = (c.start(), c.end());
+            (b.x - a.x).hypot(b.y - a.y)
+        })
+        .collect();
+    let width =
+        |lower: &[u64], upper: &[u64], i: usize| (upper[i] - lower[i]) as f64 / scale * lengths[i];
+    let mut stuck = vec![false; edges.len()];
+    // The narrowest finger that can still grow (ties: the first).
+    let narrowest = |lower: &[u64], upper: &[u64], stuck: &[bool]| {
+        (0..edges.len())
+            .filter(|&i| !stuck[i])
+            .min_by(|&a, &b| width(lower, upper, a).total_cmp(&width(lower, upper, b)))
+    };
+    while let Some(i) = narrowest(&lower, &upper, &stuck) {
+        if lower[i] > 1 {
+            lower[i] -= 1;
+            if holds(&lower) {
+                continue;
+            }
+            lower[i] += 1;
+        }
+        if upper[i] < top {
+            upper[i] += 1;
+            if holds(&upper) {
+                continue;
+            }
+            upper[i] -= 1;
+        }
+        stuck[i] = true;
+    }
+    let smallest = (0..edges.len())
+        .map(|i| width(&lower, &upper, i))
+        .fold(f64::INFINITY, f64::min);
+    Ok(Icr {
+        lower: lower.iter().map(|&m| m as f64 / scale).collect(),
+        upper: upper.iter().map(|&m| m as f64 / scale).collect(),
+        width: smallest,
+    })
+}

@@ -1,0 +1,157 @@
+//! Regions on random polygons: every reported region is force closure at its corners and
+//! at random grid points inside (by the exact test on edges and, on a subset, by the
+//! reference's exact wrenches), maximal face by face; "impossible" has no force-closure
+//! grasp on a sampled grid; "possible" returns one.
+
+use forceclosure::synthesis::{
+    box_is_force_closure, feasibility, greedy_icr, is_force_closure_on_edges, Feasibility, Polygon,
+};
+use forceclosure::{EdgeContact, Friction};
+use forceclosure_reference::{positively_span, Exact};
+use rand::{Rng, SeedableRng};
+
+/// A random star-shaped polygon (often not convex), integer or arbitrary vertices, either
+/// orientation.
+fn polygon(rng: &mut impl Rng) -> Polygon {
+    loop {
+        let n = rng.random_range(3..=9);
+        let mut angles: Vec<f64> = (0..n)
+            .map(|_| rng.random_range(0.0..std::f64::consts::TAU))
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        let integer = rng.random_bool(0.5);
+        let mut v: Vec<[f64; 2]> = angles
+            .iter()
+            .map(|a| {
+                let r = rng.random_range(2.0..8.0);
+                let p = [r * a.cos(), r * a.sin()];
+                if integer {
+                    p.map(f64::round)
+                } else {
+                    p
+                }
+            })
+            .collect();
+        if rng.random_bool(0.5) {
+            v.reverse();
+        }
+        if let Ok(p) = Polygon::new(&v) {
+            return p;
+        }
+    }
+}
+
+fn on(p: &Polygon, edges: &[usize], mu: f64) -> Vec<EdgeContact> {
+    let f = Friction::new(mu).unwrap();
+    edges
+        .iter()
+        .map(|&e| p.edge_contact(e, 0.5, f).unwrap())
+        .collect()
+}
+
+fn at(edges: &[EdgeContact], s: &[f64]) -> Vec<EdgeContact> {
+    edges
+        .iter()
+        .zip(s)
+        .map(|(c, &s)| {
+            EdgeContact::new(c.start(), c.end(), s, Friction::new(c.mu()).unwrap()).unwrap()
+        })
+        .collect()
+}
+
+/// The reference's verdict on the exact wrenches (independent of the library's predicates).
+fn reference(contacts: &[EdgeContact]) -> bool {
+    let q = Exact::from_f64;
+    let mut ws = Vec::new();
+    for c in contacts {
+        let (a, b) = (c.start(), c.end());
+        let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
+        let (mu, s) = (q(c.mu()), q(c.parameter()));
+        let (px, py) = (&q(a.x) + &(&s * &tx), &q(a.y) + &(&s * &ty));
+        let (mtx, mty) = (&mu * &tx, &mu * &ty);
+        for (ex, ey) in [(&(-&ty) - &mtx, &tx - &mty), (&mtx - &ty, &tx + &mty)] {
+            let tau = &(&px * &ey) - &(&py * &ex);
+            ws.push([ex, ey, tau]);
+        }
+    }
+    positively_span(&ws)
+}
+
+#[test]
+fn regions_on_random_polygons_are_sound_and_maximal() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let bits = 5;
+    let scale = f64::from(1u32 << bits);
+    let (mut possible, mut impossible, mut not_found) = (0, 0, 0);
+    for round in 0..240 {
+        let p = polygon(&mut rng);
+        let d = 2 + round % 3;
+        let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..p.len())).collect();
+        let mu = [0.0, 0.2, 0.5, 1.0, 2.0, rng.random_range(0.0..2.0)][round % 6];
+        let e = on(&p, &edges, mu);
+        match feasibility(&e, bits) {
+            Feasibility::Possible(seed) => {
+                possible += 1;
+                assert!(is_force_closure_on_edges(&at(&e, &seed)) && reference(&at(&e, &seed)));
+                // Seeds are on coarser grids; any of them is on the finest.
+                let icr = greedy_icr(&e, &seed, bits).unwrap();
+                assert_eq!(box_is_force_closure(&e, &icr.lower, &icr.upper), Ok(true));
+                for _ in 0..200 {
+                    let s: Vec<f64> = icr
+                        .lower
+                        .iter()
+                        .zip(&icr.upper)
+                        .map(|(&l, &u)| {
+                            f64::from(rng.random_range((l * scale) as u32..=(u * scale) as u32))
+                                / scale
+                        })
+                        .collect();
+                    assert!(
+                        is_force_closure_on_edges(&at(&e, &s)),
+                        "{p:?} {edges:?} {s:?}"
+                    );
+                }
+                for _ in 0..10 {
+                    let s: Vec<f64> = icr
+                        .lower
+                        .iter()
+                        .zip(&icr.upper)
+                        .map(|(&l, &u)| rng.random_range(l..=u))
+                        .collect();
+                    assert!(reference(&at(&e, &s)), "{p:?} {edges:?} {s:?}");
+                }
+                // Maximal: each face one step further loses the certificate.
+                for i in 0..d {
+                    let step = 1.0 / scale;
+                    if icr.lower[i] - step > 0.0 {
+                        let mut l = icr.lower.clone();
+                        l[i] -= step;
+                        assert_eq!(box_is_force_closure(&e, &l, &icr.upper), Ok(false));
+                    }
+                    if icr.upper[i] + step < 1.0 {
+                        let mut u = icr.upper.clone();
+                        u[i] += step;
+                        assert_eq!(box_is_force_closure(&e, &icr.lower, &u), Ok(false));
+                    }
+                }
+            }
+            Feasibility::Impossible(why) => {
+                impossible += 1;
+                for _ in 0..300 {
+                    let s: Vec<f64> = (0..d).map(|_| rng.random_range(0.0..=1.0)).collect();
+                    assert!(!is_force_closure_on_edges(&at(&e, &s)), "{why:?}: {s:?}");
+                }
+                for _ in 0..20 {
+                    let s: Vec<f64> = (0..d).map(|_| rng.random_range(0.0..=1.0)).collect();
+                    assert!(!reference(&at(&e, &s)), "{why:?}: {s:?}");
+                }
+            }
+            _ => not_found += 1,
+        }
+    }
+    println!("possible {possible}, impossible {impossible}, not found {not_found}");
+    assert!(
+        possible > 40 && impossible > 40,
+        "{possible} {impossible} {not_found}"
+    );
+}
