@@ -141,9 +141,9 @@ pub enum IcrError {
 }
 
 /// An independent contact region grown around `seed` on the grid `m / 2^bits` (strictly
-/// inside the edges): starting from the seed alone, the narrowest finger's region grows
-/// by one grid step, down if the lower corner stays force closure, else up if the upper
-/// one does, until no finger's can. Every box on the way is certified by its two corners
+/// inside the edges): starting from the seed alone, the narrowest finger's region grows,
+/// down if the lower corner stays force closure, else up if the upper one does (by steps
+/// that double while they succeed), until no finger's can grow by one grid step. Every box on the way is certified by its two corners
 /// (module docs of [`super`]), and the result is maximal: moving any face outward by one
 /// step loses the certificate. (Not the widest region on the grid: a greedy search.)
 ///
@@ -210,20 +210,36 @@ pub fn greedy_icr(edges: &[EdgeContact], seed: &[f64], bits: u32) -> Result<Icr,
             .filter(|&i| !stuck[i])
             .min_by(|&a, &b| width(lower, upper, a).total_cmp(&width(lower, upper, b)))
     };
+    // Each face moves by a step that doubles after a success and halves after a failure
+    // (a gallop: a few exact tests for a long stretch); a finger is stuck once a single
+    // step fails on both faces, so the result is maximal face by face.
+    let mut step = vec![[1u64; 2]; edges.len()];
     while let Some(i) = narrowest(&lower, &upper, &stuck) {
-        if lower[i] > 1 {
-            lower[i] -= 1;
+        let down = step[i][0].min(lower[i] - 1);
+        if down > 0 {
+            lower[i] -= down;
             if holds(&lower) {
+                step[i][0] = down * 2;
                 continue;
             }
-            lower[i] += 1;
+            lower[i] += down;
+            if down > 1 {
+                step[i][0] = down / 2;
+                continue;
+            }
         }
-        if upper[i] < top {
-            upper[i] += 1;
+        let up = step[i][1].min(top - upper[i]);
+        if up > 0 {
+            upper[i] += up;
             if holds(&upper) {
+                step[i][1] = up * 2;
                 continue;
             }
-            upper[i] -= 1;
+            upper[i] -= up;
+            if up > 1 {
+                step[i][1] = up / 2;
+                continue;
+            }
         }
         stuck[i] = true;
     }
