@@ -6,5 +6,6 @@ pub mod bench;
 pub mod check;
 pub mod explain;
 pub mod input;
+pub mod plan;
 pub mod plot;
 pub mod sample;

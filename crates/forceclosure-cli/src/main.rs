@@ -5,7 +5,7 @@
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
 
-use forceclosure_cli::{bench, check, explain, input, plot, sample};
+use forceclosure_cli::{bench, check, explain, input, plan, plot, sample};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
@@ -37,6 +37,34 @@ enum Command {
     Bench(BenchArgs),
     /// Write seeded random grasps (the public data set's `random` distribution) as CSV.
     Sample(SampleArgs),
+    /// For tuples of a polygon's edges: whether a force-closure grasp exists there
+    /// (exact), and an independent contact region grown around one.
+    Plan(PlanArgs),
+}
+
+#[derive(Args)]
+struct PlanArgs {
+    /// The polygon: JSON {"vertices": [[x, y], ...]}, either orientation, simple.
+    polygon: String,
+    /// Friction coefficient of every finger.
+    #[arg(long)]
+    mu: f64,
+    /// Fingers per grasp (every tuple of this many edges, repetition allowed).
+    #[arg(long, default_value_t = 3)]
+    fingers: usize,
+    /// Regions on the grid of parameters m / 2^BITS, strictly inside the edges.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=30))]
+    bits: u32,
+    /// Only this tuple of edges, 0-based, comma-separated (edge i runs from vertex i to
+    /// vertex i + 1).
+    #[arg(long, value_name = "I,J,..")]
+    edges: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = plan::PlanFormat::Jsonl)]
+    format: plan::PlanFormat,
+    /// Write here instead of stdout.
+    #[arg(short, long, value_name = "OUT")]
+    output: Option<String>,
 }
 
 #[derive(Args)]
@@ -185,6 +213,7 @@ fn run(cli: Cli) -> Result<()> {
                 sample::sample(a.grasps, a.seed, BufWriter::new(f))
             }
         },
+        Command::Plan(a) => plan_command(a),
         Command::Explain(a) => {
             let (id, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
             let analysis = forceclosure::analyze_cones(&cones);
@@ -344,4 +373,79 @@ fn one_grasp(
         bail!("give --id to pick a grasp from the file");
     }
     Ok((None, flag_grasp(g)?))
+}
+
+fn plan_command(a: PlanArgs) -> Result<()> {
+    let text = std::fs::read_to_string(&a.polygon)
+        .with_context(|| format!("cannot read {}", a.polygon))?;
+    let polygon = plan::read_polygon(&text, &a.polygon)?;
+    let friction = forceclosure::Friction::new(a.mu).map_err(|e| anyhow!("--mu: {e}"))?;
+    let only = match a.edges.as_deref() {
+        None => None,
+        Some(list) => {
+            let edges: Vec<usize> = list
+                .split(',')
+                .map(|e| {
+                    e.trim()
+                        .parse::<usize>()
+                        .ok()
+                        .filter(|&e| e < polygon.len())
+                        .ok_or_else(|| {
+                            anyhow!(
+                                "--edges: {e:?} is not an edge number (0 to {})",
+                                polygon.len() - 1
+                            )
+                        })
+                })
+                .collect::<Result<_>>()?;
+            if edges.len() < 2 {
+                bail!(
+                    "--edges: a grasp needs at least 2 fingers, got {}",
+                    edges.len()
+                );
+            }
+            Some(edges)
+        }
+    };
+    if only.is_none() && a.fingers < 2 {
+        bail!(
+            "--fingers: a grasp needs at least 2 fingers, got {}",
+            a.fingers
+        );
+    }
+    let fingers = only.as_ref().map_or(a.fingers, Vec::len);
+    let started = std::time::Instant::now();
+    let counts = match a.output.as_deref() {
+        None | Some("-") => plan::run(
+            &polygon,
+            friction,
+            fingers,
+            a.bits,
+            only,
+            a.format,
+            BufWriter::new(io::stdout().lock()),
+        )?,
+        Some(path) => {
+            let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
+            plan::run(
+                &polygon,
+                friction,
+                fingers,
+                a.bits,
+                only,
+                a.format,
+                BufWriter::new(f),
+            )?
+        }
+    };
+    let _ = writeln!(
+        io::stderr(),
+        "forceclosure: {} edge tuples: {} possible, {} impossible (proved), {} not found; {:.2} s",
+        counts.iter().sum::<u64>(),
+        counts[0],
+        counts[1],
+        counts[2],
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
 }

@@ -1,0 +1,197 @@
+//! `forceclosure plan` end to end: every row's region holds by the library's exact
+//! certificate, every "impossible" has no force-closure grasp among samples, the rows do
+//! not depend on the polygon's orientation, and bad input names what is wrong.
+
+use assert_cmd::Command;
+use forceclosure::synthesis::{box_is_force_closure, is_force_closure_on_edges, Polygon};
+use forceclosure::Friction;
+use rand::{Rng, SeedableRng};
+use serde_json::Value;
+
+const L_SHAPE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/l-shape.json");
+
+fn plan(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::cargo_bin("forceclosure")
+        .unwrap()
+        .arg("plan")
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn rows(text: &str) -> Vec<Value> {
+    text.lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+fn edges_of(v: &Value) -> Vec<usize> {
+    v["edges"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap() as usize)
+        .collect()
+}
+
+fn l_shape(reversed: bool) -> Vec<[f64; 2]> {
+    let mut v = vec![
+        [0.0, 0.0],
+        [4.0, 0.0],
+        [4.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 4.0],
+        [0.0, 4.0],
+    ];
+    if reversed {
+        v.reverse();
+    }
+    v
+}
+
+#[test]
+fn every_region_holds_and_every_impossible_tuple_has_no_grasp() {
+    let (code, out, err) = plan(&[L_SHAPE, "--mu", "0.3", "--fingers", "3", "--bits", "6"]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = rows(&out);
+    assert_eq!(rows.len(), 56, "C(6 + 3 - 1, 3) tuples");
+    let polygon = Polygon::new(&l_shape(false)).unwrap();
+    let f = Friction::new(0.3).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let (mut possible, mut impossible) = (0, 0);
+    for row in &rows {
+        let edges = edges_of(row);
+        let contacts: Vec<_> = edges
+            .iter()
+            .map(|&e| polygon.edge_contact(e, 0.5, f).unwrap())
+            .collect();
+        match row["possible"].as_bool() {
+            Some(true) => {
+                possible += 1;
+                let (l, u) = (floats(&row["icr"]["lower"]), floats(&row["icr"]["upper"]));
+                assert_eq!(box_is_force_closure(&contacts, &l, &u), Ok(true), "{row}");
+                assert!(
+                    row["width"].as_f64().unwrap() > 0.0 && row["quality"].as_f64().unwrap() >= 0.0
+                );
+            }
+            Some(false) => {
+                impossible += 1;
+                assert!(row["proof"].is_string() && row["icr"].is_null(), "{row}");
+                for _ in 0..200 {
+                    let grasp: Vec<_> = edges
+                        .iter()
+                        .map(|&e| {
+                            polygon
+                                .edge_contact(e, rng.random_range(0.0..=1.0), f)
+                                .unwrap()
+                        })
+                        .collect();
+                    assert!(!is_force_closure_on_edges(&grasp), "{row}");
+                }
+            }
+            None => assert!(row["note"].is_string()),
+        }
+    }
+    assert!(possible > 5 && impossible > 5, "{possible} {impossible}");
+    assert!(err.contains("56 edge tuples"), "{err}");
+}
+
+/// The clockwise L gives the same rows: its edge i is the counter-clockwise one's edge
+/// `n - 2 - i`, run the other way.
+#[test]
+fn the_polygons_orientation_changes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("cw.json");
+    std::fs::write(
+        &path,
+        serde_json::json!({ "vertices": l_shape(true) }).to_string(),
+    )
+    .unwrap();
+    let run = |p: &str| rows(&plan(&[p, "--mu", "0.3", "--fingers", "2", "--bits", "5"]).1);
+    let (ccw, cw) = (run(L_SHAPE), run(path.to_str().unwrap()));
+    let n = 6;
+    let possible = |rows: &[Value], map: &dyn Fn(usize) -> usize| {
+        let mut set: Vec<(Vec<usize>, Option<bool>)> = rows
+            .iter()
+            .map(|r| {
+                let mut e: Vec<usize> = edges_of(r).into_iter().map(map).collect();
+                e.sort();
+                (e, r["possible"].as_bool())
+            })
+            .collect();
+        set.sort();
+        set
+    };
+    assert_eq!(
+        possible(&ccw, &|e| e),
+        possible(&cw, &|e| (2 * n - 2 - e) % n)
+    );
+}
+
+#[test]
+fn bad_polygons_and_flags_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let cases = [
+        (
+            write("bowtie.json", r#"{"vertices": [[0,0],[2,2],[2,0],[0,2]]}"#),
+            "edges 0 and 2 intersect",
+        ),
+        (
+            write("words.json", r#"{"vertices": [[0,0],[1,"a"],[0,1]]}"#),
+            "vertex 1: expected [x, y]",
+        ),
+        (
+            write("none.json", r#"{"points": []}"#),
+            "\"vertices\" array",
+        ),
+        (
+            write("two.json", r#"{"vertices": [[0,0],[1,0]]}"#),
+            "at least 3 vertices",
+        ),
+        (write("bad.json", "not json"), "not valid JSON"),
+    ];
+    for (path, message) in &cases {
+        let (code, out, err) = plan(&[path, "--mu", "0.3"]);
+        assert_eq!(code, Some(1), "{err}");
+        assert!(out.is_empty() && err.contains(message), "{path}: {err}");
+    }
+    let (code, _, err) = plan(&[L_SHAPE, "--mu", "0.3", "--edges", "0,9"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("\"9\" is not an edge number (0 to 5)"),
+        "{err}"
+    );
+    let (code, _, err) = plan(&[L_SHAPE, "--mu=-1"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("--mu"), "{err}");
+}
+
+#[test]
+fn one_tuple_as_csv() {
+    let (code, out, err) = plan(&[
+        L_SHAPE, "--mu", "0.3", "--edges", "0,2,4", "--format", "csv",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "edges,possible,proof,lower,upper,width,quality");
+    assert_eq!(lines.len(), 2);
+    assert!(lines[1].starts_with("0 2 4,true,,"), "{}", lines[1]);
+}
