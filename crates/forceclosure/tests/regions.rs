@@ -155,3 +155,75 @@ fn regions_on_random_polygons_are_sound_and_maximal() {
         "{possible} {impossible} {not_found}"
     );
 }
+
+/// Translating by a dyadic vector, quarter turns, scaling by 2 and relabelling the
+/// vertices change no sign of any predicate (the transforms are exact), so feasibility and
+/// the greedy regions come out identical; mirroring reverses the orientation, and the
+/// verdict on each tuple stays.
+#[test]
+fn exact_symmetries_give_the_same_regions() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+    let bits = 5;
+    let mut compared = 0;
+    for round in 0..120 {
+        let p = polygon(&mut rng);
+        let v: Vec<[f64; 2]> = p.vertices().iter().map(|q| [q.x, q.y]).collect();
+        let n = v.len();
+        let d = 2 + round % 3;
+        let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..n)).collect();
+        let mu = [0.2, 0.5, 1.0][round % 3];
+        let outcome = |vertices: &[[f64; 2]], edges: &[usize]| {
+            let p = Polygon::new(vertices).unwrap();
+            let e = on(&p, edges, mu);
+            let f = feasibility(&e, bits);
+            let region = match &f {
+                Feasibility::Possible(seed) => Some(greedy_icr(&e, seed, bits).unwrap()),
+                _ => None,
+            };
+            (f, region)
+        };
+        let base = outcome(&v, &edges);
+        let map = |t: &dyn Fn([f64; 2]) -> [f64; 2]| v.iter().map(|&q| t(q)).collect::<Vec<_>>();
+        // Widths are lengths: scaling by 2 doubles them.
+        let scaled_width = |(f, r): (Feasibility, Option<forceclosure::synthesis::Icr>), k: f64| {
+            (
+                f,
+                r.map(|mut r| {
+                    r.width *= k;
+                    r
+                }),
+            )
+        };
+        assert_eq!(
+            outcome(&map(&|[x, y]| [-y, x]), &edges),
+            base,
+            "{v:?} {edges:?}"
+        );
+        assert_eq!(
+            scaled_width(outcome(&map(&|[x, y]| [2.0 * x, 2.0 * y]), &edges), 0.5),
+            base
+        );
+        // A dyadic translation is exact on integer vertices (on others it rounds).
+        if v.iter().flatten().all(|x| x.fract() == 0.0) {
+            assert_eq!(outcome(&map(&|[x, y]| [x + 0.5, y - 2.25]), &edges), base);
+        }
+        // Relabelling: vertex i becomes vertex i + 1, so edge e becomes edge e + 1.
+        let mut shifted = v.clone();
+        shifted.rotate_right(1);
+        let relabelled: Vec<usize> = edges.iter().map(|&e| (e + 1) % n).collect();
+        assert_eq!(outcome(&shifted, &relabelled), base);
+        // Mirroring: the same tuple holds or not.
+        let mirrored = map(&|[x, y]| [-x, y]);
+        let kind = |f: &Feasibility| match f {
+            Feasibility::Possible(_) => 0,
+            Feasibility::Impossible(_) => 1,
+            _ => 2,
+        };
+        let (fm, _) = outcome(&mirrored, &edges);
+        if kind(&base.0) != 2 && kind(&fm) != 2 {
+            assert_eq!(kind(&fm), kind(&base.0), "{v:?} {edges:?}");
+        }
+        compared += 1;
+    }
+    assert_eq!(compared, 120);
+}
