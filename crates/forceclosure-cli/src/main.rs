@@ -65,6 +65,9 @@ struct PlanArgs {
     /// Write here instead of stdout.
     #[arg(short, long, value_name = "OUT")]
     output: Option<String>,
+    /// Draw the regions of the tuple (with --edges) or of the widest one as SVG.
+    #[arg(long, value_name = "FIG.svg")]
+    svg: Option<String>,
 }
 
 #[derive(Args)]
@@ -414,6 +417,11 @@ fn plan_command(a: PlanArgs) -> Result<()> {
         );
     }
     let fingers = only.as_ref().map_or(a.fingers, Vec::len);
+    if let Some(path) = &a.svg {
+        let widest = plan::widest(&polygon, friction, fingers, a.bits, only.clone())?;
+        let doc = plot::plan_figure(&polygon, &widest, a.mu);
+        svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
+    }
     let started = std::time::Instant::now();
     let counts = match a.output.as_deref() {
         None | Some("-") => plan::run(

@@ -257,3 +257,31 @@ pub fn run(
     out.flush()?;
     Ok(counts)
 }
+
+/// The plan of the given tuple, or of the tuple whose region is widest (the first of
+/// equals; the first tuple when none holds), for the figure.
+pub fn widest(
+    polygon: &Polygon,
+    friction: Friction,
+    fingers: usize,
+    bits: u32,
+    only: Option<Vec<usize>>,
+) -> Result<Plan> {
+    let all = match only {
+        Some(edges) => vec![edges],
+        None => tuples(polygon.len(), fingers),
+    };
+    let plans: Vec<Plan> = all
+        .par_iter()
+        .map(|edges| plan_tuple(polygon, edges, friction, bits))
+        .collect::<Result<_>>()?;
+    let width = |p: &Plan| p.region.as_ref().map_or(-1.0, |r| r.2);
+    let best = plans.iter().enumerate().fold(
+        0,
+        |b, (i, p)| if width(p) > width(&plans[b]) { i } else { b },
+    );
+    plans
+        .into_iter()
+        .nth(best)
+        .ok_or_else(|| anyhow::anyhow!("the polygon has no tuple of {fingers} edges"))
+}

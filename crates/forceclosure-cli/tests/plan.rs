@@ -195,3 +195,34 @@ fn one_tuple_as_csv() {
     assert_eq!(lines.len(), 2);
     assert!(lines[1].starts_with("0 2 4,true,,"), "{}", lines[1]);
 }
+
+/// The figure of one tuple: the polygon's edges labelled, one thick stretch and one cone
+/// per finger.
+#[test]
+fn the_figure_draws_each_fingers_region() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("plan.svg");
+    let (code, _, err) = plan(&[
+        L_SHAPE,
+        "--mu",
+        "0.3",
+        "--edges",
+        "0,2,4",
+        "--svg",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let svg = std::fs::read_to_string(&path).unwrap();
+    assert!(svg.contains("Independent contact regions") && svg.contains("smallest width"));
+    assert_eq!(
+        svg.matches("stroke-width=\"7\"").count(),
+        3,
+        "three regions"
+    );
+    assert_eq!(
+        (0..6)
+            .filter(|i| svg.contains(&format!(">\ne{i}\n<")))
+            .count(),
+        6
+    );
+}

@@ -11,6 +11,9 @@ use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
 use forceclosure::{FrictionCone, Point, Side};
 mod draw;
+mod plan;
+
+pub use plan::plan_figure;
 
 use draw::{
     cross_mark, dot, frame, hull, line, place_labels, polygon, text, through, torque_mark, unit,

@@ -1,0 +1,88 @@
+//! The figure of a plan: the polygon, each finger's independent contact region as a thick
+//! coloured stretch of its edge, and the friction cones of the region's centre grasp.
+
+use super::draw::{dot, frame, line, polygon, text, unit, View};
+use super::{CONE, LEFT_X, PANEL, TOP};
+use crate::plan::Plan;
+use forceclosure::synthesis::Polygon;
+use forceclosure::Point;
+use svg::node::element::{Group, Rectangle};
+use svg::Document;
+
+const FINGERS: [&str; 6] = [
+    "#1f77b4", "#e6550d", "#9467bd", "#2ca02c", "#d62728", "#8c564b",
+];
+const WIDE: f64 = 560.0;
+const TALL: f64 = 610.0;
+
+/// The SVG of one tuple's plan on `shape`.
+pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
+    let vertices = shape.vertices();
+    let v = View::fit(vertices, LEFT_X);
+    let title = match &plan.region {
+        Some((_, _, width)) => format!(
+            "edges {:?}, mu = {mu}: regions, smallest width {width:.4}",
+            plan.edges
+        ),
+        None => format!("edges {:?}, mu = {mu}: no force-closure grasp", plan.edges),
+    };
+    let mut g = Group::new()
+        .add(frame(&v, "Independent contact regions", "x", "y"))
+        .add(polygon(&v, vertices, "#999", 0.12));
+    for i in 0..shape.len() {
+        let (a, b) = shape.edge(i);
+        let mid = v.map(Point::new((a.x + b.x) / 2.0, (a.y + b.y) / 2.0));
+        g = g.add(text(mid.0, mid.1 - 4.0, &format!("e{i}"), 10.0, "middle").set("fill", "#777"));
+    }
+    if let Some((lower, upper, _)) = &plan.region {
+        let on = |e: usize, s: f64| {
+            let (a, b) = shape.edge(e);
+            Point::new(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y))
+        };
+        let len = v.span() * 0.12;
+        for (k, (&e, (&l, &u))) in plan.edges.iter().zip(lower.iter().zip(upper)).enumerate() {
+            let color = FINGERS[k % FINGERS.len()];
+            g = g.add(line(&v, on(e, l), on(e, u), color, 7.0, None).set("stroke-opacity", 0.8));
+            // The centre grasp's cone: inward normal perp(b - a), turned inward for a
+            // clockwise polygon, edges n +- mu perp(n).
+            let (a, b) = shape.edge(e);
+            let sign = if shape.is_counter_clockwise() {
+                1.0
+            } else {
+                -1.0
+            };
+            let n = unit(Point::new(-(b.y - a.y) * sign, (b.x - a.x) * sign));
+            let c = on(e, (l + u) / 2.0);
+            let tip = |s: f64| {
+                let d = unit(Point::new(n.x - s * mu * n.y, n.y + s * mu * n.x));
+                Point::new(c.x + len * d.x, c.y + len * d.y)
+            };
+            g = g
+                .add(polygon(&v, &[c, tip(1.0), tip(-1.0)], CONE, 0.35))
+                .add(dot(&v, c, 4.0, color));
+            let (x, y) = v.map(c);
+            g = g.add(
+                text(x + 6.0, y + 14.0, &format!("{}", k + 1), 12.0, "start").set("fill", color),
+            );
+        }
+    }
+    Document::new()
+        .set("viewBox", (0, 0, WIDE, TALL))
+        .set("width", WIDE)
+        .set("height", TALL)
+        .add(
+            Rectangle::new()
+                .set("width", WIDE)
+                .set("height", TALL)
+                .set("fill", "#fafafa"),
+        )
+        .add(text(WIDE / 2.0, 30.0, &title, 15.0, "middle").set("font-weight", "bold"))
+        .add(g)
+        .add(text(
+            LEFT_X,
+            TOP + PANEL + 58.0,
+            "thick: each finger's region (every grasp in them holds); green: centre grasp's cones",
+            11.0,
+            "start",
+        ))
+}
