@@ -417,35 +417,26 @@ fn plan_command(a: PlanArgs) -> Result<()> {
         );
     }
     let fingers = only.as_ref().map_or(a.fingers, Vec::len);
-    if let Some(path) = &a.svg {
-        let widest = plan::widest(&polygon, friction, fingers, a.bits, only.clone())?;
-        let doc = plot::plan_figure(&polygon, &widest, a.mu);
-        svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
-    }
     let started = std::time::Instant::now();
-    let counts = match a.output.as_deref() {
-        None | Some("-") => plan::run(
-            &polygon,
-            friction,
-            fingers,
-            a.bits,
-            only,
-            a.format,
-            BufWriter::new(io::stdout().lock()),
-        )?,
+    let out: Box<dyn Write> = match a.output.as_deref() {
+        None | Some("-") => Box::new(io::stdout().lock()),
         Some(path) => {
-            let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
-            plan::run(
-                &polygon,
-                friction,
-                fingers,
-                a.bits,
-                only,
-                a.format,
-                BufWriter::new(f),
-            )?
+            Box::new(File::create(path).with_context(|| format!("cannot create {path}"))?)
         }
     };
+    let plan::Outcome { counts, widest } = plan::run(
+        &polygon,
+        friction,
+        fingers,
+        a.bits,
+        only,
+        a.format,
+        BufWriter::new(out),
+    )?;
+    if let (Some(path), Some(widest)) = (&a.svg, &widest) {
+        let doc = plot::plan_figure(&polygon, widest, a.mu);
+        svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
+    }
     let _ = writeln!(
         io::stderr(),
         "forceclosure: {} edge tuples: {} possible, {} impossible (proved), {} not found; {:.2} s",

@@ -182,8 +182,17 @@ pub enum PlanFormat {
     Csv,
 }
 
+/// What [`run`] counted, and the plan it would draw.
+pub struct Outcome {
+    /// Tuples possible, impossible (proved) and not found.
+    pub counts: [u64; 3],
+    /// The plan whose region is widest (the first of equals), or the first tuple's when
+    /// none holds.
+    pub widest: Option<Plan>,
+}
+
 /// Plans every tuple (or the given one) and writes the rows in order, tuples decided on all
-/// threads a chunk at a time; returns how many were possible, impossible and not found.
+/// threads a chunk at a time.
 pub fn run(
     polygon: &Polygon,
     friction: Friction,
@@ -192,7 +201,7 @@ pub fn run(
     only: Option<Vec<usize>>,
     format: PlanFormat,
     mut out: impl Write,
-) -> Result<[u64; 3]> {
+) -> Result<Outcome> {
     let all = match only {
         Some(edges) => vec![edges],
         None => tuples(polygon.len(), fingers),
@@ -203,6 +212,8 @@ pub fn run(
         writeln!(out, "edges,possible,proof,lower,upper,width,quality")?;
     }
     let mut counts = [0u64; 3];
+    let mut widest: Option<Plan> = None;
+    let width = |p: &Plan| p.region.as_ref().map_or(-1.0, |r| r.2);
     for chunk in all.chunks(1024) {
         let plans: Vec<Result<Plan>> = chunk
             .par_iter()
@@ -246,6 +257,9 @@ pub fn run(
                     )?;
                 }
             }
+            if widest.as_ref().is_none_or(|w| width(&plan) > width(w)) {
+                widest = Some(plan);
+            }
         }
         if let Some(bar) = &progress {
             bar.inc(chunk.len() as u64);
@@ -255,33 +269,5 @@ pub fn run(
         bar.finish_and_clear();
     }
     out.flush()?;
-    Ok(counts)
-}
-
-/// The plan of the given tuple, or of the tuple whose region is widest (the first of
-/// equals; the first tuple when none holds), for the figure.
-pub fn widest(
-    polygon: &Polygon,
-    friction: Friction,
-    fingers: usize,
-    bits: u32,
-    only: Option<Vec<usize>>,
-) -> Result<Plan> {
-    let all = match only {
-        Some(edges) => vec![edges],
-        None => tuples(polygon.len(), fingers),
-    };
-    let plans: Vec<Plan> = all
-        .par_iter()
-        .map(|edges| plan_tuple(polygon, edges, friction, bits))
-        .collect::<Result<_>>()?;
-    let width = |p: &Plan| p.region.as_ref().map_or(-1.0, |r| r.2);
-    let best = plans.iter().enumerate().fold(
-        0,
-        |b, (i, p)| if width(p) > width(&plans[b]) { i } else { b },
-    );
-    plans
-        .into_iter()
-        .nth(best)
-        .ok_or_else(|| anyhow::anyhow!("the polygon has no tuple of {fingers} edges"))
+    Ok(Outcome { counts, widest })
 }
