@@ -68,6 +68,12 @@ struct PlanArgs {
     /// Draw the regions of the tuple (with --edges) or of the widest one as SVG.
     #[arg(long, value_name = "FIG.svg")]
     svg: Option<String>,
+    /// Draw the exact paving of two fingers' parameters (needs --edges I,J) as SVG.
+    #[arg(long, value_name = "FIG.svg", requires = "edges")]
+    heatmap: Option<String>,
+    /// Levels of halving for --heatmap: cells down to 2^-DEPTH a side.
+    #[arg(long, default_value_t = 7, value_parser = clap::value_parser!(u32).range(1..=10))]
+    depth: u32,
 }
 
 #[derive(Args)]
@@ -417,6 +423,38 @@ fn plan_command(a: PlanArgs) -> Result<()> {
         );
     }
     let fingers = only.as_ref().map_or(a.fingers, Vec::len);
+    if let Some(path) = &a.heatmap {
+        let Some([i, j]) = only.as_deref().and_then(|e| <[usize; 2]>::try_from(e).ok()) else {
+            bail!("--heatmap draws two fingers: give --edges I,J");
+        };
+        let contacts = [i, j]
+            .map(|e| polygon.edge_contact(e, 0.5, friction))
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
+        let cells = forceclosure::synthesis::pave(&contacts, a.depth);
+        // The cells are in the library's parameters, which run from an edge's end on a
+        // clockwise polygon: mirror them back to the edges as given.
+        let given = |s: f64| {
+            if polygon.is_counter_clockwise() {
+                s
+            } else {
+                1.0 - s
+            }
+        };
+        let cells: Vec<_> = cells
+            .into_iter()
+            .map(|(l, u, c)| {
+                let (l, u): (Vec<f64>, Vec<f64>) = l
+                    .iter()
+                    .zip(&u)
+                    .map(|(&l, &u)| (given(l).min(given(u)), given(l).max(given(u))))
+                    .unzip();
+                (l, u, c)
+            })
+            .collect();
+        let doc = plot::heatmap_figure([i, j], a.mu, &cells);
+        svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
+    }
     let started = std::time::Instant::now();
     let out: Box<dyn Write> = match a.output.as_deref() {
         None | Some("-") => Box::new(io::stdout().lock()),

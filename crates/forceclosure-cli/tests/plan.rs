@@ -226,3 +226,21 @@ fn the_figure_draws_each_fingers_region() {
         6
     );
 }
+
+/// The heatmap of two fingers: written, with the three kinds of cell, and refused for a
+/// tuple that is not a pair.
+#[test]
+fn the_heatmap_paves_a_pair() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("heat.svg");
+    let p = path.to_str().unwrap();
+    let (code, _, err) = plan(&[L_SHAPE, "--mu", "0.3", "--edges", "0,2", "--heatmap", p]);
+    assert_eq!(code, Some(0), "{err}");
+    let svg = std::fs::read_to_string(&path).unwrap();
+    for color in ["#2ca02c", "#f2c4c4", "#555"] {
+        assert!(svg.contains(&format!("fill=\"{color}\"")), "{color}");
+    }
+    let (code, _, err) = plan(&[L_SHAPE, "--mu", "0.3", "--edges", "0,2,4", "--heatmap", p]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("--heatmap draws two fingers"), "{err}");
+}

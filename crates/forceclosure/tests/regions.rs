@@ -227,3 +227,52 @@ fn exact_symmetries_give_the_same_regions() {
     }
     assert_eq!(compared, 120);
 }
+
+/// The paving of two fingers on random polygons: the cells cover the square, cells said to
+/// hold have force-closure corners and insides, cells said not to hold have no
+/// force-closure grasp among samples, and mixed cells' witnesses are what they claim.
+#[test]
+fn pavings_are_exact_cell_by_cell() {
+    use forceclosure::synthesis::{pave, BoxClass};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+    let mut seen = [0usize; 3];
+    for round in 0..40 {
+        let p = polygon(&mut rng);
+        let edges = [rng.random_range(0..p.len()), rng.random_range(0..p.len())];
+        let e = on(&p, &edges, [0.3, 0.8, 1.5][round % 3]);
+        let cells = pave(&e, 4);
+        let area: f64 = cells
+            .iter()
+            .map(|(l, u, _)| (u[0] - l[0]) * (u[1] - l[1]))
+            .sum();
+        assert_eq!(area, 1.0);
+        for (l, u, class) in &cells {
+            let inside = |rng: &mut rand_chacha::ChaCha8Rng| -> Vec<f64> {
+                (0..2).map(|i| rng.random_range(l[i]..=u[i])).collect()
+            };
+            match class {
+                BoxClass::AllForceClosure => {
+                    seen[0] += 1;
+                    for _ in 0..5 {
+                        let s = inside(&mut rng);
+                        assert!(is_force_closure_on_edges(&at(&e, &s)), "{l:?} {u:?} {s:?}");
+                    }
+                }
+                BoxClass::NoForceClosure(_) => {
+                    seen[1] += 1;
+                    for _ in 0..5 {
+                        let s = inside(&mut rng);
+                        assert!(!is_force_closure_on_edges(&at(&e, &s)), "{l:?} {u:?} {s:?}");
+                    }
+                }
+                BoxClass::Mixed { holds, fails } => {
+                    seen[2] += 1;
+                    assert!(is_force_closure_on_edges(&at(&e, holds)));
+                    assert!(!is_force_closure_on_edges(&at(&e, fails)));
+                }
+                _ => {}
+            }
+        }
+    }
+    assert!(seen.iter().all(|&n| n > 20), "{seen:?}");
+}

@@ -13,7 +13,7 @@ use forceclosure::{FrictionCone, Point, Side};
 mod draw;
 mod plan;
 
-pub use plan::plan_figure;
+pub use plan::{heatmap_figure, plan_figure};
 
 use draw::{
     cross_mark, dot, frame, hull, line, place_labels, polygon, text, through, torque_mark, unit,

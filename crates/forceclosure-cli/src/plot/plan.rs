@@ -4,7 +4,7 @@
 use super::draw::{dot, frame, line, polygon, text, unit, View};
 use super::{CONE, LEFT_X, PANEL, TOP};
 use crate::plan::Plan;
-use forceclosure::synthesis::Polygon;
+use forceclosure::synthesis::{BoxClass, Polygon};
 use forceclosure::Point;
 use svg::node::element::{Group, Rectangle};
 use svg::Document;
@@ -13,7 +13,7 @@ const FINGERS: [&str; 6] = [
     "#1f77b4", "#e6550d", "#9467bd", "#2ca02c", "#d62728", "#8c564b",
 ];
 const WIDE: f64 = 560.0;
-const TALL: f64 = 610.0;
+const TALL: f64 = 630.0;
 
 /// The SVG of one tuple's plan on `shape`.
 pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
@@ -85,4 +85,81 @@ pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
             11.0,
             "start",
         ))
+}
+
+/// The exact paving of two fingers' parameters on edges `edges` over `(s1, s2)`: cells
+/// certified force closure, certified not, and mixed or undecided at the finest level.
+pub fn heatmap_figure(
+    edges: [usize; 2],
+    mu: f64,
+    cells: &[(Vec<f64>, Vec<f64>, BoxClass)],
+) -> Document {
+    let v = View::fit(&[Point::new(0.0, 0.0), Point::new(1.0, 1.0)], LEFT_X);
+    let mut g = Group::new().add(frame(
+        &v,
+        &format!("Edges {} and {}, mu = {mu}", edges[0], edges[1]),
+        &format!("s1 (edge {})", edges[0]),
+        &format!("s2 (edge {})", edges[1]),
+    ));
+    let (mut held, mut failed, mut open) = (0.0, 0.0, 0.0);
+    for (l, u, class) in cells {
+        let area = (u[0] - l[0]) * (u[1] - l[1]);
+        let color = match class {
+            BoxClass::AllForceClosure => {
+                held += area;
+                "#2ca02c"
+            }
+            BoxClass::NoForceClosure(_) => {
+                failed += area;
+                "#f2c4c4"
+            }
+            _ => {
+                open += area;
+                "#555"
+            }
+        };
+        let (x0, y0) = v.map(Point::new(l[0], u[1]));
+        let (x1, y1) = v.map(Point::new(u[0], l[1]));
+        g = g.add(
+            Rectangle::new()
+                .set("x", x0)
+                .set("y", y0)
+                .set("width", x1 - x0)
+                .set("height", y1 - y0)
+                .set("fill", color)
+                .set("shape-rendering", "crispEdges"),
+        );
+    }
+    let legend = format!(
+        "green: every grasp holds ({:.1}%); pink: none does ({:.1}%);",
+        100.0 * held,
+        100.0 * failed
+    );
+    let legend2 = format!(
+        "grey: mixed or undecided at the finest cells ({:.1}%). Green and pink are proved exactly.",
+        100.0 * open
+    );
+    Document::new()
+        .set("viewBox", (0, 0, WIDE, TALL))
+        .set("width", WIDE)
+        .set("height", TALL)
+        .add(
+            Rectangle::new()
+                .set("width", WIDE)
+                .set("height", TALL)
+                .set("fill", "#fafafa"),
+        )
+        .add(
+            text(
+                WIDE / 2.0,
+                30.0,
+                "Two-finger force-closure region, an exact paving",
+                15.0,
+                "middle",
+            )
+            .set("font-weight", "bold"),
+        )
+        .add(g)
+        .add(text(LEFT_X, TOP + PANEL + 52.0, &legend, 11.0, "start"))
+        .add(text(LEFT_X, TOP + PANEL + 68.0, &legend2, 11.0, "start"))
 }

@@ -40,7 +40,10 @@ mod polygon;
 mod region;
 
 pub use polygon::{Polygon, PolygonError};
-pub use region::{feasibility, greedy_icr, Feasibility, Icr, IcrError, Impossibility};
+pub use region::{
+    classify_box, feasibility, greedy_icr, pave, BoxClass, Feasibility, Icr, IcrError,
+    Impossibility,
+};
 
 use crate::edge_contact::EdgeContact;
 use crate::predicates::on_edges::{

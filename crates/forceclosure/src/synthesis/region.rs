@@ -252,3 +252,126 @@ pub fn greedy_icr(edges: &[EdgeContact], seed: &[f64], bits: u32) -> Result<Icr,
         width: smallest,
     })
 }
+
+/// What a box of edge parameters holds, each answer with its proof.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum BoxClass {
+    /// Every grasp in the box is force closure: its two corners are.
+    AllForceClosure,
+    /// No grasp in the box is force closure, for this reason.
+    NoForceClosure(Impossibility),
+    /// Some grasps in the box hold and some do not: one of each.
+    Mixed {
+        /// Parameters of a force-closure grasp in the box.
+        holds: Vec<f64>,
+        /// Parameters of one in the box that is not.
+        fails: Vec<f64>,
+    },
+    /// None of the proofs above applies to this box (its corners and centre agree, yet
+    /// the two-corner certificate fails): split it to learn more.
+    Undecided,
+}
+
+/// Classifies the box `[lower, upper]` on the edges of `edges` (their parameters are
+/// ignored), exactly: all force closure (the two corners), none (the forces do not span,
+/// the upper corner is in `D`, or the lower one in `U`: a down-set and an up-set), or mixed
+/// (a corner or the centre holds and another fails); else undecided.
+///
+/// # Panics
+/// When `lower` and `upper` do not have one parameter per edge in `[0, 1]`, `lower <=
+/// upper` (use [`super::box_is_force_closure`] for a checked call).
+///
+/// ```
+/// use forceclosure::synthesis::{classify_box, BoxClass, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let f = Friction::new(0.3)?;
+/// let pinch: Vec<_> = [0, 2].iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect();
+/// // Bottom and top, opposite each other: the pinch holds near x-aligned positions only.
+/// assert_eq!(classify_box(&pinch, &[0.45, 0.45], &[0.55, 0.55]), BoxClass::AllForceClosure);
+/// assert!(matches!(classify_box(&pinch, &[0.0, 0.0], &[1.0, 1.0]), BoxClass::Mixed { .. }));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn classify_box(edges: &[EdgeContact], lower: &[f64], upper: &[f64]) -> BoxClass {
+    assert!(lower.len() == edges.len() && upper.len() == edges.len());
+    let at =
+        |s: &[f64]| -> Vec<EdgeContact> { edges.iter().zip(s).map(|(c, &s)| c.at(s)).collect() };
+    let (low, high) = (classify(&at(lower), false), classify(&at(upper), false));
+    if low == Standing::NotSpanning {
+        return BoxClass::NoForceClosure(Impossibility::ForcesDoNotSpan);
+    }
+    if let Standing::Stuck { in_d: true, .. } = high {
+        return BoxClass::NoForceClosure(Impossibility::EveryGraspTurnsOneWay);
+    }
+    if let Standing::Stuck { in_u: true, .. } = low {
+        return BoxClass::NoForceClosure(Impossibility::EveryGraspTurnsTheOtherWay);
+    }
+    if low == Standing::ForceClosure && high == Standing::ForceClosure {
+        return BoxClass::AllForceClosure;
+    }
+    let centre: Vec<f64> = lower
+        .iter()
+        .zip(upper)
+        .map(|(l, u)| (l + u) / 2.0)
+        .collect();
+    let mid = classify(&at(&centre), true);
+    let samples = [(lower, low), (upper, high), (centre.as_slice(), mid)];
+    let holds = samples.iter().find(|(_, s)| *s == Standing::ForceClosure);
+    let fails = samples.iter().find(|(_, s)| *s != Standing::ForceClosure);
+    match (holds, fails) {
+        (Some((h, _)), Some((f, _))) => BoxClass::Mixed {
+            holds: h.to_vec(),
+            fails: f.to_vec(),
+        },
+        _ => BoxClass::Undecided,
+    }
+}
+
+/// An exact paving of the parameter box `[0, 1]^d` of `edges`: boxes classified by
+/// [`classify_box`], split in half along every parameter while mixed or undecided, down to
+/// boxes of side `2^-depth`, which are returned mixed or undecided as they are. Every box
+/// is disjoint from the others but for its boundary, and together they cover the box.
+/// (Meant for two fingers, `4^depth` boxes at most; it works for any number.)
+///
+/// ```
+/// use forceclosure::synthesis::{pave, BoxClass, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let f = Friction::new(0.3)?;
+/// let pinch: Vec<_> = [0, 2].iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect();
+/// let cells = pave(&pinch, 5);
+/// let area: f64 = cells.iter().map(|(l, u, _)| (u[0] - l[0]) * (u[1] - l[1])).sum();
+/// assert_eq!(area, 1.0);
+/// assert!(cells.iter().any(|(_, _, c)| *c == BoxClass::AllForceClosure));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn pave(edges: &[EdgeContact], depth: u32) -> Vec<(Vec<f64>, Vec<f64>, BoxClass)> {
+    let d = edges.len();
+    let mut out = Vec::new();
+    let mut stack = vec![(vec![0.0; d], vec![1.0; d], 0u32)];
+    while let Some((lower, upper, level)) = stack.pop() {
+        let class = classify_box(edges, &lower, &upper);
+        let settled = matches!(
+            class,
+            BoxClass::AllForceClosure | BoxClass::NoForceClosure(_)
+        );
+        if settled || level >= depth || d == 0 {
+            out.push((lower, upper, class));
+            continue;
+        }
+        for corner in 0..1usize << d {
+            let (mut l, mut u) = (lower.clone(), upper.clone());
+            for i in 0..d {
+                let mid = (lower[i] + upper[i]) / 2.0;
+                if corner >> i & 1 == 0 {
+                    u[i] = mid;
+                } else {
+                    l[i] = mid;
+                }
+            }
+            stack.push((l, u, level + 1));
+        }
+    }
+    out
+}
