@@ -236,3 +236,22 @@ fn a_read_error_comes_after_the_rows_read_before_it() {
     assert!(got.len() > 10_000, "{}", got.len());
     assert_eq!(got, all[..got.len()]);
 }
+
+/// Byte-order marks before the header (found by the readers fuzz target): the csv crate
+/// drops one at the start of what it reads, so a second one stays in the first column's
+/// name in one pass, and must in the block reader too; one mark alone is dropped by both.
+#[test]
+fn byte_order_marks_before_the_header_read_the_same_both_ways() {
+    let row = "a,0.3,10,2,0,1,11,4,-1,-1,9,4,1,-1\n";
+    let bom = "\u{feff}";
+    // One mark: both readers accept the header and agree on the rows.
+    assert_eq!(compare(format!("{bom}{HEADER}{row}").as_bytes()), 1);
+    // Two marks before "id": the first column is "\u{feff}id", so the ids fall back to
+    // line numbers, in both.
+    assert_eq!(compare(format!("{bom}{bom}{HEADER}{row}").as_bytes()), 1);
+    // Two marks before "mu" (no id column): the header has no mu column, for both.
+    let no_id = &HEADER[3..];
+    let data = format!("{bom}{bom}{no_id}{}", &row[2..]);
+    assert!(Records::new(data.as_bytes(), Format::Csv).is_err());
+    assert!(CsvBlocks::new(data.as_bytes()).is_err());
+}

@@ -332,10 +332,14 @@ impl<R: Read> CsvBlocks<R> {
                 sequential: Some(Records::new(all, Format::Csv)?),
             });
         }
+        // The header's line as the sequential reader sees it, byte-order mark included:
+        // the csv crate drops one mark at the start of what it reads, so a second one stays
+        // in the first field there, and must here too.
+        let marked = &carry[..carry.len() - rest.len()];
         let mut reader = csv::ReaderBuilder::new()
             .flexible(true)
             .has_headers(true)
-            .from_reader(head);
+            .from_reader(marked);
         let layout = csv_header(&mut reader)?;
         let (rest, consumed) = (rest.to_vec(), (carry.len() - rest.len()) as u64);
         Ok(CsvBlocks {
