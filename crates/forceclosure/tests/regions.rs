@@ -7,7 +7,9 @@ use forceclosure::synthesis::{
     box_is_force_closure, feasibility, greedy_icr, is_force_closure_on_edges, Feasibility, Polygon,
 };
 use forceclosure::{EdgeContact, Friction};
-use forceclosure_reference::{positively_span, Exact};
+mod common;
+
+use common::reference_verdict as reference;
 use rand::{Rng, SeedableRng};
 
 /// A random star-shaped polygon (often not convex), integer or arbitrary vertices, either
@@ -57,24 +59,6 @@ fn at(edges: &[EdgeContact], s: &[f64]) -> Vec<EdgeContact> {
             EdgeContact::new(c.start(), c.end(), s, Friction::new(c.mu()).unwrap()).unwrap()
         })
         .collect()
-}
-
-/// The reference's verdict on the exact wrenches (independent of the library's predicates).
-fn reference(contacts: &[EdgeContact]) -> bool {
-    let q = Exact::from_f64;
-    let mut ws = Vec::new();
-    for c in contacts {
-        let (a, b) = (c.start(), c.end());
-        let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
-        let (mu, s) = (q(c.mu()), q(c.parameter()));
-        let (px, py) = (&q(a.x) + &(&s * &tx), &q(a.y) + &(&s * &ty));
-        let (mtx, mty) = (&mu * &tx, &mu * &ty);
-        for (ex, ey) in [(&(-&ty) - &mtx, &tx - &mty), (&mtx - &ty, &tx + &mty)] {
-            let tau = &(&px * &ey) - &(&py * &ex);
-            ws.push([ex, ey, tau]);
-        }
-    }
-    positively_span(&ws)
 }
 
 #[test]

@@ -4,7 +4,10 @@
 
 use forceclosure::synthesis::{box_is_force_closure, is_force_closure_on_edges, BoxError};
 use forceclosure::{is_force_closure_cones, Contact, EdgeContact, Friction, FrictionCone};
-use forceclosure_reference::{positively_span, Exact};
+mod common;
+
+use common::{exact_forces, reference_verdict};
+use forceclosure_reference::Exact;
 use rand::{Rng, SeedableRng};
 
 const DYADIC_MU: [f64; 6] = [0.0, 0.25, 0.5, 1.0, 2.0, 0.125];
@@ -61,34 +64,6 @@ fn on_exact_points_the_test_agrees_with_the_librarys() {
         seen[usize::from(expected)] += 1;
     }
     assert!(seen[0] > 1000 && seen[1] > 1000, "{seen:?}");
-}
-
-/// The cone edges `[e+, e-]` of an edge contact, `perp(t) -+ mu t` with `t = b - a`, in
-/// the reference's arithmetic.
-fn exact_forces(c: &EdgeContact) -> [[Exact; 2]; 2] {
-    let q = Exact::from_f64;
-    let (a, b) = (c.start(), c.end());
-    let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
-    let mu = q(c.mu());
-    let (mtx, mty) = (&mu * &tx, &mu * &ty);
-    [[&(-&ty) - &mtx, &tx - &mty], [&mtx - &ty, &tx + &mty]]
-}
-
-/// The reference's verdict on the exact wrenches of edge contacts: the cone edges of
-/// [`exact_forces`] at the point `a + s t`, all in its own arithmetic.
-fn reference_verdict(contacts: &[EdgeContact]) -> bool {
-    let q = Exact::from_f64;
-    let mut ws = Vec::new();
-    for c in contacts {
-        let (a, b, s) = (c.start(), c.end(), q(c.parameter()));
-        let px = &q(a.x) + &(&s * &(&q(b.x) - &q(a.x)));
-        let py = &q(a.y) + &(&s * &(&q(b.y) - &q(a.y)));
-        for [ex, ey] in exact_forces(c) {
-            let tau = &(&px * &ey) - &(&py * &ex);
-            ws.push([ex, ey, tau]);
-        }
-    }
-    positively_span(&ws)
 }
 
 #[test]

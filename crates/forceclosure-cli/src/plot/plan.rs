@@ -66,25 +66,13 @@ pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
             );
         }
     }
-    Document::new()
-        .set("viewBox", (0, 0, WIDE, TALL))
-        .set("width", WIDE)
-        .set("height", TALL)
-        .add(
-            Rectangle::new()
-                .set("width", WIDE)
-                .set("height", TALL)
-                .set("fill", "#fafafa"),
-        )
-        .add(text(WIDE / 2.0, 30.0, &title, 15.0, "middle").set("font-weight", "bold"))
-        .add(g)
-        .add(text(
-            LEFT_X,
-            TOP + PANEL + 58.0,
-            "thick: each finger's region (every grasp in them holds); green: centre grasp's cones",
-            11.0,
-            "start",
-        ))
+    page(&title).add(g).add(text(
+        LEFT_X,
+        TOP + PANEL + 58.0,
+        "thick: each finger's region (every grasp in them holds); green: centre grasp's cones",
+        11.0,
+        "start",
+    ))
 }
 
 /// The exact paving of two fingers' parameters on edges `edges` over `(s1, s2)`: cells
@@ -139,6 +127,14 @@ pub fn heatmap_figure(
         "grey: mixed or undecided at the finest cells ({:.1}%). Green and pink are proved exactly.",
         100.0 * open
     );
+    page("Two-finger force-closure region, an exact paving")
+        .add(g)
+        .add(text(LEFT_X, TOP + PANEL + 52.0, &legend, 11.0, "start"))
+        .add(text(LEFT_X, TOP + PANEL + 68.0, &legend2, 11.0, "start"))
+}
+
+/// The page both figures are drawn on, with its title.
+fn page(title: &str) -> Document {
     Document::new()
         .set("viewBox", (0, 0, WIDE, TALL))
         .set("width", WIDE)
@@ -149,17 +145,5 @@ pub fn heatmap_figure(
                 .set("height", TALL)
                 .set("fill", "#fafafa"),
         )
-        .add(
-            text(
-                WIDE / 2.0,
-                30.0,
-                "Two-finger force-closure region, an exact paving",
-                15.0,
-                "middle",
-            )
-            .set("font-weight", "bold"),
-        )
-        .add(g)
-        .add(text(LEFT_X, TOP + PANEL + 52.0, &legend, 11.0, "start"))
-        .add(text(LEFT_X, TOP + PANEL + 68.0, &legend2, 11.0, "start"))
+        .add(text(WIDE / 2.0, 30.0, title, 15.0, "middle").set("font-weight", "bold"))
 }

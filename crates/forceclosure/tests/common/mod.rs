@@ -4,8 +4,8 @@
 
 use forceclosure::analysis::Analysis;
 use forceclosure::predicates::Dyadic;
-use forceclosure::FrictionCone;
-use forceclosure_reference::{self as reference, Exact};
+use forceclosure::{EdgeContact, FrictionCone};
+use forceclosure_reference::{self as reference, positively_span, Exact};
 
 pub const DATASET: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -58,4 +58,32 @@ pub fn exact(d: &Dyadic) -> Exact {
 /// The witness checked exactly by the reference (see `reference::check_witness`).
 pub fn check_witness(cones: &[FrictionCone], a: &Analysis) -> Result<(), String> {
     reference::check_witness(cones, a)
+}
+
+/// The cone edges `[e+, e-]` of an edge contact, `perp(t) -+ mu t` with `t = b - a`, in
+/// the reference's arithmetic.
+pub fn exact_forces(c: &EdgeContact) -> [[Exact; 2]; 2] {
+    let q = Exact::from_f64;
+    let (a, b) = (c.start(), c.end());
+    let (tx, ty) = (&q(b.x) - &q(a.x), &q(b.y) - &q(a.y));
+    let mu = q(c.mu());
+    let (mtx, mty) = (&mu * &tx, &mu * &ty);
+    [[&(-&ty) - &mtx, &tx - &mty], [&mtx - &ty, &tx + &mty]]
+}
+
+/// The reference's verdict on the exact wrenches of edge contacts: the cone edges of
+/// [`exact_forces`] at the point `a + s t`, all in its own arithmetic.
+pub fn reference_verdict(contacts: &[EdgeContact]) -> bool {
+    let q = Exact::from_f64;
+    let mut ws = Vec::new();
+    for c in contacts {
+        let (a, b, s) = (c.start(), c.end(), q(c.parameter()));
+        let px = &q(a.x) + &(&s * &(&q(b.x) - &q(a.x)));
+        let py = &q(a.y) + &(&s * &(&q(b.y) - &q(a.y)));
+        for [ex, ey] in exact_forces(c) {
+            let tau = &(&px * &ey) - &(&py * &ex);
+            ws.push([ex, ey, tau]);
+        }
+    }
+    positively_span(&ws)
 }
