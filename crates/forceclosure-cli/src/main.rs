@@ -477,7 +477,7 @@ fn plan_command(a: PlanArgs) -> Result<()> {
     }
     let _ = writeln!(
         io::stderr(),
-        "forceclosure: {} edge tuples: {} possible, {} impossible (proved), {} not found; {:.2} s",
+        "forceclosure: {} edge tuples: {} with a region, {} impossible (proved), {} possible off the grid; {:.2} s",
         counts.iter().sum::<u64>(),
         counts[0],
         counts[1],

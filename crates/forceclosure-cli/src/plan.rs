@@ -5,7 +5,7 @@
 
 use anyhow::{bail, Context, Result};
 use forceclosure::quality::{quality, QualityFrame};
-use forceclosure::synthesis::{feasibility, greedy_icr, Feasibility, Impossibility, Polygon};
+use forceclosure::synthesis::{feasibility, optimal_icr, Feasibility, Impossibility, Polygon};
 use forceclosure::{Contact, EdgeContact, Friction, FrictionCone, Point};
 use rayon::prelude::*;
 use serde_json::{json, Value};
@@ -76,10 +76,13 @@ pub fn plan_tuple(
         .iter()
         .map(|&e| polygon.edge_contact(e, 0.5, friction))
         .collect::<Result<_, _>>()?;
-    let feasibility = feasibility(&contacts, bits);
+    let feasibility = feasibility(&contacts);
     let (mut region, mut measure) = (None, None);
-    if let Feasibility::Possible(seed) = &feasibility {
-        let icr = greedy_icr(&contacts, seed, bits)?;
+    let icr = match feasibility {
+        Feasibility::Impossible(_) => None,
+        _ => optimal_icr(&contacts, bits),
+    };
+    if let Some(icr) = icr {
         // The library's contacts run from an edge's end on a clockwise polygon.
         let given = |s: f64| {
             if polygon.is_counter_clockwise() {
@@ -126,23 +129,20 @@ fn proof_name(why: &Impossibility) -> &'static str {
         Impossibility::ForcesDoNotSpan => "forces_do_not_span",
         Impossibility::EveryGraspTurnsOneWay => "every_grasp_turns_one_way",
         Impossibility::EveryGraspTurnsTheOtherWay => "every_grasp_turns_the_other_way",
+        Impossibility::EveryGraspTurnsOneWayOrTheOther => "every_grasp_turns_one_way_or_the_other",
         _ => "other",
     }
 }
 
 /// The JSON object of one plan.
 pub fn plan_json(polygon: &Polygon, p: &Plan) -> Value {
-    let possible = match &p.feasibility {
-        Feasibility::Possible(_) => Value::Bool(true),
-        Feasibility::Impossible(_) => Value::Bool(false),
-        _ => Value::Null,
-    };
+    let possible = !matches!(p.feasibility, Feasibility::Impossible(_));
     let mut row = json!({ "edges": p.edges, "possible": possible });
     match &p.feasibility {
         Feasibility::Impossible(why) => row["proof"] = json!(proof_name(why)),
-        Feasibility::NotFound => {
+        Feasibility::PossibleBetweenFloats => {
             row["note"] =
-                json!("no force-closure grasp on the grid searched, and no proof that none exists")
+                json!("force-closure grasps exist, but only between adjacent f64 parameters")
         }
         _ => {}
     }
@@ -158,7 +158,7 @@ pub fn plan_json(polygon: &Polygon, p: &Plan) -> Value {
                 .zip(lower.iter().zip(upper))
                 .map(|(&e, (&l, &u))| [point(e, l), point(e, u)])
                 .collect();
-            row["method"] = json!("greedy");
+            row["method"] = json!("widest");
             row["icr"] = json!({ "lower": lower, "upper": upper });
             row["width"] = json!(width);
             row["points"] = json!(points);
@@ -184,7 +184,8 @@ pub enum PlanFormat {
 
 /// What [`run`] counted, and the plan it would draw.
 pub struct Outcome {
-    /// Tuples possible, impossible (proved) and not found.
+    /// Tuples with a region on the grid, impossible (proved), and possible with no
+    /// force-closure grasp on the grid.
     pub counts: [u64; 3],
     /// The plan whose region is widest (the first of equals), or the first tuple's when
     /// none holds.
@@ -221,10 +222,10 @@ pub fn run(
             .collect();
         for plan in plans {
             let plan = plan?;
-            counts[match plan.feasibility {
-                Feasibility::Possible(_) => 0,
-                Feasibility::Impossible(_) => 1,
-                _ => 2,
+            counts[match (&plan.feasibility, &plan.region) {
+                (Feasibility::Impossible(_), _) => 1,
+                (_, Some(_)) => 0,
+                (_, None) => 2,
             }] += 1;
             match format {
                 PlanFormat::Jsonl => writeln!(out, "{}", plan_json(polygon, &plan))?,
@@ -242,9 +243,8 @@ pub fn run(
                         .collect::<Vec<_>>()
                         .join(" ");
                     let (possible, proof) = match &plan.feasibility {
-                        Feasibility::Possible(_) => ("true", ""),
                         Feasibility::Impossible(why) => ("false", proof_name(why)),
-                        _ => ("", ""),
+                        _ => ("true", ""),
                     };
                     let (lower, upper, width) = match &plan.region {
                         Some((l, u, w)) => (list(l), list(u), format!("{w:?}")),

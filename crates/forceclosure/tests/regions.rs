@@ -4,7 +4,8 @@
 //! grasp on a sampled grid; "possible" returns one.
 
 use forceclosure::synthesis::{
-    box_is_force_closure, feasibility, greedy_icr, is_force_closure_on_edges, Feasibility, Polygon,
+    box_is_force_closure, feasibility, greedy_icr, is_force_closure_on_edges, optimal_icr,
+    Feasibility, Polygon,
 };
 use forceclosure::{EdgeContact, Friction};
 mod common;
@@ -61,26 +62,65 @@ fn at(edges: &[EdgeContact], s: &[f64]) -> Vec<EdgeContact> {
         .collect()
 }
 
+/// Every grid point's verdict, by the exact test on edges, for `d <= 3` and `bits <= 5`.
+fn grid_points(e: &[EdgeContact], bits: u32) -> Vec<(Vec<f64>, bool)> {
+    let steps = (1u32 << bits) - 1;
+    let d = e.len() as u32;
+    (0..steps.pow(d))
+        .map(|mut index| {
+            let s: Vec<f64> = (0..d)
+                .map(|_| {
+                    let m = index % steps + 1;
+                    index /= steps;
+                    f64::from(m) / f64::from(1u32 << bits)
+                })
+                .collect();
+            let holds = is_force_closure_on_edges(&at(e, &s));
+            (s, holds)
+        })
+        .collect()
+}
+
 #[test]
 fn regions_on_random_polygons_are_sound_and_maximal() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     let bits = 5;
     let scale = f64::from(1u32 << bits);
-    let (mut possible, mut impossible, mut not_found) = (0, 0, 0);
+    let (mut with_region, mut off_grid, mut impossible, mut hard) = (0, 0, 0, 0);
     for round in 0..240 {
         let p = polygon(&mut rng);
-        let d = 2 + round % 3;
+        let d = 2 + round % 4;
         let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..p.len())).collect();
         let mu = [0.0, 0.2, 0.5, 1.0, 2.0, rng.random_range(0.0..2.0)][round % 6];
         let e = on(&p, &edges, mu);
-        match feasibility(&e, bits) {
-            Feasibility::Possible(seed) => {
-                possible += 1;
-                assert!(is_force_closure_on_edges(&at(&e, &seed)) && reference(&at(&e, &seed)));
-                // Seeds are on coarser grids; any of them is on the finest.
-                let icr = greedy_icr(&e, &seed, bits).unwrap();
+        match feasibility(&e) {
+            Feasibility::Possible(witness) => {
+                assert!(witness.iter().all(|&s| 0.0 < s && s < 1.0), "{witness:?}");
+                assert!(
+                    is_force_closure_on_edges(&at(&e, &witness)) && reference(&at(&e, &witness))
+                );
+                // Neither the centre nor a vertex of the box holds: the witness came from
+                // the order of two zeros along an edge of the box.
+                let vertex_holds = (0..1usize << d).any(|v| {
+                    let s: Vec<f64> = (0..d).map(|i| (v >> i & 1) as f64).collect();
+                    is_force_closure_on_edges(&at(&e, &s))
+                });
+                if !vertex_holds && !is_force_closure_on_edges(&at(&e, &vec![0.5; d])) {
+                    hard += 1;
+                }
+                let Some(icr) = optimal_icr(&e, bits) else {
+                    off_grid += 1;
+                    if d <= 3 {
+                        assert!(
+                            grid_points(&e, bits).iter().all(|(_, h)| !h),
+                            "{p:?} {edges:?}"
+                        );
+                    }
+                    continue;
+                };
+                with_region += 1;
                 assert_eq!(box_is_force_closure(&e, &icr.lower, &icr.upper), Ok(true));
-                for _ in 0..200 {
+                for _ in 0..10_000 {
                     let s: Vec<f64> = icr
                         .lower
                         .iter()
@@ -104,23 +144,30 @@ fn regions_on_random_polygons_are_sound_and_maximal() {
                         .collect();
                     assert!(reference(&at(&e, &s)), "{p:?} {edges:?} {s:?}");
                 }
-                // Maximal: each face one step further loses the certificate.
-                for i in 0..d {
-                    let step = 1.0 / scale;
-                    if icr.lower[i] - step > 0.0 {
-                        let mut l = icr.lower.clone();
-                        l[i] -= step;
-                        assert_eq!(box_is_force_closure(&e, &l, &icr.upper), Ok(false));
-                    }
-                    if icr.upper[i] + step < 1.0 {
-                        let mut u = icr.upper.clone();
-                        u[i] += step;
-                        assert_eq!(box_is_force_closure(&e, &icr.lower, &u), Ok(false));
+                // The widest box and a greedy one from its lower corner are maximal: each
+                // face one step further loses the certificate.
+                let greedy = greedy_icr(&e, &icr.lower, bits).unwrap();
+                assert!(greedy.width <= icr.width);
+                for r in [&icr, &greedy] {
+                    assert_eq!(box_is_force_closure(&e, &r.lower, &r.upper), Ok(true));
+                    for i in 0..d {
+                        let step = 1.0 / scale;
+                        if r.lower[i] - step > 0.0 {
+                            let mut l = r.lower.clone();
+                            l[i] -= step;
+                            assert_eq!(box_is_force_closure(&e, &l, &r.upper), Ok(false));
+                        }
+                        if r.upper[i] + step < 1.0 {
+                            let mut u = r.upper.clone();
+                            u[i] += step;
+                            assert_eq!(box_is_force_closure(&e, &r.lower, &u), Ok(false));
+                        }
                     }
                 }
             }
             Feasibility::Impossible(why) => {
                 impossible += 1;
+                assert_eq!(optimal_icr(&e, bits), None);
                 for _ in 0..300 {
                     let s: Vec<f64> = (0..d).map(|_| rng.random_range(0.0..=1.0)).collect();
                     assert!(!is_force_closure_on_edges(&at(&e, &s)), "{why:?}: {s:?}");
@@ -129,21 +176,121 @@ fn regions_on_random_polygons_are_sound_and_maximal() {
                     let s: Vec<f64> = (0..d).map(|_| rng.random_range(0.0..=1.0)).collect();
                     assert!(!reference(&at(&e, &s)), "{why:?}: {s:?}");
                 }
+                if d <= 3 {
+                    assert!(grid_points(&e, bits).iter().all(|(_, h)| !h), "{why:?}");
+                }
             }
-            _ => not_found += 1,
+            other => panic!("{other:?} on {p:?} {edges:?}"),
         }
     }
-    println!("possible {possible}, impossible {impossible}, not found {not_found}");
+    println!("with a region {with_region}, possible off the grid {off_grid}, impossible {impossible}, witness from a box edge {hard}");
     assert!(
-        possible > 40 && impossible > 40,
-        "{possible} {impossible} {not_found}"
+        with_region > 40 && impossible > 40,
+        "{with_region} {impossible} {off_grid}"
     );
+}
+
+/// The widest region equals a brute-force search over every box of the grid (all pairs of
+/// force-closure grid points, by the library's dual-plane test on the exact points of
+/// integer polygons, a different path from the circuits on edges), widths compared
+/// exactly as integers: `m^2 |t|^2`.
+#[test]
+fn the_widest_region_is_the_brute_force_optimum() {
+    use forceclosure::{is_force_closure_cones, Contact, FrictionCone};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+    let (mut compared, mut empty) = (0, 0);
+    for round in 0..90 {
+        let p = loop {
+            let p = polygon(&mut rng);
+            if p.vertices()
+                .iter()
+                .all(|q| q.x.fract() == 0.0 && q.y.fract() == 0.0)
+            {
+                break p;
+            }
+        };
+        let d = 2 + round % 2;
+        let bits: u32 = if d == 2 {
+            3 + round as u32 % 3
+        } else {
+            3 + round as u32 % 2
+        };
+        let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..p.len())).collect();
+        let mu = [0.25, 0.5, 1.0, 0.125, 2.0][round % 5];
+        let e = on(&p, &edges, mu);
+        let scale = f64::from(1u32 << bits);
+        // The points a + s (b - a) are exact: small integers over 2^bits.
+        let holds = |s: &[f64]| {
+            let cones: Vec<FrictionCone> = e
+                .iter()
+                .zip(s)
+                .map(|(c, &s)| {
+                    let (a, b) = (c.start(), c.end());
+                    let t = [b.x - a.x, b.y - a.y];
+                    let k = Contact::new([a.x + s * t[0], a.y + s * t[1]], [-t[1], t[0]]).unwrap();
+                    FrictionCone::new(k, Friction::new(mu).unwrap())
+                })
+                .collect();
+            is_force_closure_cones(&cones)
+        };
+        let lengths: Vec<u128> = e
+            .iter()
+            .map(|c| {
+                let (a, b) = (c.start(), c.end());
+                ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)) as u128
+            })
+            .collect();
+        let points: Vec<Vec<u32>> = grid_points(&e, bits)
+            .into_iter()
+            .map(|(s, _)| s.iter().map(|&x| (x * scale) as u32).collect())
+            .filter(|m: &Vec<u32>| {
+                holds(&m.iter().map(|&m| f64::from(m) / scale).collect::<Vec<_>>())
+            })
+            .collect();
+        // The smallest width of [x, y] as (steps, edge); compare m |t_i| by m^2 |t_i|^2.
+        let square = |(m, i): (u32, usize)| u128::from(m).pow(2) * lengths[i];
+        let narrowest = |x: &[u32], y: &[u32]| {
+            (0..d)
+                .map(|i| (y[i] - x[i], i))
+                .min_by_key(|&w| square(w))
+                .unwrap()
+        };
+        let mut best: Option<u128> = None;
+        for x in &points {
+            for y in &points {
+                if x.iter().zip(y).all(|(a, b)| a <= b) {
+                    let w = square(narrowest(x, y));
+                    best = Some(best.map_or(w, |b| b.max(w)));
+                }
+            }
+        }
+        match (optimal_icr(&e, bits), best) {
+            (None, None) => empty += 1,
+            (Some(icr), Some(best)) => {
+                let m = |v: &[f64]| -> Vec<u32> { v.iter().map(|&x| (x * scale) as u32).collect() };
+                let (x, y) = (m(&icr.lower), m(&icr.upper));
+                assert!(
+                    points.contains(&x) && points.contains(&y),
+                    "{p:?} {edges:?}"
+                );
+                assert_eq!(
+                    square(narrowest(&x, &y)),
+                    best,
+                    "{p:?} {edges:?} mu {mu} bits {bits}"
+                );
+                compared += 1;
+            }
+            (found, best) => panic!("{found:?} against {best:?} on {p:?} {edges:?}"),
+        }
+    }
+    println!("compared {compared}, no grid point {empty}");
+    assert!(compared > 40, "{compared} {empty}");
 }
 
 /// Translating by a dyadic vector, quarter turns, scaling by 2 and relabelling the
 /// vertices change no sign of any predicate (the transforms are exact), so feasibility and
-/// the greedy regions come out identical; mirroring reverses the orientation, and the
-/// verdict on each tuple stays.
+/// the widest regions come out identical; mirroring reverses the orientation, and the
+/// verdict and the widest width on each tuple stay.
 #[test]
 fn exact_symmetries_give_the_same_regions() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
@@ -159,12 +306,7 @@ fn exact_symmetries_give_the_same_regions() {
         let outcome = |vertices: &[[f64; 2]], edges: &[usize]| {
             let p = Polygon::new(vertices).unwrap();
             let e = on(&p, edges, mu);
-            let f = feasibility(&e, bits);
-            let region = match &f {
-                Feasibility::Possible(seed) => Some(greedy_icr(&e, seed, bits).unwrap()),
-                _ => None,
-            };
-            (f, region)
+            (feasibility(&e), optimal_icr(&e, bits))
         };
         let base = outcome(&v, &edges);
         let map = |t: &dyn Fn([f64; 2]) -> [f64; 2]| v.iter().map(|&q| t(q)).collect::<Vec<_>>();
@@ -198,15 +340,15 @@ fn exact_symmetries_give_the_same_regions() {
         assert_eq!(outcome(&shifted, &relabelled), base);
         // Mirroring: the same tuple holds or not.
         let mirrored = map(&|[x, y]| [-x, y]);
-        let kind = |f: &Feasibility| match f {
-            Feasibility::Possible(_) => 0,
-            Feasibility::Impossible(_) => 1,
-            _ => 2,
-        };
-        let (fm, _) = outcome(&mirrored, &edges);
-        if kind(&base.0) != 2 && kind(&fm) != 2 {
-            assert_eq!(kind(&fm), kind(&base.0), "{v:?} {edges:?}");
-        }
+        let kind = |f: &Feasibility| matches!(f, Feasibility::Impossible(_));
+        let (fm, rm) = outcome(&mirrored, &edges);
+        assert_eq!(kind(&fm), kind(&base.0), "{v:?} {edges:?}");
+        // The widest width does not depend on which way the edges run.
+        assert_eq!(
+            rm.map(|r| r.width),
+            base.1.as_ref().map(|r| r.width),
+            "{v:?} {edges:?}"
+        );
         compared += 1;
     }
     assert_eq!(compared, 120);

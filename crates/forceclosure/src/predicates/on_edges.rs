@@ -14,6 +14,8 @@
 //! | [`force_dot_sign`] | `e_x . e_y` | 4 |
 //! | [`pair_certificate_sign`] | `(e_y . e_y) tau_x - (e_x . e_y) tau_y` | 8 |
 //! | [`triple_certificate_sign`] | `(e_y x e_z) tau_x + (e_z x e_x) tau_y + (e_x x e_y) tau_z` | 8 |
+//! | [`Circuit::sign_at`] | either of the two, times the circuit's orientation | 8 |
+//! | [`crossing_order_sign`] | `A_1(P_1) A_2(R_2) - A_1(R_1) A_2(P_2)` | 16 |
 //!
 //! The last two are the sums `A_C(s)` of `docs/planning-notes.md`, section 4, for the
 //! circuits of two antiparallel and of three positively spanning forces: with
@@ -100,6 +102,95 @@ fn triple_certificate<T: Ring>(x: EdgeForce<'_>, y: EdgeForce<'_>, z: EdgeForce<
         .mul(&moment::<T>(x))
         .add(&cross(&ez, &ex).mul(&moment::<T>(y)))
         .add(&cross(&ex, &ey).mul(&moment::<T>(z)))
+}
+
+/// A circuit of the cone-edge forces of a tuple of edge contacts (`docs/planning-notes.md`,
+/// section 4): a minimal set of forces with `sum lambda_k m_k = 0` for some `lambda > 0`.
+/// Forces are numbered `2c + side` ([`super::EdgeId`]). Its value at given parameters is
+/// `A(s) = sum lambda_k tau_k(s)`, affine and nondecreasing in every parameter; the
+/// weights depend on the force directions only, never on where the contacts sit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Circuit {
+    /// Two antiparallel forces: `lambda = (e_y . e_y, -(e_x . e_y))`.
+    Pair(usize, usize),
+    /// Three positively spanning forces: `lambda = orientation (e_y x e_z, e_z x e_x,
+    /// e_x x e_y)`, with `orientation` the common sign of the three crosses.
+    Triple(usize, usize, usize, Sign),
+}
+
+impl Circuit {
+    fn orientation(&self) -> Sign {
+        match *self {
+            Circuit::Pair(..) => Sign::Positive,
+            Circuit::Triple(.., o) => o,
+        }
+    }
+
+    /// Whether moving contact `finger` along its edge changes `A(s)`: whether one of the
+    /// circuit's forces is its.
+    pub fn moves(&self, finger: usize) -> bool {
+        match *self {
+            Circuit::Pair(x, y) => [x, y].iter().any(|&f| f / 2 == finger),
+            Circuit::Triple(x, y, z, _) => [x, y, z].iter().any(|&f| f / 2 == finger),
+        }
+    }
+
+    /// Sign of `A(s)` with the contacts where `contacts` puts them (degree 8): positive
+    /// rules the parameters out of the down-set `D`, negative out of the up-set `U`.
+    ///
+    /// # Panics
+    /// When a force index is not below `2 * contacts.len()`.
+    pub fn sign_at(&self, contacts: &[EdgeContact]) -> Sign {
+        exact_sign!(circuit_value(self, contacts)).times(self.orientation())
+    }
+}
+
+fn edge_force(contacts: &[EdgeContact], i: usize) -> EdgeForce<'_> {
+    let e = super::EdgeId::from_index(i);
+    EdgeForce {
+        contact: &contacts[e.contact()],
+        side: e.side(),
+    }
+}
+
+/// `A(s)` before its orientation.
+fn circuit_value<T: Ring>(c: &Circuit, contacts: &[EdgeContact]) -> T {
+    let f = |i| edge_force(contacts, i);
+    match *c {
+        Circuit::Pair(x, y) => pair_certificate(f(x), f(y)),
+        Circuit::Triple(x, y, z, _) => triple_certificate(f(x), f(y), f(z)),
+    }
+}
+
+fn crossing_order<T: Ring>(
+    first: &Circuit,
+    [p1, r1]: [&[EdgeContact]; 2],
+    second: &Circuit,
+    [p2, r2]: [&[EdgeContact]; 2],
+) -> T {
+    circuit_value::<T>(first, p1)
+        .mul(&circuit_value(second, r2))
+        .sub(&circuit_value::<T>(first, r1).mul(&circuit_value(second, p2)))
+}
+
+/// For two circuits, each along a segment of grasps on the same edges (`first` from `P1`
+/// to `R1`, `second` from `P2` to `R2`, both segments moving the same parameter by the
+/// same amount), the sign of `A_1(P1) A_2(R2) - A_1(R1) A_2(P2)` (degree 16, orientations
+/// included). Both values are affine along the segments; when both change sign on them
+/// (`A(P) <= 0 < A(R)` or `A(P) < 0 <= A(R)`), the first crosses zero strictly before the
+/// second exactly when this is positive.
+///
+/// # Panics
+/// When a force index is not below twice the length of the grasps.
+pub fn crossing_order_sign(
+    first: &Circuit,
+    along_first: [&[EdgeContact]; 2],
+    second: &Circuit,
+    along_second: [&[EdgeContact]; 2],
+) -> Sign {
+    exact_sign!(crossing_order(first, along_first, second, along_second))
+        .times(first.orientation())
+        .times(second.orientation())
 }
 
 /// Sign of `e_x x e_y` for two cone edges of edge contacts (degree 4).

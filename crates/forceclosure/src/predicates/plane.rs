@@ -6,6 +6,7 @@
 //! |---|---|---|
 //! | [`orientation`] | `(b - a) x (c - a)` | 2 |
 //! | [`doubled_area_sign`] | `sum_i v_i x v_{i+1}` | 2 |
+//! | [`scaled_length_order`] | `m^2 abs(b - a)^2 - n^2 abs(d - c)^2` | 2 |
 
 use super::signs::exact_sign;
 use super::vocabulary::{Ring, Sign};
@@ -28,6 +29,53 @@ fn doubled_area<T: Ring>(v: &[Point]) -> T {
                 .sub(&T::leaf(p.y).mul(&T::leaf(q.x))),
         )
     })
+}
+
+fn scaled_length_difference<T: Ring>(m: f64, a: Point, b: Point, n: f64, c: Point, d: Point) -> T {
+    let square = |k: f64, p: Point, q: Point| {
+        let (x, y) = (
+            T::leaf(q.x).sub(&T::leaf(p.x)),
+            T::leaf(q.y).sub(&T::leaf(p.y)),
+        );
+        let k = T::leaf(k);
+        k.mul(&k).mul(&x.mul(&x).add(&y.mul(&y)))
+    };
+    square(m, a, b).sub(&square(n, c, d))
+}
+
+/// How `m |b - a|` compares with `n |d - c|`, exactly, for nonnegative integers `m`, `n`
+/// below `2^53` (the sign of `m^2 |b - a|^2 - n^2 |d - c|^2`, degree 2 in the points):
+/// grid widths along two edges of a polygon, compared as lengths.
+///
+/// ```
+/// use forceclosure::{predicates::plane::scaled_length_order, Point};
+/// use std::cmp::Ordering;
+/// let o = Point::new(0.0, 0.0);
+/// // 5 |(3, 4)| = 25 = 25 |(1, 0)|, and 0.1 + 0.2 is not 0.3.
+/// assert_eq!(scaled_length_order(5, o, Point::new(3.0, 4.0), 25, o, Point::new(1.0, 0.0)), Ordering::Equal);
+/// assert_eq!(scaled_length_order(1, o, Point::new(0.1 + 0.2, 0.0), 1, o, Point::new(0.3, 0.0)), Ordering::Greater);
+/// ```
+///
+/// # Panics
+/// When `m` or `n` is not below `2^53`.
+pub fn scaled_length_order(
+    m: u64,
+    a: Point,
+    b: Point,
+    n: u64,
+    c: Point,
+    d: Point,
+) -> std::cmp::Ordering {
+    assert!(
+        m < 1 << 53 && n < 1 << 53,
+        "scaled_length_order: {m} or {n} too large"
+    );
+    let (m, n) = (m as f64, n as f64);
+    match exact_sign!(scaled_length_difference(m, a, b, n, c, d)) {
+        Sign::Negative => std::cmp::Ordering::Less,
+        Sign::Zero => std::cmp::Ordering::Equal,
+        Sign::Positive => std::cmp::Ordering::Greater,
+    }
 }
 
 /// Sign of `(b - a) x (c - a)`: positive when `a`, `b`, `c` turn counter-clockwise
@@ -77,6 +125,12 @@ mod tests {
                 "{v:?}"
             );
             seen[exact as usize] += 1;
+            let (m, n) = (round as f64 % 7.0, (round / 7) as f64 % 5.0);
+            assert_eq!(
+                scaled_length_order(m as u64, v[0], v[1], n as u64, v[2], v[3]) as i8,
+                scaled_length_difference::<Dyadic>(m, v[0], v[1], n, v[2], v[3]).sign() as i8 - 1,
+                "{v:?}"
+            );
         }
         assert!(seen.iter().all(|&n| n > 150), "{seen:?}");
     }

@@ -1,7 +1,8 @@
 //! Grasp synthesis on polygons, exact: which contact positions along given edges hold.
-//! (The planner's first part: the exact test for contacts on edges and the certificate
-//! for boxes of edge parameters. The search for the largest certified boxes, the command
-//! and the pictures are still to come; see `docs/planning-notes.md`.)
+//! The exact test for contacts on edges, the certificate for boxes of edge parameters,
+//! whether a tuple of edges holds any grasp ([`feasibility`], with a proof when none
+//! does), the widest certified box on a grid ([`optimal_icr`]) or one grown around a seed
+//! ([`greedy_icr`]), and exact pavings ([`pave`]); see `docs/planning-notes.md`.
 //!
 //! # The structure (`docs/planning-notes.md`, sections 1 to 4)
 //!
@@ -38,18 +39,17 @@
 
 mod polygon;
 mod region;
+mod search;
+mod tuple;
 
 pub use polygon::{Polygon, PolygonError};
 pub use region::{
-    classify_box, feasibility, greedy_icr, pave, BoxClass, Feasibility, Icr, IcrError,
+    classify_box, feasibility, greedy_icr, optimal_icr, pave, BoxClass, Feasibility, Icr, IcrError,
     Impossibility,
 };
 
 use crate::edge_contact::EdgeContact;
-use crate::predicates::on_edges::{
-    force_cross_sign, force_dot_sign, pair_certificate_sign, triple_certificate_sign, EdgeForce,
-};
-use crate::predicates::{EdgeId, Sign};
+use tuple::{EdgeTuple, Standing};
 
 /// Whether contacts on polygon edges are force closure, exactly: the force directions
 /// positively span the plane, some circuit certifies `A(s) > 0` and some `A(s) < 0` (see
@@ -68,98 +68,7 @@ use crate::predicates::{EdgeId, Sign};
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn is_force_closure_on_edges(contacts: &[EdgeContact]) -> bool {
-    classify(contacts, true) == Standing::ForceClosure
-}
-
-/// Where a grasp on edges stands (module docs): the forces do not span the plane, or the
-/// parameters lie in `D`, or in `U` (both possible at once), or the grasp is force closure.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Standing {
-    NotSpanning,
-    /// `in_d`: no circuit has `A > 0`; `in_u`: none has `A < 0`.
-    Stuck {
-        in_d: bool,
-        in_u: bool,
-    },
-    ForceClosure,
-}
-
-/// The [`Standing`] of a grasp; with `stop_early` the search for circuits ends as soon as
-/// both signs are found (enough for the verdict, not for `Stuck`'s two flags).
-pub(crate) fn classify(contacts: &[EdgeContact], stop_early: bool) -> Standing {
-    let n = 2 * contacts.len();
-    let force = |i: usize| {
-        let e = EdgeId::from_index(i);
-        EdgeForce {
-            contact: &contacts[e.contact()],
-            side: e.side(),
-        }
-    };
-    // Signs of e_i x e_j, each decided once.
-    let mut cross = vec![Sign::Zero; n * n];
-    for i in 0..n {
-        for j in i + 1..n {
-            let s = force_cross_sign(force(i), force(j));
-            cross[i * n + j] = s;
-            cross[j * n + i] = s.flip();
-        }
-    }
-    let c = |i: usize, j: usize| cross[i * n + j];
-    // The forces positively span the plane iff no closed half-plane holds them all: the
-    // line along each force has forces strictly on both sides.
-    let spans = (0..n).all(|i| {
-        let side = |s| (0..n).any(|j| c(i, j) == s);
-        side(Sign::Positive) && side(Sign::Negative)
-    });
-    if !spans {
-        return Standing::NotSpanning;
-    }
-    let (mut above, mut below) = (false, false);
-    let mut record = |s: Sign| {
-        above |= s == Sign::Positive;
-        below |= s == Sign::Negative;
-        stop_early && above && below
-    };
-    'search: {
-        for i in 0..n {
-            for j in i + 1..n {
-                if c(i, j) == Sign::Zero
-                    && force_dot_sign(force(i), force(j)) == Sign::Negative
-                    && record(pair_certificate_sign(force(i), force(j)))
-                {
-                    break 'search;
-                }
-            }
-        }
-        for i in 0..n {
-            for j in i + 1..n {
-                for k in j + 1..n {
-                    // lambda = (e_j x e_k, e_k x e_i, e_i x e_j), all of one strict sign.
-                    let signs = [c(j, k), c(k, i), c(i, j)];
-                    let orientation = if signs == [Sign::Positive; 3] {
-                        Sign::Positive
-                    } else if signs == [Sign::Negative; 3] {
-                        Sign::Negative
-                    } else {
-                        continue;
-                    };
-                    let a =
-                        triple_certificate_sign(force(i), force(j), force(k)).times(orientation);
-                    if record(a) {
-                        break 'search;
-                    }
-                }
-            }
-        }
-    }
-    if above && below {
-        Standing::ForceClosure
-    } else {
-        Standing::Stuck {
-            in_d: !above,
-            in_u: !below,
-        }
-    }
+    EdgeTuple::new(contacts).standing_of(contacts) == Standing::ForceClosure
 }
 
 /// Why a box of edge parameters could not be tested.
@@ -222,7 +131,6 @@ pub fn box_is_force_closure(
             return Err(BoxError::Bounds { contact: i + 1 });
         }
     }
-    let corner =
-        |s: &[f64]| -> Vec<EdgeContact> { contacts.iter().zip(s).map(|(c, &s)| c.at(s)).collect() };
-    Ok(is_force_closure_on_edges(&corner(lower)) && is_force_closure_on_edges(&corner(upper)))
+    let tuple = EdgeTuple::new(contacts);
+    Ok(tuple.holds(lower) && tuple.holds(upper))
 }

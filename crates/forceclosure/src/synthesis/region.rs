@@ -1,21 +1,27 @@
 //! Regions of edge parameters for one tuple of edges: whether any grasp on them holds
-//! (with an exact proof when none does), and independent contact regions grown greedily
-//! on the grid of parameters `m / 2^k`, strictly inside the edges.
+//! (exactly, with a proof when none does), and independent contact regions on the grid of
+//! parameters `m / 2^k`, strictly inside the edges: the widest, and one grown greedily
+//! around a seed.
 
-use super::{classify, Standing};
+use super::search::Grid;
+use super::tuple::{EdgeTuple, Standing};
 use crate::edge_contact::EdgeContact;
+use crate::predicates::on_edges::crossing_order_sign;
+use crate::predicates::Sign;
 
 /// Whether a tuple of edges carries a force-closure grasp.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Feasibility {
-    /// This grasp is force closure: its parameters, on the grid.
+    /// This grasp is force closure: its parameters, strictly inside the edges unless the
+    /// region is too thin there for `f64` (then on the boundary of `[0, 1]^d`).
     Possible(Vec<f64>),
     /// No grasp on these edges, at any parameters in `[0, 1]`, is force closure.
     Impossible(Impossibility),
-    /// The grid points searched hold no force-closure grasp, and no proof says there is
-    /// none between them.
-    NotFound,
+    /// Force-closure grasps exist (the exact order of two circuits' zeros on an edge of
+    /// the parameter box proves it), but they lie strictly between two adjacent `f64`
+    /// parameters there, so none can be written down.
+    PossibleBetweenFloats,
 }
 
 /// Why no grasp on a tuple of edges is force closure: each is an exact proof.
@@ -30,6 +36,11 @@ pub enum Impossibility {
     EveryGraspTurnsOneWay,
     /// The parameters `(0, ..., 0)` lie in the up-set `U`, so every parameter vector does.
     EveryGraspTurnsTheOtherWay,
+    /// `D` and `U` together cover the parameter box, though neither does alone: on every
+    /// edge of the box `[0, 1]^d` the last parameter in `D` comes at or after the first in
+    /// `U` (module docs of [`super`]; `docs/planning-notes.md`, section 5). Frictionless
+    /// fingers on three sides of a triangle, for one.
+    EveryGraspTurnsOneWayOrTheOther,
 }
 
 /// An independent contact region: every grasp with parameters in `[lower, upper]` is force
@@ -45,74 +56,162 @@ pub struct Icr {
     pub width: f64,
 }
 
-/// At most this many grid points are tried when looking for a force-closure grasp.
-const SEARCH_POINTS: usize = 4096;
-
 /// Whether some grasp on the edges of `edges` (their parameters are ignored) is force
-/// closure: first the exact proofs that none is (module docs of [`super`]: the forces do
-/// not span, the top corner is in `D`, the bottom corner in `U`), then grid points
-/// `m / 2^level`, strictly inside the edges, level by level up to `bits`, at most 4,096 of
-/// them.
+/// closure, decided exactly for any number of fingers and any friction:
+///
+/// * the forces do not span the plane, or the top corner `(1, ..)` is in `D`, or the
+///   bottom corner in `U`: impossible, each its own proof;
+/// * else the force-closure set, open, meets the parameter box iff it meets one of the
+///   box's edges (the image of the box under two circuit values is a zonogon, whose
+///   boundary comes from the box's edges). Along an edge of the box every circuit value
+///   is affine and nondecreasing, so `D` is an initial stretch `[0, t_D]` and `U` a final
+///   one `[t_U, 1]`: with `t_D` the first zero of the circuits positive at the edge's top
+///   and `t_U` the last zero of those negative at its bottom, the edge holds force-closure
+///   grasps iff `t_D < t_U`, the exact order of two zeros
+///   ([`crate::predicates::on_edges::crossing_order_sign`], degree 16). No edge of the box
+///   does: impossible, [`Impossibility::EveryGraspTurnsOneWayOrTheOther`].
+///
+/// A force-closure grasp found is moved inside the box (the set is open) and returned.
 ///
 /// ```
 /// use forceclosure::synthesis::{feasibility, Feasibility, Impossibility, Polygon};
 /// use forceclosure::Friction;
-/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
-/// let f = Friction::new(0.3)?;
-/// let on = |edges: &[usize]| -> Vec<_> { edges.iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect() };
-/// assert!(matches!(feasibility(&on(&[0, 1, 2]), 8), Feasibility::Possible(_)));
+/// let triangle = Polygon::new(&[[0.0, 0.0], [4.0, 0.0], [0.0, 3.0]])?;
+/// let on = |mu: f64, edges: &[usize]| -> Vec<_> {
+///     edges.iter().map(|&e| triangle.edge_contact(e, 0.5, Friction::new(mu).unwrap()).unwrap()).collect()
+/// };
+/// assert!(matches!(feasibility(&on(0.3, &[0, 1, 2])), Feasibility::Possible(_)));
 /// // Two fingers on one side push the same way.
-/// assert_eq!(feasibility(&on(&[0, 0]), 8), Feasibility::Impossible(Impossibility::ForcesDoNotSpan));
+/// assert_eq!(feasibility(&on(0.3, &[0, 0])), Feasibility::Impossible(Impossibility::ForcesDoNotSpan));
+/// // Three frictionless fingers give three wrenches: never enough.
+/// assert_eq!(
+///     feasibility(&on(0.0, &[0, 1, 2])),
+///     Feasibility::Impossible(Impossibility::EveryGraspTurnsOneWayOrTheOther)
+/// );
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn feasibility(edges: &[EdgeContact], bits: u32) -> Feasibility {
-    let at = |s: f64| -> Vec<EdgeContact> { edges.iter().map(|c| c.at(s)).collect() };
-    match classify(&at(1.0), false) {
-        Standing::NotSpanning => return Feasibility::Impossible(Impossibility::ForcesDoNotSpan),
-        Standing::Stuck { in_d: true, .. } => {
-            return Feasibility::Impossible(Impossibility::EveryGraspTurnsOneWay)
-        }
-        _ => {}
+pub fn feasibility(edges: &[EdgeContact]) -> Feasibility {
+    let tuple = EdgeTuple::new(edges);
+    let d = edges.len();
+    if !tuple.spans() {
+        return Feasibility::Impossible(Impossibility::ForcesDoNotSpan);
     }
-    if let Standing::Stuck { in_u: true, .. } = classify(&at(0.0), false) {
+    if !tuple.escapes(&tuple.at(&vec![1.0; d]), Sign::Positive) {
+        return Feasibility::Impossible(Impossibility::EveryGraspTurnsOneWay);
+    }
+    if !tuple.escapes(&tuple.at(&vec![0.0; d]), Sign::Negative) {
         return Feasibility::Impossible(Impossibility::EveryGraspTurnsTheOtherWay);
     }
-    let d = edges.len();
-    let mut tried = 0;
-    for level in 1..=bits.min(52) {
-        let steps = (1u64 << level) - 1;
-        // Only the points new at this level (some coordinate odd), while the budget lasts.
-        let count = steps.checked_pow(d as u32).unwrap_or(u64::MAX);
-        if count > SEARCH_POINTS as u64 {
-            break;
+    let centre = vec![0.5; d];
+    if tuple.holds(&centre) {
+        return Feasibility::Possible(centre);
+    }
+    let vertex = |mask: usize| -> Vec<f64> { (0..d).map(|i| (mask >> i & 1) as f64).collect() };
+    let grasps: Vec<Vec<EdgeContact>> = (0..1usize << d).map(|v| tuple.at(&vertex(v))).collect();
+    let signs: Vec<Vec<Sign>> = grasps
+        .iter()
+        .map(|g| tuple.circuits().iter().map(|c| c.sign_at(g)).collect())
+        .collect();
+    for (v, signs) in signs.iter().enumerate() {
+        if signs.contains(&Sign::Positive) && signs.contains(&Sign::Negative) {
+            return inside(&tuple, vertex(v));
         }
-        for index in 0..count {
-            let mut rest = index;
-            let m: Vec<u64> = (0..d)
-                .map(|_| {
-                    let m = rest % steps + 1;
-                    rest /= steps;
-                    m
-                })
-                .collect();
-            if level > 1 && m.iter().all(|&m| m % 2 == 0) {
-                continue;
-            }
-            tried += 1;
-            if tried > SEARCH_POINTS {
-                return Feasibility::NotFound;
-            }
-            let s: Vec<f64> = m
-                .iter()
-                .map(|&m| m as f64 / (1u64 << level) as f64)
-                .collect();
-            let grasp: Vec<EdgeContact> = edges.iter().zip(&s).map(|(c, &s)| c.at(s)).collect();
-            if classify(&grasp, true) == Standing::ForceClosure {
-                return Feasibility::Possible(s);
+    }
+    // No vertex holds, so on each edge of the box the circuits positive at its top are not
+    // positive at its bottom, and those negative at its bottom not negative at its top:
+    // every one of them crosses zero along the edge.
+    let circuits = tuple.circuits();
+    for i in 0..d {
+        for low in (0..1usize << d).filter(|v| v >> i & 1 == 0) {
+            let high = low | 1 << i;
+            let (p, r) = (&grasps[low], &grasps[high]);
+            let earlier = |a: usize, b: usize| {
+                crossing_order_sign(&circuits[a], [p, r], &circuits[b], [p, r]) == Sign::Positive
+            };
+            let rising = (0..circuits.len()).filter(|&c| signs[high][c] == Sign::Positive);
+            let first = rising.reduce(|best, c| if earlier(c, best) { c } else { best });
+            let falling = (0..circuits.len()).filter(|&c| signs[low][c] == Sign::Negative);
+            let last = falling.reduce(|best, c| if earlier(best, c) { c } else { best });
+            if let (Some(first), Some(last)) = (first, last) {
+                if earlier(first, last) {
+                    return along(&tuple, &vertex(low), i);
+                }
             }
         }
     }
-    Feasibility::NotFound
+    Feasibility::Impossible(Impossibility::EveryGraspTurnsOneWayOrTheOther)
+}
+
+/// A force-closure grasp on the box edge from `low` along parameter `i`, known to hold
+/// one: bisection, since `D` is an initial stretch of the edge and `U` a final one.
+fn along(tuple: &EdgeTuple<'_>, low: &[f64], i: usize) -> Feasibility {
+    let (mut below, mut above) = (0.0f64, 1.0f64);
+    let mut s = low.to_vec();
+    loop {
+        let mid = below + (above - below) / 2.0;
+        if mid <= below || mid >= above {
+            return Feasibility::PossibleBetweenFloats;
+        }
+        s[i] = mid;
+        match tuple.standing(&s) {
+            Standing::ForceClosure => return inside(tuple, s),
+            Standing::Stuck { in_d: true, .. } => below = mid,
+            _ => above = mid,
+        }
+    }
+}
+
+/// The force-closure grasp `s` moved toward the centre of the box, as far as still holds
+/// within 52 halvings, so that every parameter is strictly inside its edge (`s` itself if
+/// none of the moved points is).
+fn inside(tuple: &EdgeTuple<'_>, s: Vec<f64>) -> Feasibility {
+    for k in 1..=52 {
+        let scale = 0.5f64.powi(k);
+        let moved: Vec<f64> = s.iter().map(|&x| x + (0.5 - x) * scale).collect();
+        if moved.iter().all(|&x| 0.0 < x && x < 1.0) && tuple.holds(&moved) {
+            return Feasibility::Possible(moved);
+        }
+    }
+    Feasibility::Possible(s)
+}
+
+/// The independent contact region on the grid `m / 2^bits` (`1 <= m < 2^bits`: strictly
+/// inside the edges) whose smallest width, measured as length along its edge, is largest:
+/// optimal on that grid, compared exactly. `None` when no grid point is force closure
+/// (on spanning edges: when the force-closure region, if any, misses the grid).
+///
+/// The search ([`feasibility`]'s structure, on the grid): a box is certified by its two
+/// corners, its lower corner outside `D` and its upper one outside `U`; a greedy box
+/// gives a first width, and each round looks, by an exact branch and bound over lower
+/// corners, for a certified box strictly wider along every edge, until the round that
+/// finds none proves the last optimal. `bits` is capped at 52.
+///
+/// ```
+/// use forceclosure::synthesis::{optimal_icr, box_is_force_closure, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let f = Friction::new(0.3)?;
+/// let pinch: Vec<_> = [0, 2].iter().map(|&e| square.edge_contact(e, 0.5, f).unwrap()).collect();
+/// let icr = optimal_icr(&pinch, 6).expect("the pinch holds");
+/// assert_eq!(box_is_force_closure(&pinch, &icr.lower, &icr.upper), Ok(true));
+/// // Opposite sides of a square 2 wide: the pinch holds while the fingers' abscissas
+/// // differ by less than 2 mu = 0.6 (the line between them inside both cones), so the
+/// // two stretches add up to less than 0.6: 19 steps of 2/64 each.
+/// assert_eq!(icr.width, 19.0 * 2.0 / 64.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn optimal_icr(edges: &[EdgeContact], bits: u32) -> Option<Icr> {
+    let tuple = EdgeTuple::new(edges);
+    if !tuple.spans() {
+        return None;
+    }
+    let mut grid = Grid::new(&tuple, bits);
+    let (lower, upper) = grid.widest()?;
+    Some(Icr {
+        width: grid.width(&lower, &upper),
+        lower: grid.parameters(&lower),
+        upper: grid.parameters(&upper),
+    })
 }
 
 /// Why no region could be grown.
@@ -145,7 +244,7 @@ pub enum IcrError {
 /// down if the lower corner stays force closure, else up if the upper one does (by steps
 /// that double while they succeed), until no finger's can grow by one grid step. Every box on the way is certified by its two corners
 /// (module docs of [`super`]), and the result is maximal: moving any face outward by one
-/// step loses the certificate. (Not the widest region on the grid: a greedy search.)
+/// step loses the certificate. (Not the widest region on the grid: [`optimal_icr`] finds that.)
 ///
 /// # Errors
 /// [`IcrError`] for a seed of the wrong length, off the grid, or not force closure.
@@ -168,88 +267,33 @@ pub fn greedy_icr(edges: &[EdgeContact], seed: &[f64], bits: u32) -> Result<Icr,
             edges: edges.len(),
         });
     }
-    let bits = bits.min(52);
+    let tuple = EdgeTuple::new(edges);
+    let bits = bits.clamp(1, 52);
     let scale = (1u64 << bits) as f64;
     let top = (1u64 << bits) - 1;
-    let mut lower = Vec::with_capacity(seed.len());
+    let mut m = Vec::with_capacity(seed.len());
     for (i, &s) in seed.iter().enumerate() {
-        let m = s * scale;
-        if !(m.fract() == 0.0 && m >= 1.0 && m <= top as f64) {
+        let k = s * scale;
+        if !(k.fract() == 0.0 && k >= 1.0 && k <= top as f64) {
             return Err(IcrError::OffGrid {
                 finger: i + 1,
                 bits,
             });
         }
-        lower.push(m as u64);
+        m.push(k as u64);
     }
-    let mut upper = lower.clone();
-    let holds = |m: &[u64]| {
-        let grasp: Vec<EdgeContact> = edges
-            .iter()
-            .zip(m)
-            .map(|(c, &m)| c.at(m as f64 / scale))
-            .collect();
-        classify(&grasp, true) == Standing::ForceClosure
-    };
-    if !holds(&lower) {
+    if !tuple.spans() {
         return Err(IcrError::NotForceClosure);
     }
-    let lengths: Vec<f64> = edges
-        .iter()
-        .map(|c| {
-            let (a, b) = (c.start(), c.end());
-            (b.x - a.x).hypot(b.y - a.y)
-        })
-        .collect();
-    let width =
-        |lower: &[u64], upper: &[u64], i: usize| (upper[i] - lower[i]) as f64 / scale * lengths[i];
-    let mut stuck = vec![false; edges.len()];
-    // The narrowest finger that can still grow (ties: the first).
-    let narrowest = |lower: &[u64], upper: &[u64], stuck: &[bool]| {
-        (0..edges.len())
-            .filter(|&i| !stuck[i])
-            .min_by(|&a, &b| width(lower, upper, a).total_cmp(&width(lower, upper, b)))
-    };
-    // Each face moves by a step that doubles after a success and halves after a failure
-    // (a gallop: a few exact tests for a long stretch); a finger is stuck once a single
-    // step fails on both faces, so the result is maximal face by face.
-    let mut step = vec![[1u64; 2]; edges.len()];
-    while let Some(i) = narrowest(&lower, &upper, &stuck) {
-        let down = step[i][0].min(lower[i] - 1);
-        if down > 0 {
-            lower[i] -= down;
-            if holds(&lower) {
-                step[i][0] = down * 2;
-                continue;
-            }
-            lower[i] += down;
-            if down > 1 {
-                step[i][0] = down / 2;
-                continue;
-            }
-        }
-        let up = step[i][1].min(top - upper[i]);
-        if up > 0 {
-            upper[i] += up;
-            if holds(&upper) {
-                step[i][1] = up * 2;
-                continue;
-            }
-            upper[i] -= up;
-            if up > 1 {
-                step[i][1] = up / 2;
-                continue;
-            }
-        }
-        stuck[i] = true;
+    let mut grid = Grid::new(&tuple, bits);
+    if !grid.holds(&m) {
+        return Err(IcrError::NotForceClosure);
     }
-    let smallest = (0..edges.len())
-        .map(|i| width(&lower, &upper, i))
-        .fold(f64::INFINITY, f64::min);
+    let (lower, upper) = grid.grow(m.clone(), m);
     Ok(Icr {
-        lower: lower.iter().map(|&m| m as f64 / scale).collect(),
-        upper: upper.iter().map(|&m| m as f64 / scale).collect(),
-        width: smallest,
+        width: grid.width(&lower, &upper),
+        lower: grid.parameters(&lower),
+        upper: grid.parameters(&upper),
     })
 }
 
@@ -294,10 +338,12 @@ pub enum BoxClass {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn classify_box(edges: &[EdgeContact], lower: &[f64], upper: &[f64]) -> BoxClass {
-    assert!(lower.len() == edges.len() && upper.len() == edges.len());
-    let at =
-        |s: &[f64]| -> Vec<EdgeContact> { edges.iter().zip(s).map(|(c, &s)| c.at(s)).collect() };
-    let (low, high) = (classify(&at(lower), false), classify(&at(upper), false));
+    classify_box_of(&EdgeTuple::new(edges), lower, upper)
+}
+
+fn classify_box_of(tuple: &EdgeTuple<'_>, lower: &[f64], upper: &[f64]) -> BoxClass {
+    assert!(lower.len() == tuple.len() && upper.len() == tuple.len());
+    let (low, high) = (tuple.standing(lower), tuple.standing(upper));
     if low == Standing::NotSpanning {
         return BoxClass::NoForceClosure(Impossibility::ForcesDoNotSpan);
     }
@@ -315,7 +361,7 @@ pub fn classify_box(edges: &[EdgeContact], lower: &[f64], upper: &[f64]) -> BoxC
         .zip(upper)
         .map(|(l, u)| (l + u) / 2.0)
         .collect();
-    let mid = classify(&at(&centre), true);
+    let mid = tuple.standing(&centre);
     let samples = [(lower, low), (upper, high), (centre.as_slice(), mid)];
     let holds = samples.iter().find(|(_, s)| *s == Standing::ForceClosure);
     let fails = samples.iter().find(|(_, s)| *s != Standing::ForceClosure);
@@ -348,10 +394,11 @@ pub fn classify_box(edges: &[EdgeContact], lower: &[f64], upper: &[f64]) -> BoxC
 /// ```
 pub fn pave(edges: &[EdgeContact], depth: u32) -> Vec<(Vec<f64>, Vec<f64>, BoxClass)> {
     let d = edges.len();
+    let tuple = EdgeTuple::new(edges);
     let mut out = Vec::new();
     let mut stack = vec![(vec![0.0; d], vec![1.0; d], 0u32)];
     while let Some((lower, upper, level)) = stack.pop() {
-        let class = classify_box(edges, &lower, &upper);
+        let class = classify_box_of(&tuple, &lower, &upper);
         let settled = matches!(
             class,
             BoxClass::AllForceClosure | BoxClass::NoForceClosure(_)
