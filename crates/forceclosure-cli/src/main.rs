@@ -38,7 +38,7 @@ enum Command {
     /// Write seeded random grasps (the public data set's `random` distribution) as CSV.
     Sample(SampleArgs),
     /// For tuples of a polygon's edges: whether a force-closure grasp exists there
-    /// (exact), and an independent contact region grown around one.
+    /// (exact), and the widest independent contact region on the grid.
     Plan(PlanArgs),
 }
 
@@ -46,9 +46,9 @@ enum Command {
 struct PlanArgs {
     /// The polygon: JSON {"vertices": [[x, y], ...]}, either orientation, simple.
     polygon: String,
-    /// Friction coefficient of every finger.
-    #[arg(long)]
-    mu: f64,
+    /// Friction coefficient of every finger, or one per finger, comma-separated.
+    #[arg(long, value_name = "MU[,MU..]", allow_hyphen_values = true)]
+    mu: String,
     /// Fingers per grasp (every tuple of this many edges, repetition allowed).
     #[arg(long, default_value_t = 3)]
     fingers: usize,
@@ -74,6 +74,10 @@ struct PlanArgs {
     /// Levels of halving for --heatmap: cells down to 2^-DEPTH a side.
     #[arg(long, default_value_t = 7, value_parser = clap::value_parser!(u32).range(1..=10))]
     depth: u32,
+    /// Write the rows widest region first (after every tuple is decided) instead of in
+    /// tuple order as they are decided.
+    #[arg(long)]
+    rank: bool,
 }
 
 #[derive(Args)]
@@ -388,7 +392,17 @@ fn plan_command(a: PlanArgs) -> Result<()> {
     let text = std::fs::read_to_string(&a.polygon)
         .with_context(|| format!("cannot read {}", a.polygon))?;
     let polygon = plan::read_polygon(&text, &a.polygon)?;
-    let friction = forceclosure::Friction::new(a.mu).map_err(|e| anyhow!("--mu: {e}"))?;
+    let friction: Vec<forceclosure::Friction> =
+        a.mu.split(',')
+            .map(|m| {
+                let value: f64 = m
+                    .trim()
+                    .parse()
+                    .map_err(|_| anyhow!("--mu: {m:?} is not a number"))?;
+                forceclosure::Friction::new(value).map_err(|e| anyhow!("--mu: {e}"))
+            })
+            .collect::<Result<_>>()?;
+    let mus: Vec<f64> = friction.iter().map(|f| f.mu()).collect();
     let only = match a.edges.as_deref() {
         None => None,
         Some(list) => {
@@ -423,12 +437,18 @@ fn plan_command(a: PlanArgs) -> Result<()> {
         );
     }
     let fingers = only.as_ref().map_or(a.fingers, Vec::len);
+    if friction.len() != 1 && friction.len() != fingers {
+        bail!(
+            "--mu: give one friction coefficient or one per finger ({fingers}), got {}",
+            friction.len()
+        );
+    }
     if let Some(path) = &a.heatmap {
         let Some([i, j]) = only.as_deref().and_then(|e| <[usize; 2]>::try_from(e).ok()) else {
             bail!("--heatmap draws two fingers: give --edges I,J");
         };
-        let contacts = [i, j]
-            .map(|e| polygon.edge_contact(e, 0.5, friction))
+        let contacts = [(0, i), (1, j)]
+            .map(|(k, e)| polygon.edge_contact(e, 0.5, friction[k.min(friction.len() - 1)]))
             .into_iter()
             .collect::<Result<Vec<_>, _>>()?;
         let cells = forceclosure::synthesis::pave(&contacts, a.depth);
@@ -452,7 +472,7 @@ fn plan_command(a: PlanArgs) -> Result<()> {
                 (l, u, c)
             })
             .collect();
-        let doc = plot::heatmap_figure([i, j], a.mu, &cells);
+        let doc = plot::heatmap_figure([i, j], &mus, &cells);
         svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
     }
     let started = std::time::Instant::now();
@@ -462,17 +482,23 @@ fn plan_command(a: PlanArgs) -> Result<()> {
             Box::new(File::create(path).with_context(|| format!("cannot create {path}"))?)
         }
     };
+    let order = if a.rank {
+        plan::Order::Widest
+    } else {
+        plan::Order::Tuples
+    };
     let plan::Outcome { counts, widest } = plan::run(
         &polygon,
-        friction,
+        &friction,
         fingers,
         a.bits,
         only,
         a.format,
+        order,
         BufWriter::new(out),
     )?;
     if let (Some(path), Some(widest)) = (&a.svg, &widest) {
-        let doc = plot::plan_figure(&polygon, widest, a.mu);
+        let doc = plot::plan_figure(&polygon, widest, &mus);
         svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
     }
     let _ = writeln!(

@@ -182,6 +182,48 @@ fn bad_polygons_and_flags_are_named() {
     let (code, _, err) = plan(&[L_SHAPE, "--mu=-1"]);
     assert_eq!(code, Some(1));
     assert!(err.contains("--mu"), "{err}");
+    let (code, _, err) = plan(&[L_SHAPE, "--mu", "0.3,0.4", "--fingers", "3"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("one per finger (3), got 2"), "{err}");
+    let (code, _, err) = plan(&[L_SHAPE, "--mu", "0.3,x,0.2"]);
+    assert_eq!(code, Some(1));
+    assert!(err.contains("\"x\" is not a number"), "{err}");
+}
+
+/// `--rank` writes the same rows widest first; friction per finger equal to the shared
+/// value gives the same rows, and a different one is the library's answer for it.
+#[test]
+fn ranked_rows_and_friction_per_finger() {
+    let base = rows(&plan(&[L_SHAPE, "--mu", "0.3", "--bits", "5"]).1);
+    let ranked = rows(&plan(&[L_SHAPE, "--mu", "0.3", "--bits", "5", "--rank"]).1);
+    assert_eq!(ranked.len(), base.len());
+    let width = |r: &Value| r["width"].as_f64().unwrap_or(-1.0);
+    assert!(ranked.windows(2).all(|w| width(&w[0]) >= width(&w[1])));
+    for r in &ranked {
+        assert!(base.contains(r));
+    }
+    let same = rows(&plan(&[L_SHAPE, "--mu", "0.3,0.3,0.3", "--bits", "5"]).1);
+    assert_eq!(same, base);
+    let (code, out, err) = plan(&[
+        L_SHAPE,
+        "--mu",
+        "0.1,0.3,0.8",
+        "--edges",
+        "0,2,4",
+        "--bits",
+        "5",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let row = &rows(&out)[0];
+    let polygon = Polygon::new(&l_shape(false)).unwrap();
+    let frictions = [0.1, 0.3, 0.8].map(|m| Friction::new(m).unwrap());
+    let expected =
+        forceclosure::synthesis::plan_tuple(&polygon, &[0, 2, 4], &frictions, 5).unwrap();
+    assert_eq!(
+        row["width"].as_f64(),
+        expected.icr.as_ref().map(|r| r.width)
+    );
+    assert_eq!(floats(&row["icr"]["lower"]), expected.icr.unwrap().lower);
 }
 
 #[test]

@@ -402,3 +402,79 @@ fn pavings_are_exact_cell_by_cell() {
     }
     assert!(seen.iter().all(|&n| n > 20), "{seen:?}");
 }
+
+/// The planner on whole polygons: each witness holds on the edges as given (by
+/// `Polygon::edge_contact`, which flips clockwise edges), each region is certified there,
+/// a clockwise copy gives the same regions mirrored, friction per finger equal to the
+/// shared one changes nothing, the ranking is by width, and bad requests are errors.
+#[test]
+fn the_planner_speaks_in_the_edges_as_given() {
+    use forceclosure::synthesis::{plan_polygon, plan_tuple, PlanError};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+    let mut checked = 0;
+    for round in 0..30 {
+        let p = polygon(&mut rng);
+        let v: Vec<[f64; 2]> = p.vertices().iter().map(|q| [q.x, q.y]).collect();
+        let n = v.len();
+        let mu = [0.3, 0.7, 1.2][round % 3];
+        let f = Friction::new(mu).unwrap();
+        let d = 2 + round % 2;
+        let plans = plan_polygon(&p, d, &[f], 4).unwrap();
+        let widths: Vec<f64> = plans
+            .iter()
+            .map(|q| q.icr.as_ref().map_or(-1.0, |r| r.width))
+            .collect();
+        assert!(widths.windows(2).all(|w| w[0] >= w[1]), "{widths:?}");
+        // The reversed vertex list: edge e of the copy is edge n - 2 - e of the original,
+        // run backwards (vertex i of the copy is vertex n - 1 - i).
+        let mut reversed = v.clone();
+        reversed.reverse();
+        let q = Polygon::new(&reversed).unwrap();
+        for plan in plans.iter().take(12) {
+            let given = |poly: &Polygon, edges: &[usize], s: &[f64]| -> Vec<EdgeContact> {
+                edges
+                    .iter()
+                    .zip(s)
+                    .map(|(&e, &s)| poly.edge_contact(e, s, f).unwrap())
+                    .collect()
+            };
+            if let Feasibility::Possible(w) = &plan.feasibility {
+                assert!(is_force_closure_on_edges(&given(&p, &plan.edges, w)));
+            }
+            let same = plan_tuple(&p, &plan.edges, &vec![f; d], 4).unwrap();
+            assert_eq!(&same, plan);
+            let edges: Vec<usize> = plan.edges.iter().map(|&e| (2 * n - 2 - e) % n).collect();
+            let mirrored = plan_tuple(&q, &edges, &[f], 4).unwrap();
+            assert_eq!(
+                matches!(mirrored.feasibility, Feasibility::Impossible(_)),
+                matches!(plan.feasibility, Feasibility::Impossible(_))
+            );
+            match (&plan.icr, &mirrored.icr) {
+                (Some(a), Some(b)) => {
+                    assert_eq!(a.width, b.width);
+                    for (poly, edges, r) in [(&p, &plan.edges, a), (&q, &edges, b)] {
+                        assert!(is_force_closure_on_edges(&given(poly, edges, &r.lower)));
+                        assert!(is_force_closure_on_edges(&given(poly, edges, &r.upper)));
+                    }
+                    checked += 1;
+                }
+                (None, None) => {}
+                other => panic!("{other:?}"),
+            }
+        }
+        assert_eq!(
+            plan_tuple(&p, &[0, n], &[f], 4),
+            Err(PlanError::NoSuchEdge {
+                finger: 2,
+                edge: n,
+                edges: n
+            })
+        );
+        assert_eq!(
+            plan_tuple(&p, &[0, 1, 2], &[f, f], 4),
+            Err(PlanError::FrictionCount { fingers: 3, got: 2 })
+        );
+        assert_eq!(plan_tuple(&p, &[], &[f], 4), Err(PlanError::NoFingers));
+    }
+    assert!(checked > 30, "{checked}");
+}

@@ -3,8 +3,7 @@
 
 use super::draw::{dot, frame, line, polygon, text, unit, View};
 use super::{CONE, LEFT_X, PANEL, TOP};
-use crate::plan::Plan;
-use forceclosure::synthesis::{BoxClass, Polygon};
+use forceclosure::synthesis::{BoxClass, Polygon, TuplePlan};
 use forceclosure::Point;
 use svg::node::element::{Group, Rectangle};
 use svg::Document;
@@ -15,16 +14,25 @@ const FINGERS: [&str; 6] = [
 const WIDE: f64 = 560.0;
 const TALL: f64 = 630.0;
 
+/// `0.3`, or `0.3, 0.5` for friction per finger.
+fn mu_text(mu: &[f64]) -> String {
+    mu.iter().map(f64::to_string).collect::<Vec<_>>().join(", ")
+}
+
 /// The SVG of one tuple's plan on `shape`.
-pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
+pub fn plan_figure(shape: &Polygon, plan: &TuplePlan, mu: &[f64]) -> Document {
     let vertices = shape.vertices();
     let v = View::fit(vertices, LEFT_X);
-    let title = match &plan.region {
-        Some((_, _, width)) => format!(
-            "edges {:?}, mu = {mu}: regions, smallest width {width:.4}",
+    let shown = mu_text(mu);
+    let title = match &plan.icr {
+        Some(icr) => format!(
+            "edges {:?}, mu = {shown}: regions, smallest width {:.4}",
+            plan.edges, icr.width
+        ),
+        None => format!(
+            "edges {:?}, mu = {shown}: no force-closure grasp",
             plan.edges
         ),
-        None => format!("edges {:?}, mu = {mu}: no force-closure grasp", plan.edges),
     };
     let mut g = Group::new()
         .add(frame(&v, "Independent contact regions", "x", "y"))
@@ -34,7 +42,8 @@ pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
         let mid = v.map(Point::new((a.x + b.x) / 2.0, (a.y + b.y) / 2.0));
         g = g.add(text(mid.0, mid.1 - 4.0, &format!("e{i}"), 10.0, "middle").set("fill", "#777"));
     }
-    if let Some((lower, upper, _)) = &plan.region {
+    if let Some(icr) = &plan.icr {
+        let (lower, upper) = (&icr.lower, &icr.upper);
         let on = |e: usize, s: f64| {
             let (a, b) = shape.edge(e);
             Point::new(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y))
@@ -53,6 +62,7 @@ pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
             };
             let n = unit(Point::new(-(b.y - a.y) * sign, (b.x - a.x) * sign));
             let c = on(e, (l + u) / 2.0);
+            let mu = mu[k.min(mu.len() - 1)];
             let tip = |s: f64| {
                 let d = unit(Point::new(n.x - s * mu * n.y, n.y + s * mu * n.x));
                 Point::new(c.x + len * d.x, c.y + len * d.y)
@@ -79,9 +89,10 @@ pub fn plan_figure(shape: &Polygon, plan: &Plan, mu: f64) -> Document {
 /// certified force closure, certified not, and mixed or undecided at the finest level.
 pub fn heatmap_figure(
     edges: [usize; 2],
-    mu: f64,
+    mu: &[f64],
     cells: &[(Vec<f64>, Vec<f64>, BoxClass)],
 ) -> Document {
+    let mu = mu_text(mu);
     let v = View::fit(&[Point::new(0.0, 0.0), Point::new(1.0, 1.0)], LEFT_X);
     let mut g = Group::new().add(frame(
         &v,

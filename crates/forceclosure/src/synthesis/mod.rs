@@ -37,11 +37,13 @@
 //! The other diagonal proves nothing: its corners can hold while the inside does not (the
 //! tests show such a box).
 
+mod plan;
 mod polygon;
 mod region;
 mod search;
 mod tuple;
 
+pub use plan::{edge_tuples, plan_polygon, plan_tuple, PlanError, TuplePlan};
 pub use polygon::{Polygon, PolygonError};
 pub use region::{
     classify_box, feasibility, greedy_icr, optimal_icr, pave, BoxClass, Feasibility, Icr, IcrError,

@@ -1,0 +1,252 @@
+//! The planner over a whole polygon: for tuples of its edges, whether they hold a
+//! force-closure grasp and their widest certified region, in the edges' parameters as the
+//! vertices were given, with the quality of the region's centre; ranked.
+
+use super::polygon::Polygon;
+use super::region::{feasibility, optimal_icr, Feasibility, Icr};
+use crate::contact::{Contact, Friction, FrictionCone, Point};
+use crate::edge_contact::EdgeContact;
+use crate::quality::{quality, QualityFrame};
+
+/// What the planner says about one tuple of edges.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TuplePlan {
+    /// The edges, 0-based as given: edge `i` runs from vertex `i` to vertex `i + 1`.
+    pub edges: Vec<usize>,
+    /// Whether some grasp on the edges is force closure: a witness (parameters as given,
+    /// exactly) or the proof that none is.
+    pub feasibility: Feasibility,
+    /// The widest certified region on the grid, in the parameters as given (`lower <=
+    /// upper`); `None` when impossible or when no grid point holds.
+    pub icr: Option<Icr>,
+    /// The Ferrari-Canny epsilon (L1, [`QualityFrame::default`]) of the grasp at the
+    /// region's centre, its points rounded to `f64` (quality is floating point).
+    pub quality: Option<f64>,
+}
+
+/// Why a tuple could not be planned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanError {
+    /// No edges.
+    #[error("a grasp needs at least one finger")]
+    NoFingers,
+    /// An edge number is not an edge of the polygon.
+    #[error("finger {finger}: edge {edge} does not exist (the polygon has {edges} edges, 0 to {last})", last = edges - 1)]
+    NoSuchEdge {
+        /// The 1-based finger.
+        finger: usize,
+        /// The edge asked for.
+        edge: usize,
+        /// How many edges the polygon has.
+        edges: usize,
+    },
+    /// Neither one friction coefficient nor one per finger.
+    #[error("expected one friction coefficient or one per finger ({fingers}), got {got}")]
+    FrictionCount {
+        /// Fingers.
+        fingers: usize,
+        /// Coefficients given.
+        got: usize,
+    },
+}
+
+/// Whether `1 - s` is an `f64` exactly (`s` in `[0, 1]`): for `s >= 1/2` always (Sterbenz),
+/// else when `s` is a multiple of `2^-53`.
+fn flips_exactly(s: f64) -> bool {
+    s >= 0.5 || (s * 2f64.powi(53)).fract() == 0.0
+}
+
+/// Plans one tuple of edges of `polygon`: exact [`feasibility`], the widest region on
+/// the grid `m / 2^bits` ([`optimal_icr`]) and its centre's quality. `friction` holds one
+/// coefficient for every finger or one per finger.
+///
+/// # Errors
+/// [`PlanError`] for no edges, an edge out of range, or a friction list of the wrong
+/// length.
+///
+/// ```
+/// use forceclosure::synthesis::{plan_tuple, Feasibility, Polygon};
+/// use forceclosure::Friction;
+/// // The same triangle, clockwise: parameters run along the edges as given.
+/// let triangle = Polygon::new(&[[0.0, 0.0], [0.0, 3.0], [4.0, 0.0]])?;
+/// let plan = plan_tuple(&triangle, &[0, 1, 2], &[Friction::new(0.3)?], 8)?;
+/// assert!(matches!(plan.feasibility, Feasibility::Possible(_)));
+/// let icr = plan.icr.expect("a region");
+/// assert!(icr.lower.iter().zip(&icr.upper).all(|(l, u)| l < u));
+/// assert!(plan.quality.unwrap() > 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn plan_tuple(
+    polygon: &Polygon,
+    edges: &[usize],
+    friction: &[Friction],
+    bits: u32,
+) -> Result<TuplePlan, PlanError> {
+    let d = edges.len();
+    if d == 0 {
+        return Err(PlanError::NoFingers);
+    }
+    if friction.len() != 1 && friction.len() != d {
+        return Err(PlanError::FrictionCount {
+            fingers: d,
+            got: friction.len(),
+        });
+    }
+    let mut contacts: Vec<EdgeContact> = Vec::with_capacity(d);
+    for (finger, &edge) in edges.iter().enumerate() {
+        let f = friction[finger.min(friction.len() - 1)];
+        let c = polygon
+            .edge_contact(edge, 0.5, f)
+            .map_err(|_| PlanError::NoSuchEdge {
+                finger: finger + 1,
+                edge,
+                edges: polygon.len(),
+            })?;
+        contacts.push(c);
+    }
+    // The library's contacts run from an edge's end on a clockwise polygon.
+    let flip = !polygon.is_counter_clockwise();
+    let given = |s: f64| if flip { 1.0 - s } else { s };
+    let mut feasibility = feasibility(&contacts);
+    if let Feasibility::Possible(witness) = &mut feasibility {
+        // A witness whose flip would round is moved to the nearest grid of 2^-53 toward
+        // the centre, if that still holds (else it stays, rounded).
+        if flip && !witness.iter().all(|&s| flips_exactly(s)) {
+            let snapped: Vec<f64> = witness
+                .iter()
+                .map(|&s| {
+                    if flips_exactly(s) {
+                        s
+                    } else {
+                        (s * 2f64.powi(53)).ceil() / 2f64.powi(53)
+                    }
+                })
+                .collect();
+            if super::is_force_closure_on_edges(
+                &contacts
+                    .iter()
+                    .zip(&snapped)
+                    .map(|(c, &s)| c.at(s))
+                    .collect::<Vec<_>>(),
+            ) {
+                *witness = snapped;
+            }
+        }
+        for s in witness.iter_mut() {
+            *s = given(*s);
+        }
+    }
+    let icr = match feasibility {
+        Feasibility::Impossible(_) => None,
+        _ => optimal_icr(&contacts, bits),
+    };
+    let icr = icr.map(|icr| {
+        let (lower, upper) = if flip {
+            (
+                icr.upper.iter().map(|&s| 1.0 - s).collect(),
+                icr.lower.iter().map(|&s| 1.0 - s).collect(),
+            )
+        } else {
+            (icr.lower, icr.upper)
+        };
+        Icr {
+            lower,
+            upper,
+            width: icr.width,
+        }
+    });
+    let quality = icr.as_ref().map(|icr| {
+        let centre: Vec<FrictionCone> = edges
+            .iter()
+            .zip(icr.lower.iter().zip(&icr.upper))
+            .enumerate()
+            .filter_map(|(finger, (&e, (&l, &u)))| {
+                let s = (l + u) / 2.0;
+                let (a, b) = polygon.edge(e);
+                let t = [b.x - a.x, b.y - a.y];
+                let inward = if flip { [t[1], -t[0]] } else { [-t[1], t[0]] };
+                let p = Point::new(a.x + s * t[0], a.y + s * t[1]);
+                let f = friction[finger.min(friction.len() - 1)];
+                Contact::new(p, inward)
+                    .ok()
+                    .map(|k| FrictionCone::new(k, f))
+            })
+            .collect();
+        quality(&centre, QualityFrame::default()).epsilon_l1
+    });
+    Ok(TuplePlan {
+        edges: edges.to_vec(),
+        feasibility,
+        icr,
+        quality,
+    })
+}
+
+/// The tuples of `d` edges out of `n`, repetition allowed, in lexicographic order
+/// (nondecreasing edge numbers): `C(n + d - 1, d)` of them.
+///
+/// ```
+/// use forceclosure::synthesis::edge_tuples;
+/// assert_eq!(edge_tuples(3, 2).count(), 6);
+/// assert_eq!(edge_tuples(100, 3).count(), 171_700);
+/// ```
+pub fn edge_tuples(n: usize, d: usize) -> impl Iterator<Item = Vec<usize>> {
+    let mut next = (n > 0 && d > 0).then(|| vec![0usize; d]);
+    std::iter::from_fn(move || {
+        let t = next.take()?;
+        // The rightmost entry that can still grow; everything after it restarts there.
+        if let Some(k) = (0..d).rev().find(|&k| t[k] + 1 < n) {
+            let mut u = t.clone();
+            let v = t[k] + 1;
+            for x in &mut u[k..] {
+                *x = v;
+            }
+            next = Some(u);
+        }
+        Some(t)
+    })
+}
+
+/// Every tuple of `fingers` edges of `polygon` (repetition allowed), planned as
+/// [`plan_tuple`] does, ranked: widest region first (widths rounded to `f64`; ties, and
+/// the tuples without a region after them, in the order of [`edge_tuples`]). On all cores
+/// with the `parallel` feature.
+///
+/// # Errors
+/// [`PlanError`] for no fingers or a friction list of the wrong length.
+///
+/// ```
+/// use forceclosure::synthesis::{plan_polygon, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let plans = plan_polygon(&square, 2, &[Friction::new(0.3)?], 6)?;
+/// assert_eq!(plans.len(), 10);
+/// // Only opposite sides pinch with two fingers: bottom-top and left-right.
+/// let held: Vec<_> = plans.iter().filter(|p| p.icr.is_some()).map(|p| p.edges.clone()).collect();
+/// assert_eq!(held, [vec![0, 2], vec![1, 3]]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn plan_polygon(
+    polygon: &Polygon,
+    fingers: usize,
+    friction: &[Friction],
+    bits: u32,
+) -> Result<Vec<TuplePlan>, PlanError> {
+    let tuples: Vec<Vec<usize>> = edge_tuples(polygon.len(), fingers).collect();
+    if fingers == 0 {
+        return Err(PlanError::NoFingers);
+    }
+    let one = |edges: &Vec<usize>| plan_tuple(polygon, edges, friction, bits);
+    #[cfg(feature = "parallel")]
+    let plans: Result<Vec<TuplePlan>, PlanError> = {
+        use rayon::prelude::*;
+        tuples.par_iter().map(one).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let plans: Result<Vec<TuplePlan>, PlanError> = tuples.iter().map(one).collect();
+    let mut plans = plans?;
+    let width = |p: &TuplePlan| p.icr.as_ref().map_or(-1.0, |r| r.width);
+    plans.sort_by(|a, b| width(b).total_cmp(&width(a)));
+    Ok(plans)
+}
