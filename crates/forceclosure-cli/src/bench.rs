@@ -338,3 +338,89 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     }
     Ok(())
 }
+
+/// `forceclosure bench --plan`: the planner's rate (exact feasibility, the widest region on
+/// the grid of 2^-10, the centre's quality) on random tuples of regular polygons, one
+/// thread, beside a greedy region from the same lower corner (the search the widest
+/// replaced, timed in the same run), and every triple of the 100-gon in one pass.
+pub fn run_plan(seed: u64, json: bool) -> Result<()> {
+    use forceclosure::sampling::{random_edge_tuples, regular_polygon};
+    use forceclosure::synthesis::{edge_tuples, greedy_icr, plan_tuple, Feasibility};
+    let f = forceclosure::Friction::new(0.3)?;
+    let bits = 10;
+    let mut rows = Vec::new();
+    let mut out = String::new();
+    for n in [16, 64, 100] {
+        let polygon = regular_polygon(n);
+        for fingers in [3, 4] {
+            let tuples = random_edge_tuples(n, fingers, 2000, seed);
+            let t = Instant::now();
+            let plans: Vec<_> = tuples
+                .iter()
+                .map(|e| plan_tuple(&polygon, e, &[f], bits))
+                .collect::<Result<_, _>>()?;
+            let widest_s = t.elapsed().as_secs_f64();
+            let seeded: Vec<(Vec<forceclosure::EdgeContact>, Vec<f64>)> = plans
+                .iter()
+                .filter_map(|p| {
+                    let icr = p.icr.as_ref()?;
+                    let e = p
+                        .edges
+                        .iter()
+                        .map(|&i| polygon.edge_contact(i, 0.5, f))
+                        .collect::<Result<Vec<_>, _>>()
+                        .ok()?;
+                    Some((e, icr.lower.clone()))
+                })
+                .collect();
+            let t = Instant::now();
+            for (e, seed) in &seeded {
+                black_box(greedy_icr(e, seed, bits)?);
+            }
+            let greedy_s = t.elapsed().as_secs_f64();
+            let held = plans.iter().filter(|p| p.icr.is_some()).count();
+            let impossible = plans
+                .iter()
+                .filter(|p| matches!(p.feasibility, Feasibility::Impossible(_)))
+                .count();
+            let rate = tuples.len() as f64 / widest_s;
+            let greedy_us = greedy_s / seeded.len().max(1) as f64 * 1e6;
+            writeln!(
+                out,
+                "{n:>3}-gon {fingers} fingers  {rate:>9.0} tuples/s  ({:.1} us/tuple; {held} with a region, {impossible} impossible of {}; greedy box alone {greedy_us:.1} us)",
+                widest_s / tuples.len() as f64 * 1e6,
+                tuples.len()
+            )?;
+            rows.push(serde_json::json!({
+                "polygon": n, "fingers": fingers, "tuples": tuples.len(),
+                "tuples_per_s": rate, "with_region": held, "impossible": impossible,
+                "greedy_us": greedy_us,
+            }));
+        }
+    }
+    let polygon = regular_polygon(100);
+    let t = Instant::now();
+    let mut held = 0usize;
+    let mut count = 0usize;
+    for e in edge_tuples(100, 3) {
+        held += usize::from(plan_tuple(&polygon, &e, &[f], bits)?.icr.is_some());
+        count += 1;
+    }
+    let all_s = t.elapsed().as_secs_f64();
+    writeln!(
+        out,
+        "every triple of the 100-gon: {count} tuples in {all_s:.1} s on one thread ({held} with a region)"
+    )?;
+    let mut stdout = std::io::stdout().lock();
+    if json {
+        let all = serde_json::json!({"tuples": count, "seconds": all_s, "with_region": held});
+        writeln!(
+            stdout,
+            "{}",
+            serde_json::json!({"plan": rows, "all_triples_100_gon": all})
+        )?;
+    } else {
+        write!(stdout, "{out}")?;
+    }
+    Ok(())
+}

@@ -108,6 +108,10 @@ struct BenchArgs {
     /// reads them) whose signs the f64 filter cannot decide.
     #[arg(long, value_name = "FILE", conflicts_with = "json")]
     data: Option<String>,
+    /// Time the planner instead: edge tuples per second on regular 16-, 64- and 100-gons
+    /// (3 and 4 fingers, one thread), and every triple of the 100-gon.
+    #[arg(long)]
+    plan: bool,
 }
 
 /// One grasp: from flags, or by id from a file.
@@ -216,6 +220,7 @@ fn is_broken_pipe(e: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Check(a) => check(a),
+        Command::Bench(a) if a.plan => bench::run_plan(a.seed, a.json),
         Command::Bench(a) => bench::run(a.grasps, a.seed, a.json, a.data.as_deref()),
         Command::Sample(a) => match a.output.as_deref() {
             None | Some("-") => {

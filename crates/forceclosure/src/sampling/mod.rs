@@ -89,3 +89,31 @@ pub fn hard_cases(grasps: &[Grasp]) -> Vec<Grasp> {
         .flatten()
         .collect()
 }
+
+/// The regular `n`-gon of radius 10 about the origin, counter-clockwise from `(10, 0)`, its
+/// vertices the rounded `10 cos`, `10 sin` (the planner's benchmark shapes).
+///
+/// # Panics
+/// When `n < 3`.
+pub fn regular_polygon(n: usize) -> crate::synthesis::Polygon {
+    let vertices: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            [10.0 * a.cos(), 10.0 * a.sin()]
+        })
+        .collect();
+    crate::synthesis::Polygon::new(&vertices).expect("a regular polygon is simple")
+}
+
+/// `count` tuples of `fingers` edges of an `n`-gon, drawn uniformly with repetition from
+/// seed `seed`, each sorted (as [`crate::synthesis::edge_tuples`] lists them).
+pub fn random_edge_tuples(n: usize, fingers: usize, count: usize, seed: u64) -> Vec<Vec<usize>> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    (0..count)
+        .map(|_| {
+            let mut t: Vec<usize> = (0..fingers).map(|_| rng.random_range(0..n)).collect();
+            t.sort_unstable();
+            t
+        })
+        .collect()
+}
