@@ -60,8 +60,8 @@ pub fn plan_json(polygon: &Polygon, p: &TuplePlan) -> Value {
         Some(icr) => {
             let (lower, upper) = (&icr.lower, &icr.upper);
             let point = |e: usize, s: f64| {
-                let (a, b) = polygon.edge(e);
-                [a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)]
+                let q = polygon.approximate_point(e, s);
+                [q.x, q.y]
             };
             let points: Vec<[[f64; 2]; 2]> = p
                 .edges

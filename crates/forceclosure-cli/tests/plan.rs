@@ -286,3 +286,29 @@ fn the_heatmap_paves_a_pair() {
     assert_eq!(code, Some(1));
     assert!(err.contains("--heatmap draws two fingers"), "{err}");
 }
+
+/// A triangle whose edges are longer than `f64::MAX`: the same regions as its copy scaled
+/// by 1e-308 (every sign is the same), finite widths, points and quality.
+#[test]
+fn huge_polygons_give_finite_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, scale: f64| {
+        let path = dir.path().join(name);
+        let v = [[-1.7, -1.7], [1.7, -1.7], [0.0, 1.7]].map(|[x, y]| [x * scale, y * scale]);
+        std::fs::write(&path, serde_json::json!({ "vertices": v }).to_string()).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let (huge, small) = (write("huge.json", 1e308), write("small.json", 1.0));
+    let row =
+        |p: &str| rows(&plan(&[p, "--mu", "0.5", "--edges", "0,1,2", "--bits", "6"]).1)[0].clone();
+    let (h, s) = (row(&huge), row(&small));
+    assert_eq!(h["icr"], s["icr"]);
+    let ratio = h["width"].as_f64().unwrap() / s["width"].as_f64().unwrap() / 1e308;
+    assert!((ratio - 1.0).abs() < 1e-12, "{h} {s}");
+    assert!(h["points"].to_string().find("null").is_none(), "{h}");
+    let (qh, qs) = (
+        h["quality"].as_f64().unwrap(),
+        s["quality"].as_f64().unwrap(),
+    );
+    assert!((qh - qs).abs() < 1e-9, "{qh} {qs}");
+}

@@ -99,9 +99,59 @@ impl EdgeContact {
     }
 
     /// The contact point `a + s (b - a)` rounded to `f64`, for display (the predicates use
-    /// the exact point).
+    /// the exact point). Finite for every edge: computed as `(1 - s) a + s b`.
     pub fn approximate_point(&self) -> Point {
-        let (a, b, s) = (self.start, self.end, self.s);
-        Point::new(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y))
+        approximate_point(self.start, self.end, self.s)
+    }
+}
+
+/// `a + s (b - a)` for `s` in `[0, 1]`, rounded, as `(1 - s) a + s b`: finite whenever `a`
+/// and `b` are, even when `b - a` overflows.
+pub(crate) fn approximate_point(a: Point, b: Point, s: f64) -> Point {
+    Point::new((1.0 - s) * a.x + s * b.x, (1.0 - s) * a.y + s * b.y)
+}
+
+/// `k |b - a|` for `k` in `[0, 1]`, rounded, without overflow when `b - a` overflows but
+/// the result does not.
+pub(crate) fn scaled_length(k: f64, a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    if dx.is_finite() && dy.is_finite() {
+        k * dx.hypot(dy)
+    } else {
+        // A quarter: each difference is then at most MAX / 2 and their hypotenuse finite.
+        4.0 * (k * (b.x / 4.0 - a.x / 4.0).hypot(b.y / 4.0 - a.y / 4.0))
+    }
+}
+
+/// A direction of `b - a`, rounded, finite and nonzero for distinct finite `a`, `b` (halved
+/// when the difference overflows).
+pub(crate) fn approximate_direction(a: Point, b: Point) -> [f64; 2] {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    if dx.is_finite() && dy.is_finite() {
+        [dx, dy]
+    } else {
+        [b.x / 2.0 - a.x / 2.0, b.y / 2.0 - a.y / 2.0]
+    }
+}
+
+#[cfg(test)]
+mod overflow_tests {
+    use super::*;
+
+    /// Edges longer than `f64::MAX` between finite vertices: points, lengths and
+    /// directions stay finite where the true values are.
+    #[test]
+    fn rounded_geometry_of_huge_edges_is_finite() {
+        let (a, b) = (Point::new(1.7e308, -1.7e308), Point::new(0.0, 1.7e308));
+        let small = (Point::new(1.7, -1.7), Point::new(0.0, 1.7));
+        let k = 0.296875;
+        let huge = scaled_length(k, a, b);
+        let expected = scaled_length(k, small.0, small.1) * 1e308;
+        assert!((huge / expected - 1.0).abs() < 1e-12, "{huge} {expected}");
+        assert_eq!(scaled_length(1.0, a, b), f64::INFINITY);
+        let p = approximate_point(a, b, 0.5);
+        assert_eq!((p.x, p.y), (0.85e308, 0.0));
+        let [dx, dy] = approximate_direction(a, b);
+        assert!(dx.is_finite() && dy.is_finite() && dx < 0.0 && dy > 0.0);
     }
 }

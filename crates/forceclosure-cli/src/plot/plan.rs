@@ -44,10 +44,7 @@ pub fn plan_figure(shape: &Polygon, plan: &TuplePlan, mu: &[f64]) -> Document {
     }
     if let Some(icr) = &plan.icr {
         let (lower, upper) = (&icr.lower, &icr.upper);
-        let on = |e: usize, s: f64| {
-            let (a, b) = shape.edge(e);
-            Point::new(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y))
-        };
+        let on = |e: usize, s: f64| shape.approximate_point(e, s);
         let len = v.span() * 0.12;
         for (k, (&e, (&l, &u))) in plan.edges.iter().zip(lower.iter().zip(upper)).enumerate() {
             let color = FINGERS[k % FINGERS.len()];

@@ -4,8 +4,8 @@
 
 use super::polygon::Polygon;
 use super::region::{feasibility, optimal_icr, Feasibility, Icr};
-use crate::contact::{Contact, Friction, FrictionCone, Point};
-use crate::edge_contact::EdgeContact;
+use crate::contact::{Contact, Friction, FrictionCone};
+use crate::edge_contact::{approximate_direction, approximate_point, EdgeContact};
 use crate::quality::{quality, QualityFrame};
 
 /// What the planner says about one tuple of edges.
@@ -20,7 +20,9 @@ pub struct TuplePlan {
     /// upper`); `None` when impossible or when no grid point holds.
     pub icr: Option<Icr>,
     /// The Ferrari-Canny epsilon (L1, [`QualityFrame::default`]) of the grasp at the
-    /// region's centre, its points rounded to `f64` (quality is floating point).
+    /// region's centre, its points rounded to `f64` (quality is floating point); `None`
+    /// without a region, or when the rounded centre grasp is not a valid grasp (an edge
+    /// so short that its rounded normal vanishes).
     pub quality: Option<f64>,
 }
 
@@ -156,24 +158,22 @@ pub fn plan_tuple(
             width: icr.width,
         }
     });
-    let quality = icr.as_ref().map(|icr| {
+    let quality = icr.as_ref().and_then(|icr| {
         let centre: Vec<FrictionCone> = edges
             .iter()
             .zip(icr.lower.iter().zip(&icr.upper))
             .enumerate()
-            .filter_map(|(finger, (&e, (&l, &u)))| {
-                let s = (l + u) / 2.0;
+            .map(|(finger, (&e, (&l, &u)))| {
                 let (a, b) = polygon.edge(e);
-                let t = [b.x - a.x, b.y - a.y];
-                let inward = if flip { [t[1], -t[0]] } else { [-t[1], t[0]] };
-                let p = Point::new(a.x + s * t[0], a.y + s * t[1]);
+                let [tx, ty] = approximate_direction(a, b);
+                let inward = if flip { [ty, -tx] } else { [-ty, tx] };
+                let p = approximate_point(a, b, (l + u) / 2.0);
                 let f = friction[finger.min(friction.len() - 1)];
-                Contact::new(p, inward)
-                    .ok()
-                    .map(|k| FrictionCone::new(k, f))
+                Contact::new(p, inward).map(|k| FrictionCone::new(k, f))
             })
-            .collect();
-        quality(&centre, QualityFrame::default()).epsilon_l1
+            .collect::<Result<_, _>>()
+            .ok()?;
+        Some(quality(&centre, QualityFrame::default()).epsilon_l1)
     });
     Ok(TuplePlan {
         edges: edges.to_vec(),

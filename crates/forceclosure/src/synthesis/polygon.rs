@@ -139,6 +139,17 @@ impl Polygon {
         self.counter_clockwise
     }
 
+    /// The point at parameter `s` of edge `i`, `v_i + s (v_{i+1} - v_i)`, rounded to `f64`
+    /// (finite for every polygon), for display and output; the predicates use the exact
+    /// point.
+    ///
+    /// # Panics
+    /// When `i` is not an edge.
+    pub fn approximate_point(&self, i: usize, s: f64) -> Point {
+        let (a, b) = self.edge(i);
+        crate::edge_contact::approximate_point(a, b, s)
+    }
+
     /// Edge `i`, from vertex `i` to vertex `i + 1`.
     pub fn edge(&self, i: usize) -> (Point, Point) {
         (self.vertices[i], self.vertices[(i + 1) % self.len()])

@@ -8,6 +8,7 @@
 //! are compared as exact lengths ([`crate::predicates::plane::scaled_length_order`]).
 
 use super::tuple::EdgeTuple;
+use crate::edge_contact::scaled_length;
 use crate::predicates::on_edges::{crossing_order_sign, Circuit};
 use crate::predicates::plane::scaled_length_order;
 use crate::predicates::Sign;
@@ -272,10 +273,7 @@ impl<'t, 'a> Grid<'t, 'a> {
     /// steps along edge `j`; `None` when one of them leaves no room on its edge.
     fn widths_exceeding(&self, w: u64, j: usize) -> Option<Vec<u64>> {
         let edges = self.tuple.edges();
-        let length = |i: usize| {
-            let (a, b) = (edges[i].start(), edges[i].end());
-            (b.x - a.x).hypot(b.y - a.y)
-        };
+        let length = |i: usize| scaled_length(0.5, edges[i].start(), edges[i].end());
         (0..edges.len())
             .map(|i| {
                 // A floating-point guess, then exact corrections (a step or two at most).
@@ -327,10 +325,7 @@ impl<'t, 'a> Grid<'t, 'a> {
             .edges()
             .iter()
             .zip(lower.iter().zip(upper))
-            .map(|(c, (&l, &u))| {
-                let (a, b) = (c.start(), c.end());
-                (u - l) as f64 / self.scale * (b.x - a.x).hypot(b.y - a.y)
-            })
+            .map(|(c, (&l, &u))| scaled_length((u - l) as f64 / self.scale, c.start(), c.end()))
             .fold(f64::INFINITY, f64::min)
     }
 }
