@@ -216,6 +216,23 @@ impl InputError {
         }
     }
 
+    /// The 1-based contact the error is about, when it is about one (a shared `mu` and
+    /// the counts are not).
+    ///
+    /// ```
+    /// use forceclosure::Contact;
+    /// let e = Contact::new([0.0, 0.0], [0.0, 0.0]).unwrap_err().for_contact(3);
+    /// assert_eq!(e.contact(), Some(3));
+    /// ```
+    pub fn contact(&self) -> Option<usize> {
+        match self {
+            InputError::ZeroNormal { contact, .. } | InputError::DegenerateEdge { contact } => {
+                *contact
+            }
+            _ => self.location().and_then(|at| at.contact),
+        }
+    }
+
     /// The location of the error, when it is about one field.
     pub fn location(&self) -> Option<Location> {
         match self {

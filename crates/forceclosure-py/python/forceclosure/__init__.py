@@ -1,0 +1,343 @@
+"""Exact planar force-closure tests on NumPy arrays.
+
+Every decision is the Rust library ``forceclosure``'s: exact on the exact ``float64``
+inputs (no tolerance anywhere), the GIL released, on all cores by default.
+
+A grasp is an array of shape ``(d, 4)``: ``x, y, nx, ny`` per contact (point and inward
+normal of any nonzero length). Batches have any leading shape ``(..., d, 4)``; ``mu`` is a
+scalar, one value per grasp (shape ``(...)``) or one per contact (shape ``(..., d)``).
+
+>>> import forceclosure
+>>> triangle = [[0, -1, 0, 1], [1, 1, -1, -1], [-1, 1, 1, -1]]
+>>> forceclosure.is_force_closure(triangle, 0.3)
+True
+>>> forceclosure.is_force_closure(triangle, 0.0)
+False
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _native
+
+__version__: str = _native.__version__
+
+__all__ = [
+    "InvalidGraspError",
+    "InvalidPolygonError",
+    "is_force_closure",
+    "min_friction",
+    "MinFriction",
+    "quality",
+    "Quality",
+    "analyze",
+    "Analysis",
+    "Polygon",
+    "plan",
+    "plan_polygon",
+]
+
+
+class InvalidGraspError(ValueError):
+    """A grasp the library refuses, and where: ``index`` (the batch index, a tuple, or
+    ``None`` when the whole input is wrong), ``contact`` (0-based) and ``field`` (``"px"``,
+    ``"py"``, ``"nx"``, ``"ny"``, ``"mu"``, or ``"contacts"`` / ``"mu"`` for a wrong shape
+    or dtype) when known."""
+
+    def __init__(
+        self,
+        message: str,
+        index: Optional[Tuple[int, ...]] = None,
+        contact: Optional[int] = None,
+        field: Optional[str] = None,
+    ) -> None:
+        super().__init__(message)
+        self.index = index
+        self.contact = contact
+        self.field = field
+
+
+class InvalidPolygonError(ValueError):
+    """A vertex list that is not a simple polygon; the message names the vertex or the
+    edges."""
+
+
+def _float64(a: ArrayLike, field: str) -> NDArray[np.float64]:
+    """``a`` as float64, exactly: floats and integers that float64 holds exactly; bools,
+    complex numbers, strings and objects refused."""
+    try:
+        arr = np.asarray(a)
+    except (ValueError, TypeError) as e:
+        raise InvalidGraspError(f"{field}: not a rectangular array of numbers ({e})", field=field) from None
+    kind = arr.dtype.kind
+    if kind == "f":
+        out = arr.astype(np.float64)
+        if arr.dtype.itemsize > 8:
+            same = (out == arr) | (np.isnan(out) & np.isnan(arr))
+            if not np.all(same):
+                raise InvalidGraspError(
+                    f"{field}: {arr.dtype} values that float64 does not hold exactly", field=field
+                )
+        return out
+    if kind in "iu":
+        out = arr.astype(np.float64)
+        # float64 holds every integer up to 2^53; beyond, only some.
+        big = np.abs(arr.astype(np.float64)) >= 2.0**53
+        if np.any(big):
+            back = out[big]
+            exact = (back < 2.0**63) & (back.astype(arr.dtype) == arr[big])
+            if not np.all(exact):
+                raise InvalidGraspError(
+                    f"{field}: integers that float64 does not hold exactly", field=field
+                )
+        return out
+    raise InvalidGraspError(
+        f"{field}: dtype {arr.dtype} is not a real number type (floats and integers only)",
+        field=field,
+    )
+
+
+class _Prepared(NamedTuple):
+    contacts: NDArray[np.float64]  # (n, d, 4), C-contiguous
+    mu: Optional[NDArray[np.float64]]  # (1 or n, 1 or d), C-contiguous
+    batch: Tuple[int, ...]
+
+
+def _prepare(contacts: ArrayLike, mu: Optional[ArrayLike], with_mu: bool = True) -> _Prepared:
+    c = _float64(contacts, "contacts")
+    if c.ndim < 2 or c.shape[-1] != 4:
+        raise InvalidGraspError(
+            f"contacts: expected shape (..., d, 4) holding x, y, nx, ny per contact, got {c.shape}",
+            field="contacts",
+        )
+    d = c.shape[-2]
+    if d < 1:
+        raise InvalidGraspError("contacts: a grasp needs at least one contact", field="contacts")
+    batch = tuple(c.shape[:-2])
+    n = int(np.prod(batch, dtype=np.int64)) if batch else 1
+    flat = np.ascontiguousarray(c.reshape(n, d, 4))
+    if not with_mu:
+        return _Prepared(flat, None, batch)
+    m = _float64(mu, "mu")
+    if m.ndim == 0:
+        m2 = m.reshape(1, 1)
+    elif m.shape == batch:
+        m2 = m.reshape(n, 1)
+    elif m.shape == batch + (d,):
+        m2 = m.reshape(n, d)
+    else:
+        raise InvalidGraspError(
+            f"mu: expected a scalar, shape {batch} (one per grasp) or {batch + (d,)} (one per"
+            f" contact), got {m.shape}",
+            field="mu",
+        )
+    return _Prepared(flat, np.ascontiguousarray(m2), batch)
+
+
+def _raise_from(e: Exception, batch: Tuple[int, ...]) -> None:
+    message, flat, contact, field = e.args
+    index: Optional[Tuple[int, ...]] = None
+    if flat is not None:
+        index = tuple(int(i) for i in np.unravel_index(flat, batch)) if batch else ()
+    where = f"grasp {index}: " if index else ""
+    raise InvalidGraspError(where + message, index, contact, field) from None
+
+
+def is_force_closure(
+    contacts: ArrayLike, mu: ArrayLike, *, threads: Optional[int] = None
+) -> Union[bool, NDArray[np.bool_]]:
+    """Whether each grasp is force closure, exactly.
+
+    ``contacts``: shape ``(..., d, 4)``; ``mu``: a scalar, shape ``(...)`` or ``(..., d)``.
+    Returns a ``bool`` array of shape ``(...)``, or a Python ``bool`` for one grasp of shape
+    ``(d, 4)``. ``threads``: all cores when ``None``.
+
+    Raises :class:`InvalidGraspError` for a wrong shape or dtype, NaN, infinities, zero
+    normals or a negative ``mu``, with the grasp's index.
+    """
+    p = _prepare(contacts, mu)
+    assert p.mu is not None
+    try:
+        out = _native.is_force_closure(p.contacts, p.mu, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, p.batch)
+        raise
+    if not p.batch:
+        return bool(out[0])
+    return out.reshape(p.batch)
+
+
+class MinFriction(NamedTuple):
+    """The certified minimal friction coefficient ``mu*``: force closure at ``upper``, not
+    at ``lower`` (adjacent float64 values) when ``outcome`` is ``"bracket"``;
+    ``"frictionless"`` (``upper`` 0, ``lower`` NaN): force closure without friction;
+    ``"never_beyond_f64"`` and ``"never_half_planes"``: no finite ``mu`` suffices (it would
+    exceed the largest float64; even half-plane cones leave a wrench unresisted), both
+    NaN. Arrays of the batch's shape, or scalars for one grasp."""
+
+    lower: Any
+    upper: Any
+    outcome: Any
+
+
+_OUTCOMES = np.array(["bracket", "frictionless", "never_beyond_f64", "never_half_planes"])
+
+
+def min_friction(contacts: ArrayLike, *, threads: Optional[int] = None) -> MinFriction:
+    """The smallest shared friction coefficient at which each grasp is force closure,
+    certified: the same values as ``forceclosure check --min-mu``, bit for bit."""
+    p = _prepare(contacts, None, with_mu=False)
+    try:
+        lower, upper, code = _native.min_friction_batch(p.contacts, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, p.batch)
+        raise
+    outcome = _OUTCOMES[code]
+    if not p.batch:
+        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]))
+    return MinFriction(lower.reshape(p.batch), upper.reshape(p.batch), outcome.reshape(p.batch))
+
+
+class Quality(NamedTuple):
+    """The Ferrari-Canny epsilon measures (L1 and Linf) and the L1 volume, in the library's
+    default frame (floating point, as documented there)."""
+
+    epsilon_l1: Any
+    epsilon_linf: Any
+    l1_volume: Any
+
+
+def quality(contacts: ArrayLike, mu: ArrayLike, *, threads: Optional[int] = None) -> Quality:
+    """Quality measures of each grasp: arrays of the batch's shape (floats for one grasp)."""
+    p = _prepare(contacts, mu)
+    assert p.mu is not None
+    try:
+        l1, linf, vol = _native.quality_batch(p.contacts, p.mu, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, p.batch)
+        raise
+    if not p.batch:
+        return Quality(float(l1[0]), float(linf[0]), float(vol[0]))
+    return Quality(l1.reshape(p.batch), linf.reshape(p.batch), vol.reshape(p.batch))
+
+
+class Analysis:
+    """Why one grasp is, or is not, force closure, in the paper's terms: the fields of
+    ``forceclosure explain --format json`` as attributes (``force_closure``, ``origin``,
+    ``section_v``, ``method``, ``dual_points``, ``segments``, ``condition``, ``witness``),
+    the whole of it as :meth:`as_dict`, and the figure of ``forceclosure plot`` (shown by
+    Jupyter)."""
+
+    def __init__(self, data: Dict[str, Any], svg: str) -> None:
+        self._data = data
+        self._svg = svg
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self.__dict__["_data"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    @property
+    def force_closure(self) -> bool:
+        return bool(self._data["force_closure"])
+
+    def as_dict(self) -> Dict[str, Any]:
+        return dict(self._data)
+
+    @property
+    def svg(self) -> str:
+        return self._svg
+
+    def _repr_svg_(self) -> str:
+        return self._svg
+
+    def __repr__(self) -> str:
+        return f"Analysis(force_closure={self.force_closure}, condition={self._data.get('condition')!r})"
+
+
+def analyze(contacts: ArrayLike, mu: ArrayLike) -> Analysis:
+    """The analysis of one grasp (shape ``(d, 4)``; ``mu`` a scalar or one per contact)."""
+    p = _prepare(contacts, mu)
+    if p.batch:
+        raise InvalidGraspError(
+            f"contacts: analyze takes one grasp of shape (d, 4), got {np.shape(contacts)}",
+            field="contacts",
+        )
+    assert p.mu is not None
+    try:
+        data, svg = _native.analyze(p.contacts[0], np.ascontiguousarray(p.mu[0]))
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, p.batch)
+        raise
+    return Analysis(json.loads(data), svg)
+
+
+class Polygon:
+    """A simple polygon (either orientation, convex or not), checked exactly; edge ``i``
+    runs from vertex ``i`` to vertex ``i + 1``."""
+
+    def __init__(self, vertices: ArrayLike) -> None:
+        v = np.asarray(vertices)
+        if v.dtype.kind not in "fiu" or v.ndim != 2 or v.shape[1] != 2:
+            raise InvalidPolygonError(
+                f"vertices: expected an (n, 2) array of numbers, got shape {v.shape} of {v.dtype}"
+            )
+        self.vertices: NDArray[np.float64] = _float64(v, "vertices")
+        self._list: List[List[float]] = self.vertices.tolist()
+        try:
+            self.counter_clockwise: bool = _native.check_polygon(self._list)
+        except _native.NativeInvalidPolygon as e:
+            raise InvalidPolygonError(e.args[0]) from None
+
+    def __len__(self) -> int:
+        return len(self._list)
+
+    def __repr__(self) -> str:
+        return f"Polygon({self._list!r})"
+
+
+def _mu_list(mu: Union[float, Sequence[float]]) -> List[float]:
+    m = _float64(mu, "mu")
+    return [float(x) for x in np.atleast_1d(m).ravel()]
+
+
+def plan(
+    polygon: Polygon, edges: Sequence[int], mu: Union[float, Sequence[float]], *, bits: int = 10
+) -> Dict[str, Any]:
+    """One tuple of edges: whether a force-closure grasp exists there (exact, a witness or
+    the proof), the widest certified region on the grid ``m / 2**bits`` and its centre's
+    quality, as the JSON object of ``forceclosure plan`` (keys ``edges``, ``possible``,
+    ``proof``, ``witness``, ``icr`` {``lower``, ``upper``}, ``width``, ``points``,
+    ``quality``)."""
+    if not 1 <= bits <= 30:
+        raise ValueError(f"bits: expected 1 to 30, got {bits}")
+    out: Dict[str, Any] = json.loads(
+        _native.plan_edges(polygon._list, [int(e) for e in edges], _mu_list(mu), bits)
+    )
+    return out
+
+
+def plan_polygon(
+    polygon: Polygon,
+    fingers: int,
+    mu: Union[float, Sequence[float]],
+    *,
+    bits: int = 10,
+    threads: Optional[int] = None,
+) -> List[Dict[str, Any]]:
+    """Every tuple of ``fingers`` edges (repetition allowed), planned as :func:`plan` does,
+    widest region first; the GIL released, on all cores or ``threads``."""
+    if not 1 <= bits <= 30:
+        raise ValueError(f"bits: expected 1 to 30, got {bits}")
+    if fingers < 1:
+        raise ValueError(f"fingers: expected at least 1, got {fingers}")
+    out: List[Dict[str, Any]] = json.loads(
+        _native.plan_all(polygon._list, fingers, _mu_list(mu), bits, threads)
+    )
+    return out

@@ -1,0 +1,46 @@
+"""The native part of forceclosure (Rust, pyo3): arrays already checked and flattened by
+the package's Python layer."""
+
+from typing import List, Optional, Tuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = [
+    "NativeInvalidGrasp",
+    "NativeInvalidPolygon",
+    "analyze",
+    "check_polygon",
+    "is_force_closure",
+    "min_friction_batch",
+    "plan_all",
+    "plan_edges",
+    "quality_batch",
+    "__version__",
+]
+__version__: str
+
+class NativeInvalidGrasp(ValueError): ...
+class NativeInvalidPolygon(ValueError): ...
+
+def is_force_closure(
+    contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
+) -> NDArray[np.bool_]: ...
+def min_friction_batch(
+    contacts: NDArray[np.float64], threads: Optional[int] = None
+) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.uint8]]: ...
+def quality_batch(
+    contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
+) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def analyze(contacts: NDArray[np.float64], mu: NDArray[np.float64]) -> Tuple[str, str]: ...
+def check_polygon(vertices: List[List[float]]) -> bool: ...
+def plan_edges(
+    vertices: List[List[float]], edges: List[int], mu: List[float], bits: int
+) -> str: ...
+def plan_all(
+    vertices: List[List[float]],
+    fingers: int,
+    mu: List[float],
+    bits: int,
+    threads: Optional[int] = None,
+) -> str: ...

@@ -1,0 +1,408 @@
+//! The native part of the Python package `forceclosure` (`forceclosure._native`): batches
+//! of grasps held in NumPy arrays, decided by the Rust library with the GIL released, in
+//! chunks between which Ctrl-C is answered. Every decision is the library's; this crate
+//! only reads arrays, splits the work and reports where an input is invalid. The Python
+//! layer (`python/forceclosure/__init__.py`) checks shapes and dtypes and broadcasts
+//! `mu`.
+
+use arrayvec::ArrayVec;
+use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
+use forceclosure::quality::{quality, QualityFrame};
+use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
+use forceclosure::{
+    analyze_cones, batch, cones_from_values, Contact, Friction, FrictionCone, InputError,
+};
+use numpy::{
+    IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3,
+    PyUntypedArrayMethods,
+};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+
+create_exception!(
+    _native,
+    NativeInvalidGrasp,
+    PyValueError,
+    "An invalid grasp: args are (message, flat batch index or None, 0-based contact or None, field or None)."
+);
+create_exception!(
+    _native,
+    NativeInvalidPolygon,
+    PyValueError,
+    "An invalid polygon: args are (message,)."
+);
+
+/// Grasps decided between two checks for Ctrl-C (and two releases of the GIL): about 5 ms
+/// of verdicts on one thread.
+const CHUNK: usize = 1 << 16;
+/// The same for the slow per-grasp functions (minimal friction, quality): tens of ms.
+const SLOW_CHUNK: usize = 1 << 10;
+/// Grasps a thread takes at a time.
+const SLICE: usize = 1024;
+
+/// A batch of `n` grasps of `d` contacts, `x, y, nx, ny` each, with friction `mu` of
+/// `mu_rows` rows (1 or `n`) of `mu_cols` values (1 or `d`).
+struct Batch<'a> {
+    contacts: &'a [f64],
+    d: usize,
+    n: usize,
+    mu: &'a [f64],
+    mu_rows: usize,
+    mu_cols: usize,
+}
+
+/// Where a batch failed: the grasp and the library's error.
+type Failure = (usize, InputError);
+
+impl Batch<'_> {
+    fn values(&self, i: usize) -> impl Iterator<Item = [f64; 4]> + '_ {
+        self.contacts[i * self.d * 4..(i + 1) * self.d * 4]
+            .chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2], c[3]])
+    }
+
+    fn mu(&self, i: usize) -> &[f64] {
+        let row = if self.mu_rows == 1 { 0 } else { i };
+        &self.mu[row * self.mu_cols..(row + 1) * self.mu_cols]
+    }
+
+    fn cones<C: FromIterator<FrictionCone>>(&self, i: usize) -> Result<C, Failure> {
+        let values: Vec<[f64; 4]> = self.values(i).collect();
+        cones_from_values(&values, self.mu(i)).map_err(|e| (i, e))
+    }
+
+    fn three_cones(&self, i: usize) -> Result<[FrictionCone; 3], Failure> {
+        let mut values = ArrayVec::<[f64; 4], 3>::new();
+        values.extend(self.values(i));
+        let cones: ArrayVec<FrictionCone, 3> =
+            cones_from_values(&values, self.mu(i)).map_err(|e| (i, e))?;
+        Ok(cones.into_inner().expect("three contacts give three cones"))
+    }
+
+    fn contacts_only(&self, i: usize) -> Result<Vec<Contact>, Failure> {
+        self.values(i)
+            .enumerate()
+            .map(|(k, [x, y, nx, ny])| {
+                Contact::new([x, y], [nx, ny]).map_err(|e| (i, e.for_contact(k + 1)))
+            })
+            .collect()
+    }
+}
+
+fn batch<'a>(
+    contacts: &'a PyReadonlyArray3<'_, f64>,
+    mu: Option<&'a PyReadonlyArray2<'_, f64>>,
+) -> PyResult<Batch<'a>> {
+    let shape = contacts.shape();
+    if shape[2] != 4 {
+        return Err(PyValueError::new_err(
+            "contacts: the last axis must hold x, y, nx, ny",
+        ));
+    }
+    let slice = contacts
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("contacts: a C-contiguous float64 array is required"))?;
+    let (n, d) = (shape[0], shape[1]);
+    let (mu, mu_rows, mu_cols) = match mu {
+        None => (&[][..], 1, 1),
+        Some(mu) => {
+            let s = mu.shape();
+            let ok = (s[0] == 1 || s[0] == n) && (s[1] == 1 || s[1] == d);
+            let m = mu.as_slice().map_err(|_| {
+                PyValueError::new_err("mu: a C-contiguous float64 array is required")
+            })?;
+            if !ok {
+                return Err(PyValueError::new_err(format!(
+                    "mu: shape {s:?} does not fit {n} grasps of {d} contacts"
+                )));
+            }
+            (m, s[0], s[1])
+        }
+    };
+    Ok(Batch {
+        contacts: slice,
+        d,
+        n,
+        mu,
+        mu_rows,
+        mu_cols,
+    })
+}
+
+/// The Python error for a failure: the message, the flat index, the 0-based contact and
+/// the field (`px`, `py`, `nx`, `ny`, `mu`, or `normal` for a zero normal).
+fn invalid((index, e): Failure) -> PyErr {
+    let contact = e.contact().map(|c| c - 1);
+    let field = match (&e, e.location()) {
+        (_, Some(at)) => Some(at.field.name()),
+        (InputError::ZeroNormal { .. }, None) => Some("normal"),
+        _ => None,
+    };
+    NativeInvalidGrasp::new_err((e.to_string(), Some(index), contact, field))
+}
+
+/// Runs `fill` over the batch's grasps in chunks of `chunk`, each with the GIL released
+/// and split into slices on the threads (all cores for `None`, a pool of `threads`
+/// otherwise, none for one), checking for Ctrl-C between chunks; the first invalid grasp
+/// (lowest index) is the error.
+fn run_batch<T, F>(
+    py: Python<'_>,
+    n: usize,
+    threads: Option<usize>,
+    chunk: usize,
+    fill: F,
+) -> PyResult<Vec<T>>
+where
+    T: Send + Clone + Default,
+    F: Fn(usize, &mut [T]) -> Result<(), Failure> + Sync,
+{
+    let pool = match threads {
+        Some(0) => return Err(PyValueError::new_err("threads: must be at least 1")),
+        Some(t) if t > 1 => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| PyValueError::new_err(format!("threads: {e}")))?,
+        ),
+        _ => None,
+    };
+    let one_thread = threads == Some(1);
+    let mut out = vec![T::default(); n];
+    for (k, part) in out.chunks_mut(chunk).enumerate() {
+        let start = k * chunk;
+        let result = py.detach(|| {
+            let run = |chunk: &mut [T]| -> Result<(), Failure> {
+                if one_thread {
+                    return fill(start, chunk);
+                }
+                let results: Vec<Result<(), Failure>> = chunk
+                    .par_chunks_mut(SLICE)
+                    .enumerate()
+                    .map(|(j, slice)| fill(start + j * SLICE, slice))
+                    .collect();
+                results.into_iter().collect()
+            };
+            match &pool {
+                Some(pool) => pool.install(|| run(part)),
+                None => run(part),
+            }
+        });
+        result.map_err(invalid)?;
+        py.check_signals()?;
+    }
+    Ok(out)
+}
+
+/// Verdicts of `n` grasps, `contacts` of shape `(n, d, 4)` and `mu` of shape `(1 or n, 1
+/// or d)`.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, threads=None))]
+fn is_force_closure<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let b = batch(&contacts, Some(&mu))?;
+    let out = run_batch(py, b.n, threads, CHUNK, |start, out: &mut [bool]| {
+        let range = start..start + out.len();
+        let verdicts = if b.d == 3 {
+            let grasps: Vec<[FrictionCone; 3]> =
+                range.map(|i| b.three_cones(i)).collect::<Result<_, _>>()?;
+            batch::is_force_closure_all(&grasps)
+        } else {
+            let grasps: Vec<Vec<FrictionCone>> =
+                range.map(|i| b.cones(i)).collect::<Result<_, _>>()?;
+            batch::is_force_closure_all(&grasps)
+        };
+        out.copy_from_slice(&verdicts);
+        Ok(())
+    })?;
+    Ok(out.into_pyarray(py))
+}
+
+/// The certified minimal friction coefficient of each grasp: `(lower, upper, outcome)`,
+/// outcome 0 a bracket `(lower, upper]`, 1 frictionless (`upper = 0`), 2 no finite `mu`
+/// (it would exceed the largest `f64`), 3 no finite `mu` (half-plane cones leave a wrench
+/// unresisted); `lower`, `upper` NaN where there is none.
+#[pyfunction]
+#[pyo3(signature = (contacts, threads=None))]
+#[allow(clippy::type_complexity)]
+fn min_friction_batch<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    threads: Option<usize>,
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<u8>>,
+)> {
+    let b = batch(&contacts, None)?;
+    let out = run_batch(
+        py,
+        b.n,
+        threads,
+        SLOW_CHUNK,
+        |start, out: &mut [(f64, f64, u8)]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                let c = b.contacts_only(start + k)?;
+                *slot = match min_friction(&c) {
+                    MinFriction::Bracket { lower, upper } => (lower, upper, 0),
+                    MinFriction::Frictionless => (f64::NAN, 0.0, 1),
+                    MinFriction::Never(NoFrictionSuffices::BeyondF64) => (f64::NAN, f64::NAN, 2),
+                    MinFriction::Never(_) => (f64::NAN, f64::NAN, 3),
+                    _ => (f64::NAN, f64::NAN, 255),
+                };
+            }
+            Ok(())
+        },
+    )?;
+    let lower: Vec<f64> = out.iter().map(|o| o.0).collect();
+    let upper: Vec<f64> = out.iter().map(|o| o.1).collect();
+    let outcome: Vec<u8> = out.iter().map(|o| o.2).collect();
+    Ok((
+        lower.into_pyarray(py),
+        upper.into_pyarray(py),
+        outcome.into_pyarray(py),
+    ))
+}
+
+/// Epsilon L1, epsilon Linf and the L1 volume of each grasp (the library's default frame).
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, threads=None))]
+#[allow(clippy::type_complexity)]
+fn quality_batch<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    threads: Option<usize>,
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+)> {
+    let b = batch(&contacts, Some(&mu))?;
+    let out = run_batch(
+        py,
+        b.n,
+        threads,
+        SLOW_CHUNK,
+        |start, out: &mut [(f64, f64, f64)]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                let cones: Vec<FrictionCone> = b.cones(start + k)?;
+                let q = quality(&cones, QualityFrame::default());
+                *slot = (q.epsilon_l1, q.epsilon_linf, q.l1_volume);
+            }
+            Ok(())
+        },
+    )?;
+    let pick = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<f64> { out.iter().map(f).collect() };
+    Ok((
+        pick(|q| q.0).into_pyarray(py),
+        pick(|q| q.1).into_pyarray(py),
+        pick(|q| q.2).into_pyarray(py),
+    ))
+}
+
+/// One grasp's analysis as the JSON of `forceclosure explain --format json`, and the SVG
+/// of `forceclosure plot`.
+#[pyfunction]
+fn analyze(
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: PyReadonlyArray1<'_, f64>,
+) -> PyResult<(String, String)> {
+    let values: Vec<[f64; 4]> = contacts
+        .as_array()
+        .rows()
+        .into_iter()
+        .map(|r| [r[0], r[1], r[2], r[3]])
+        .collect();
+    let mu: Vec<f64> = mu.as_array().iter().copied().collect();
+    let cones: Vec<FrictionCone> = cones_from_values(&values, &mu).map_err(|e| invalid((0, e)))?;
+    let a = analyze_cones(&cones);
+    let json = forceclosure_cli::explain::json(None, &cones, &a).to_string();
+    let svg = forceclosure_cli::plot::figure(&cones, &a).to_string();
+    Ok((json, svg))
+}
+
+fn polygon_of(vertices: &[[f64; 2]]) -> PyResult<Polygon> {
+    Polygon::new(vertices).map_err(|e| NativeInvalidPolygon::new_err((e.to_string(),)))
+}
+
+fn frictions(mu: &[f64]) -> PyResult<Vec<Friction>> {
+    mu.iter()
+        .map(|&m| Friction::new(m).map_err(|e| PyValueError::new_err(format!("mu: {e}"))))
+        .collect()
+}
+
+/// Checks a polygon; its orientation (`true`: counter-clockwise).
+#[pyfunction]
+fn check_polygon(vertices: Vec<[f64; 2]>) -> PyResult<bool> {
+    Ok(polygon_of(&vertices)?.is_counter_clockwise())
+}
+
+/// One tuple's plan, as the JSON object of `forceclosure plan`.
+#[pyfunction]
+fn plan_edges(
+    vertices: Vec<[f64; 2]>,
+    edges: Vec<usize>,
+    mu: Vec<f64>,
+    bits: u32,
+) -> PyResult<String> {
+    let polygon = polygon_of(&vertices)?;
+    let plan = plan_tuple(&polygon, &edges, &frictions(&mu)?, bits)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    Ok(forceclosure_cli::plan::plan_json(&polygon, &plan).to_string())
+}
+
+/// Every tuple of `fingers` edges, ranked widest first, as a JSON array of `plan`'s
+/// objects; the GIL released, on all cores or `threads`.
+#[pyfunction]
+#[pyo3(signature = (vertices, fingers, mu, bits, threads=None))]
+fn plan_all(
+    py: Python<'_>,
+    vertices: Vec<[f64; 2]>,
+    fingers: usize,
+    mu: Vec<f64>,
+    bits: u32,
+    threads: Option<usize>,
+) -> PyResult<String> {
+    let polygon = polygon_of(&vertices)?;
+    let friction = frictions(&mu)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyValueError::new_err(format!("threads: {e}")))?;
+    let plans = py
+        .detach(|| pool.install(|| plan_polygon(&polygon, fingers, &friction, bits)))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let rows: Vec<serde_json::Value> = plans
+        .iter()
+        .map(|p| forceclosure_cli::plan::plan_json(&polygon, p))
+        .collect();
+    Ok(serde_json::Value::Array(rows).to_string())
+}
+
+/// The module `forceclosure._native`.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(is_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(quality_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(analyze, m)?)?;
+    m.add_function(wrap_pyfunction!(check_polygon, m)?)?;
+    m.add_function(wrap_pyfunction!(plan_edges, m)?)?;
+    m.add_function(wrap_pyfunction!(plan_all, m)?)?;
+    m.add(
+        "NativeInvalidGrasp",
+        m.py().get_type::<NativeInvalidGrasp>(),
+    )?;
+    m.add(
+        "NativeInvalidPolygon",
+        m.py().get_type::<NativeInvalidPolygon>(),
+    )?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
