@@ -261,6 +261,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "dual_plane_ns": dual_ns,
                 "wrench_hull_ns": hull_ns,
                 "float_floor_ns": floor_ns,
+                "batch_ns": batch_ns,
                 "batch_parallel_ns": par_ns,
                 "dual_over_floor": dual_over_floor,
                 "hull_over_dual": hull_ns / dual_ns,

@@ -5,7 +5,6 @@
 //! layer (`python/forceclosure/__init__.py`) checks shapes and dtypes and broadcasts
 //! `mu`.
 
-use arrayvec::ArrayVec;
 use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{quality, QualityFrame};
 use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
@@ -73,12 +72,23 @@ impl Batch<'_> {
         cones_from_values(&values, self.mu(i)).map_err(|e| (i, e))
     }
 
+    /// The three cones of grasp `i`: built directly when every value is valid (the common
+    /// case, without the error machinery), else the library's own error for it.
     fn three_cones(&self, i: usize) -> Result<[FrictionCone; 3], Failure> {
-        let mut values = ArrayVec::<[f64; 4], 3>::new();
-        values.extend(self.values(i));
-        let cones: ArrayVec<FrictionCone, 3> =
-            cones_from_values(&values, self.mu(i)).map_err(|e| (i, e))?;
-        Ok(cones.into_inner().expect("three contacts give three cones"))
+        let v = &self.contacts[i * 12..i * 12 + 12];
+        let mu = self.mu(i);
+        let cone = |k: usize| -> Option<FrictionCone> {
+            let c = Contact::new([v[4 * k], v[4 * k + 1]], [v[4 * k + 2], v[4 * k + 3]]).ok()?;
+            let f = Friction::new(if mu.len() == 1 { mu[0] } else { mu[k] }).ok()?;
+            Some(FrictionCone::new(c, f))
+        };
+        match (cone(0), cone(1), cone(2)) {
+            (Some(a), Some(b), Some(c)) => Ok([a, b, c]),
+            _ => match self.cones::<Vec<FrictionCone>>(i) {
+                Err(failure) => Err(failure),
+                Ok(_) => unreachable!("a value refused above is refused by the library"),
+            },
+        }
     }
 
     fn contacts_only(&self, i: usize) -> Result<Vec<Contact>, Failure> {
@@ -207,17 +217,26 @@ fn is_force_closure<'py>(
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
     let b = batch(&contacts, Some(&mu))?;
     let out = run_batch(py, b.n, threads, CHUNK, |start, out: &mut [bool]| {
-        let range = start..start + out.len();
-        let verdicts = if b.d == 3 {
-            let grasps: Vec<[FrictionCone; 3]> =
-                range.map(|i| b.three_cones(i)).collect::<Result<_, _>>()?;
-            batch::is_force_closure_all(&grasps)
+        // Slices of SLICE grasps through one buffer: no large allocation per chunk.
+        if b.d == 3 {
+            let mut grasps: Vec<[FrictionCone; 3]> = Vec::with_capacity(SLICE);
+            for (k, part) in out.chunks_mut(SLICE).enumerate() {
+                let first = start + k * SLICE;
+                grasps.clear();
+                for i in first..first + part.len() {
+                    grasps.push(b.three_cones(i)?);
+                }
+                part.copy_from_slice(&batch::is_force_closure_all(&grasps));
+            }
         } else {
-            let grasps: Vec<Vec<FrictionCone>> =
-                range.map(|i| b.cones(i)).collect::<Result<_, _>>()?;
-            batch::is_force_closure_all(&grasps)
-        };
-        out.copy_from_slice(&verdicts);
+            for (k, part) in out.chunks_mut(SLICE).enumerate() {
+                let first = start + k * SLICE;
+                let grasps: Vec<Vec<FrictionCone>> = (first..first + part.len())
+                    .map(|i| b.cones(i))
+                    .collect::<Result<_, _>>()?;
+                part.copy_from_slice(&batch::is_force_closure_all(&grasps));
+            }
+        }
         Ok(())
     })?;
     Ok(out.into_pyarray(py))

@@ -116,6 +116,7 @@ impl Friction {
     /// # Errors
     /// [`InputError::NotANumber`], [`InputError::Infinite`], or
     /// [`InputError::NegativeFriction`] for `mu < 0`.
+    #[inline]
     pub fn new(mu: f64) -> Result<Friction, InputError> {
         let at = Location {
             contact: None,
@@ -173,6 +174,7 @@ pub struct FrictionCone {
 
 impl FrictionCone {
     /// The cone of `contact` under friction `mu`.
+    #[inline]
     pub fn new(contact: Contact, friction: Friction) -> FrictionCone {
         FrictionCone {
             contact,

@@ -257,6 +257,7 @@ impl InputError {
 /// let e = validate_finite(f64::NAN, at).unwrap_err();
 /// assert_eq!(e.to_string(), "contact 2, normal y (n2y): is NaN");
 /// ```
+#[inline]
 pub fn validate_finite(value: f64, at: Location) -> Result<f64, InputError> {
     if value.is_nan() {
         Err(InputError::NotANumber { at })

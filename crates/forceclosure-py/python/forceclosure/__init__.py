@@ -76,7 +76,8 @@ def _float64(a: ArrayLike, field: str) -> NDArray[np.float64]:
         raise InvalidGraspError(f"{field}: not a rectangular array of numbers ({e})", field=field) from None
     kind = arr.dtype.kind
     if kind == "f":
-        out = arr.astype(np.float64)
+        # No copy for float64 already: contiguous input is then read where it lies.
+        out = arr.astype(np.float64, copy=False)
         if arr.dtype.itemsize > 8:
             same = (out == arr) | (np.isnan(out) & np.isnan(arr))
             if not np.all(same):

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""The Python package against the Rust batch API and scipy's qhull, in the same run.
+
+1,000,000 random three-finger grasps (the public data set's `random` distribution) in one
+NumPy array, decided by ``forceclosure.is_force_closure`` on one thread and on all cores;
+``forceclosure bench --json`` on 1,000,000 grasps of the same distribution gives the Rust
+batch API's figures (one thread and all cores) in the same run; scipy's ConvexHull test
+runs on the first 5,000. Per grasp, medians of five rounds.
+
+Run by hand (not by CI), with the package and scipy installed:
+    pip install ./crates/forceclosure-py scipy
+    python bench/python/bench.py [--grasps 1000000] [--bin target/release/forceclosure]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import time
+from typing import Callable, List
+
+import numpy as np
+
+import forceclosure as fc
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def grasps(n: int, seed: int) -> "tuple[np.ndarray, np.ndarray]":
+    rng = np.random.default_rng(seed)
+    span = np.where(rng.random(n) < 0.5, 1.0, 10.0)
+    mu = np.exp(rng.uniform(np.log(0.05), np.log(2.0), n))
+    p = rng.uniform(-1, 1, (n, 3, 2)) * span[:, None, None]
+    ang = rng.uniform(0, 2 * np.pi, (n, 3))
+    ln = rng.uniform(0.1, 3.0, (n, 3))
+    nrm = np.stack([ln * np.cos(ang), ln * np.sin(ang)], axis=-1)
+    return np.concatenate([p, nrm], axis=-1), mu
+
+
+def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
+    times: List[float] = []
+    for _ in range(rounds):
+        t = time.perf_counter()
+        f()
+        times.append((time.perf_counter() - t) / n * 1e9)
+    return statistics.median(times)
+
+
+def qhull_fc(c: np.ndarray, mu: float) -> bool:
+    from scipy.spatial import ConvexHull, QhullError
+
+    w = []
+    for x, y, nx, ny in c:
+        for s in (1.0, -1.0):
+            ex, ey = nx - s * mu * ny, ny + s * mu * nx
+            w.append((ex, ey, x * ey - y * ex))
+    try:
+        h = ConvexHull(np.array(w))
+    except (QhullError, ValueError):
+        return False
+    return bool(np.all(h.equations[:, 3] < -1e-12))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--grasps", type=int, default=1_000_000)
+    ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
+    a = ap.parse_args()
+    c, mu = grasps(a.grasps, 1)
+    one = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu, threads=1))
+    every = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu))
+    rust = json.loads(subprocess.run([a.bin, "bench", "--grasps", str(a.grasps), "--json"],
+                                     capture_output=True, text=True, check=True).stdout)
+    sub = 5000
+    verdicts = fc.is_force_closure(c[:sub], mu[:sub])
+    t = time.perf_counter()
+    hull = [qhull_fc(c[i], float(mu[i])) for i in range(sub)]
+    qhull_ns = (time.perf_counter() - t) / sub * 1e9
+    agree = int(sum(h == v for h, v in zip(hull, np.asarray(verdicts).tolist())))
+    batch_ns, par_ns = rust["batch_ns"], rust["batch_parallel_ns"]
+    print(f"{a.grasps} random three-finger grasps from one NumPy array, ns per grasp (median of 5)")
+    print(f"  forceclosure.is_force_closure, threads=1   {one:8.1f}   Rust batch API, one thread {batch_ns:8.1f}   ratio {one / batch_ns:5.2f}x")
+    print(f"  forceclosure.is_force_closure, all cores   {every:8.1f}   Rust batch API, all cores  {par_ns:8.1f}   ratio {every / par_ns:5.2f}x")
+    print(f"  scipy ConvexHull (qhull), first {sub}      {qhull_ns:8.0f}   qhull / package (all cores) {qhull_ns / every:7.0f}x, one thread {qhull_ns / one:7.0f}x; agree on {agree} of {sub}")
+
+
+if __name__ == "__main__":
+    main()
