@@ -29,7 +29,7 @@ def _verdicts_match(cli: str, path: Path) -> int:
     bad = [r for r in rows if expected[r["id"]]["force_closure"] == "error"]
     if "expected" in rows[0]:
         assert {r["id"] for r in bad} == {r["id"] for r in rows if r["expected"] == "error"}
-    for r in bad[:300]:
+    for r in bad:
         c, m = grasp_of(r)
         batch = [valid[0], r, valid[1]]
         cs = [grasp_of(x)[0] for x in batch]
@@ -59,7 +59,7 @@ def test_min_friction_equals_check_min_mu_bit_for_bit(cli: str) -> None:
     for path in [FIXTURES] + ([PUBLIC] if PUBLIC.exists() else []):
         rows = read_rows(path)
         expected = check_columns(cli, path, "--min-mu")
-        valid = [r for r in rows if expected[r["id"]]["force_closure"] != "error"][:4000]
+        valid = [r for r in rows if expected[r["id"]]["force_closure"] != "error"]
         result = fc.min_friction(np.array([grasp_of(r)[0] for r in valid]))
         for k, r in enumerate(valid):
             e = expected[r["id"]]
