@@ -485,6 +485,7 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
         keys,
         [
             "agree",
+            "batch_ns",
             "batch_parallel_ns",
             "dual_over_floor",
             "dual_plane_ns",

@@ -3,10 +3,26 @@
 //!
 //! Friction cones only grow with `mu`, so force closure is monotone in `mu`, and the set of
 //! coefficients that give force closure is an open interval `(mu*, inf)` (force closure is
-//! an open condition), or `[0, inf)`, or empty. The answer is found by exact bisection on
-//! the bits of `f64` (positive `f64` values are ordered as their bit patterns), so the
-//! bracket is two *adjacent* `f64` values, each checked by the exact test: the grasp is not
-//! force closure at the lower one and is at the upper one.
+//! an open condition), or `[0, inf)`, or empty. The answer is a bracket of two *adjacent*
+//! `f64` values (positive `f64` values are ordered as their bit patterns), each checked by
+//! the exact test: the grasp is not force closure at the lower one and is at the upper one.
+//! Monotonicity makes that pair unique, so every method that certifies it gives the same
+//! answer, bit for bit.
+//!
+//! **Where to look.** Each primitive wrench is affine in `mu` (the edges `n +- mu perp(n)`),
+//! so each determinant of three of them is a cubic in `mu`, and the verdict, a function of
+//! the determinants' signs (the oriented matroid of the wrenches), can only change at a
+//! real root of one of them. [`min_friction`] computes those roots in floating point, finds
+//! the one where force closure starts by exact tests between them (far from every root,
+//! so the floating-point filter decides them), and finishes with an exact search in the
+//! bits of `f64` around it: a few exact tests near the boundary instead of the 64 of a
+//! bisection ([`min_friction_by_bisection`], kept as the reference). An estimate that is
+//! off only costs more steps of that search, never a wrong answer.
+//!
+//! **Friction per contact.** [`min_friction_scale`] answers the question for contacts with
+//! their own coefficients `mu_i`: the smallest scale `lambda*` with force closure at the
+//! coefficients `lambda mu_i` (each product rounded to `f64`, as a caller scaling them
+//! would pass them), certified the same way.
 
 use crate::analysis::is_force_closure_cones;
 use crate::contact::{Contact, Friction, FrictionCone, Point};
@@ -51,30 +67,182 @@ fn closure_at(contacts: &[Contact], mu: f64) -> bool {
     is_force_closure_cones(&cones)
 }
 
-/// Whether the contacts are force closure with every friction cone opened to the closed
-/// half-plane `{f : f . n >= 0}`, exactly.
+/// Contacts whose coefficients are `lambda w_i` (rounded) at scale `lambda`.
+struct Scaled<'a> {
+    contacts: &'a [Contact],
+    weights: &'a [f64],
+    /// The largest scale at which every `lambda w_i` is finite.
+    top: f64,
+}
+
+impl Scaled<'_> {
+    fn holds(&self, lambda: f64) -> bool {
+        let cones: Vec<FrictionCone> = self
+            .contacts
+            .iter()
+            .zip(self.weights)
+            .map(|(&c, &w)| FrictionCone::new(c, Friction::from_valid(lambda * w)))
+            .collect();
+        is_force_closure_cones(&cones)
+    }
+
+    /// The real positive roots, below `top`, of the determinants of every three wrenches
+    /// as cubics in `lambda` (wrench `(e, c x e)` with `e = n +- lambda w perp(n)`),
+    /// sorted; floating point, as an estimate.
+    fn breakpoints(&self) -> Vec<f64> {
+        let mut base: Vec<[f64; 3]> = Vec::with_capacity(2 * self.contacts.len());
+        let mut slope: Vec<[f64; 3]> = Vec::with_capacity(2 * self.contacts.len());
+        for (c, &w) in self.contacts.iter().zip(self.weights) {
+            let (p, n) = (c.point(), c.normal());
+            let t = [-n.y, n.x];
+            let moment = |v: [f64; 2]| p.x * v[1] - p.y * v[0];
+            for side in [1.0, -1.0] {
+                base.push([n.x, n.y, moment([n.x, n.y])]);
+                let d = [side * w * t[0], side * w * t[1]];
+                slope.push([d[0], d[1], moment(d)]);
+            }
+        }
+        let det = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]| {
+            a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                + a[2] * (b[0] * c[1] - b[1] * c[0])
+        };
+        let n = base.len();
+        let mut roots = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    let (a, b, c) = (
+                        (&base[i], &slope[i]),
+                        (&base[j], &slope[j]),
+                        (&base[k], &slope[k]),
+                    );
+                    let q0 = det(a.0, b.0, c.0);
+                    let q1 = det(a.1, b.0, c.0) + det(a.0, b.1, c.0) + det(a.0, b.0, c.1);
+                    let q2 = det(a.1, b.1, c.0) + det(a.1, b.0, c.1) + det(a.0, b.1, c.1);
+                    let q3 = det(a.1, b.1, c.1);
+                    let scale = q0.abs().max(q1.abs()).max(q2.abs()).max(q3.abs());
+                    if !(scale.is_finite() && scale > 0.0) {
+                        continue;
+                    }
+                    let q = [q3 / scale, q2 / scale, q1 / scale, q0 / scale];
+                    let found = roots::find_roots_cubic(q[0], q[1], q[2], q[3]);
+                    roots.extend(
+                        found
+                            .as_ref()
+                            .iter()
+                            .copied()
+                            .filter(|&r| r > 0.0 && r < self.top && r.is_finite()),
+                    );
+                }
+            }
+        }
+        roots.sort_by(f64::total_cmp);
+        roots.dedup();
+        roots
+    }
+
+    /// The breakpoint where force closure starts, by exact tests at points between
+    /// breakpoints (a binary search: the verdict is monotone), or `None` when the
+    /// floating-point roots do not show it.
+    fn estimate(&self) -> Option<f64> {
+        let roots = self.breakpoints();
+        // Between roots k and k + 1 (past the last for k = last).
+        let between = |k: usize| match roots.get(k + 1) {
+            Some(&next) => roots[k] + (next - roots[k]) / 2.0,
+            None => (roots[k] * 2.0).min(self.top),
+        };
+        let (mut lo, mut hi) = (0usize, roots.len());
+        while lo < hi {
+            let mid = lo + (hi - lo) / 2;
+            if self.holds(between(mid)) {
+                hi = mid;
+            } else {
+                lo = mid + 1;
+            }
+        }
+        roots.get(lo).copied()
+    }
+
+    /// The certified bracket, given force closure at `top` and not at 0: an exact search
+    /// in the bits of `f64`, galloping out from the estimate and then halving.
+    fn bracket(&self) -> MinFriction {
+        let (mut lo, mut hi) = (0u64, self.top.to_bits());
+        if let Some(start) = self.estimate() {
+            let s = start.to_bits().clamp(lo + 1, hi - 1);
+            if self.holds(f64::from_bits(s)) {
+                hi = s;
+                let mut step = 1u64;
+                while hi - lo > 1 {
+                    let probe = hi.saturating_sub(step).max(lo + 1);
+                    if self.holds(f64::from_bits(probe)) {
+                        hi = probe;
+                        step = step.saturating_mul(2);
+                    } else {
+                        lo = probe;
+                        break;
+                    }
+                }
+            } else {
+                lo = s;
+                let mut step = 1u64;
+                while hi - lo > 1 {
+                    let probe = lo.saturating_add(step).min(hi - 1);
+                    if self.holds(f64::from_bits(probe)) {
+                        hi = probe;
+                        break;
+                    }
+                    lo = probe;
+                    step = step.saturating_mul(2);
+                }
+            }
+        }
+        while hi - lo > 1 {
+            let mid = lo + (hi - lo) / 2;
+            if self.holds(f64::from_bits(mid)) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        MinFriction::Bracket {
+            lower: f64::from_bits(lo),
+            upper: f64::from_bits(hi),
+        }
+    }
+}
+
+/// Whether the contacts are force closure with every friction cone of positive weight
+/// opened to the closed half-plane `{f : f . n >= 0}` (the others frictionless), exactly.
 ///
 /// That half-plane is the cone generated by `n`, `perp(n)` and `-perp(n)`, three
 /// frictionless contacts at the same point (`perp(n)` is exact: a swap and a negation),
 /// so the question is the library's own force-closure test on `3d` frictionless cones.
-fn closure_with_half_planes(contacts: &[Contact]) -> bool {
+fn closure_with_half_planes(contacts: &[Contact], weights: &[f64]) -> bool {
     let frictionless = Friction::from_valid(0.0);
     let cones: Vec<FrictionCone> = contacts
         .iter()
-        .flat_map(|&c| {
+        .zip(weights)
+        .flat_map(|(&c, &w)| {
             let n = c.normal();
-            [n, Point::new(-n.y, n.x), Point::new(n.y, -n.x)]
-                .map(|direction| FrictionCone::new(c.with_normal(direction), frictionless))
+            let directions = if w > 0.0 {
+                vec![n, Point::new(-n.y, n.x), Point::new(n.y, -n.x)]
+            } else {
+                // A contact without friction at every scale keeps its normal force only.
+                vec![n]
+            };
+            directions
+                .into_iter()
+                .map(move |direction| FrictionCone::new(c.with_normal(direction), frictionless))
         })
         .collect();
     is_force_closure_cones(&cones)
 }
 
 /// The infimum of the friction coefficients (shared by all contacts) that make the
-/// contacts force closure, certified.
-///
-/// Costs about 64 exact tests (bisection on the bits of `f64`), most of them decided by
-/// the floating-point filter.
+/// contacts force closure, certified: two adjacent `f64` values, exact tests at both (module
+/// docs: the roots of the wrench determinants as cubics in `mu` say where to look). The
+/// same answer as [`min_friction_by_bisection`], bit for bit, in a few exact tests near the
+/// boundary instead of 64.
 ///
 /// ```
 /// use forceclosure::{friction::{min_friction, MinFriction}, Contact};
@@ -85,11 +253,72 @@ fn closure_with_half_planes(contacts: &[Contact]) -> bool {
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn min_friction(contacts: &[Contact]) -> MinFriction {
+    let weights = vec![1.0; contacts.len()];
+    search(contacts, &weights)
+}
+
+/// For contacts with their own friction coefficients (`cones`), the smallest scale
+/// `lambda*` of all of them at once that gives force closure: a bracket of adjacent `f64`
+/// scales, not force closure at the coefficients `lambda mu_i` (each product rounded to
+/// `f64`) for the lower one, force closure for the upper one, both exact. Contacts with
+/// `mu_i = 0` stay frictionless at every scale. With all `mu_i` equal to 1 it is
+/// [`min_friction`].
+///
+/// ```
+/// use forceclosure::{friction::{min_friction_scale, MinFriction}, Contact, Friction, FrictionCone};
+/// // The 45-degree squeeze with coefficients 2 and 4: the pair holds once both exceed 1.
+/// let cones = [
+///     FrictionCone::new(Contact::new([-1.0, 0.0], [1.0, 1.0])?, Friction::new(2.0)?),
+///     FrictionCone::new(Contact::new([1.0, 0.0], [-1.0, -1.0])?, Friction::new(4.0)?),
+/// ];
+/// let MinFriction::Bracket { lower, upper } = min_friction_scale(&cones) else { unreachable!() };
+/// assert_eq!((lower, upper), (0.5, 0.5f64.next_up()));
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
+pub fn min_friction_scale(cones: &[FrictionCone]) -> MinFriction {
+    let contacts: Vec<Contact> = cones.iter().map(|k| *k.contact()).collect();
+    let weights: Vec<f64> = cones.iter().map(FrictionCone::mu).collect();
+    search(&contacts, &weights)
+}
+
+fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
+    // The largest scale whose products all stay finite.
+    let heaviest = weights.iter().copied().fold(0.0f64, f64::max);
+    let mut top = if heaviest > 1.0 {
+        f64::MAX / heaviest
+    } else {
+        f64::MAX
+    };
+    while weights.iter().any(|&w| !(top * w).is_finite()) {
+        top = top.next_down();
+    }
+    let scaled = Scaled {
+        contacts,
+        weights,
+        top,
+    };
+    if scaled.holds(0.0) {
+        return MinFriction::Frictionless;
+    }
+    if heaviest == 0.0 || !scaled.holds(top) {
+        return MinFriction::Never(if closure_with_half_planes(contacts, weights) {
+            NoFrictionSuffices::BeyondF64
+        } else {
+            NoFrictionSuffices::HalfPlanesInsufficient
+        });
+    }
+    scaled.bracket()
+}
+
+/// The same bracket by plain bisection on the bits of `f64`, about 64 exact tests: the
+/// reference [`min_friction`] is held to (by the tests, bit for bit).
+pub fn min_friction_by_bisection(contacts: &[Contact]) -> MinFriction {
     if closure_at(contacts, 0.0) {
         return MinFriction::Frictionless;
     }
     if !closure_at(contacts, f64::MAX) {
-        return MinFriction::Never(if closure_with_half_planes(contacts) {
+        let ones = vec![1.0; contacts.len()];
+        return MinFriction::Never(if closure_with_half_planes(contacts, &ones) {
             NoFrictionSuffices::BeyondF64
         } else {
             NoFrictionSuffices::HalfPlanesInsufficient

@@ -10,7 +10,8 @@ mod mask;
 mod pair;
 
 use crate::contact::FrictionCone;
-use crate::predicates::Sign;
+use crate::contact::Side;
+use crate::predicates::{wrench_orientation, ConeEdge, Sign};
 use filtered::{proposition_3_filtered, segment_signs, FilteredWrenches};
 pub(crate) use kernel::three_finger_det_signs;
 pub(crate) use mask::SignMask;
@@ -120,13 +121,23 @@ fn twenty_signs_one_by_one(w: &FilteredWrenches, cones: &[FrictionCone; 3]) -> O
     for i in 0..6 {
         for j in i + 1..6 {
             for k in j + 1..6 {
-                let sign = if i / 2 == j / 2 {
-                    w.moment_sign_about(k, w.point(i / 2))?.flip()
+                let filtered = if i / 2 == j / 2 {
+                    w.moment_sign_about(k, w.point(i / 2)).map(Sign::flip)
                 } else if j / 2 == k / 2 {
-                    w.moment_sign_about(i, w.point(j / 2))?.flip()
+                    w.moment_sign_about(i, w.point(j / 2)).map(Sign::flip)
                 } else {
-                    w.det_sign(i, j, k)?
+                    w.det_sign(i, j, k)
                 };
+                // A sign the filter cannot certify (a grasp near a change of verdict, as
+                // minimal friction asks about): that one determinant exactly, the other
+                // nineteen as they are, rather than the whole exact path.
+                let sign = filtered.unwrap_or_else(|| {
+                    let edge = |e: usize| ConeEdge {
+                        cone: &cones[e / 2],
+                        side: Side::BOTH[e % 2],
+                    };
+                    wrench_orientation(edge(i), edge(j), edge(k))
+                });
                 match sign {
                     Sign::Positive => positive |= 1 << SignMask::bit(i, j, k),
                     Sign::Negative => {}
