@@ -44,8 +44,9 @@ pub struct Verdict {
     pub id: crate::input::Id,
     /// Force closure, or the error message of a bad row.
     pub outcome: Result<bool, String>,
-    /// The minimal friction coefficient, when asked for and the row is valid.
-    pub min_mu: Option<MinFriction>,
+    /// The minimal friction coefficient, when asked for and the row is valid; with
+    /// `true` when it is the scale `lambda*` of the contacts' own coefficients.
+    pub min_mu: Option<(MinFriction, bool)>,
     /// The epsilon measures, when asked for and the row is valid.
     pub quality: Option<Quality>,
 }
@@ -63,7 +64,7 @@ pub fn evaluate(record: Record) -> Verdict {
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
     let min_mu = match (&record.cones, extras.min_mu) {
-        (Ok(cones), true) => Some(forceclosure::friction::min_friction(&contacts_of(cones))),
+        (Ok(cones), true) => Some(minimal_friction(cones)),
         _ => None,
     };
     let quality = match (&record.cones, extras.quality) {
@@ -78,6 +79,21 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
         outcome: record.cones.map(|_| force_closure),
         min_mu,
         quality,
+    }
+}
+
+/// The question minimal friction answers for these cones: with one coefficient shared by
+/// every contact, the shared `mu*` (`false`); with coefficients that differ, the smallest
+/// scale `lambda*` of all of them at once (`true`).
+pub fn minimal_friction(cones: &[forceclosure::FrictionCone]) -> (MinFriction, bool) {
+    let shared = cones.windows(2).all(|w| w[0].mu() == w[1].mu());
+    if shared {
+        (
+            forceclosure::friction::min_friction(&contacts_of(cones)),
+            false,
+        )
+    } else {
+        (forceclosure::friction::min_friction_scale(cones), true)
     }
 }
 
@@ -136,7 +152,12 @@ impl<W: Write> VerdictWriter<W> {
         if format == Format::Csv && header {
             let mut names = vec!["id", "force_closure", "message"];
             if extras.min_mu {
-                names.extend(["mu_star_lower", "mu_star_upper"]);
+                names.extend([
+                    "mu_star_lower",
+                    "mu_star_upper",
+                    "mu_scale_lower",
+                    "mu_scale_upper",
+                ]);
             }
             if extras.quality {
                 names.extend(["epsilon_l1", "epsilon_linf", "l1_volume"]);
@@ -182,11 +203,20 @@ impl<W: Write> VerdictWriter<W> {
         }
         let mut extra: Vec<String> = Vec::new();
         if self.extras.min_mu {
-            let (lo, hi, note) = v.min_mu.as_ref().map(min_mu_columns).unwrap_or_default();
+            let (lo, hi, note) = v
+                .min_mu
+                .as_ref()
+                .map(|(m, _)| min_mu_columns(m))
+                .unwrap_or_default();
             if msg.is_empty() {
                 msg = note;
             }
-            extra.extend([lo, hi]);
+            // mu* for a shared coefficient, lambda* for coefficients per contact.
+            if v.min_mu.is_some_and(|(_, scale)| scale) {
+                extra.extend([String::new(), String::new(), lo, hi]);
+            } else {
+                extra.extend([lo, hi, String::new(), String::new()]);
+            }
         }
         if self.extras.quality {
             match &v.quality {
@@ -195,8 +225,8 @@ impl<W: Write> VerdictWriter<W> {
                 None => extra.extend([String::new(), String::new(), String::new()]),
             }
         }
-        // At most eight columns: on the stack.
-        let mut row = [""; 8];
+        // At most ten columns: on the stack.
+        let mut row = [""; 10];
         let n = 3 + extra.len();
         row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
         for (cell, x) in row[3..n].iter_mut().zip(&extra) {
@@ -215,11 +245,16 @@ impl<W: Write> VerdictWriter<W> {
             obj["epsilon_linf"] = serde_json::json!(q.epsilon_linf);
             obj["l1_volume"] = serde_json::json!(q.l1_volume);
         }
-        if let Some(m) = &v.min_mu {
+        if let Some((m, scale)) = &v.min_mu {
             let (lo, hi, note) = min_mu_columns(m);
             let num = |s: &str| s.parse::<f64>().ok();
-            obj["mu_star_lower"] = serde_json::json!(num(&lo));
-            obj["mu_star_upper"] = serde_json::json!(num(&hi));
+            let (lower, upper) = if *scale {
+                ("mu_scale_lower", "mu_scale_upper")
+            } else {
+                ("mu_star_lower", "mu_star_upper")
+            };
+            obj[lower] = serde_json::json!(num(&lo));
+            obj[upper] = serde_json::json!(num(&hi));
             if !note.is_empty() {
                 obj["note"] = serde_json::json!(note);
             }

@@ -1,8 +1,7 @@
 //! `forceclosure explain`: why a grasp is, or is not, force closure, in the paper's terms.
 
-use crate::input::contacts_of;
 use forceclosure::analysis::{Analysis, Condition, Method, Witness};
-use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
+use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
 use forceclosure::quality::{quality, QualityFrame};
@@ -41,13 +40,14 @@ fn contacts_list(v: &[usize]) -> String {
         .join(", ")
 }
 
-fn min_mu_text(m: &MinFriction) -> String {
+fn min_mu_text(m: &MinFriction, scale: bool) -> String {
+    let name = if scale { "lambda*" } else { "mu*" };
     match m {
         MinFriction::Bracket { lower, upper } => format!(
-            "mu* is in ({lower:?}, {upper:?}]: not force closure at {lower:?}, force closure at {upper:?} \
+            "{name} is in ({lower:?}, {upper:?}]: not force closure at {lower:?}, force closure at {upper:?} \
              (adjacent f64 values, both checked exactly)"
         ),
-        MinFriction::Frictionless => "mu* = 0: force closure even without friction".to_string(),
+        MinFriction::Frictionless => format!("{name} = 0: force closure even without friction"),
         MinFriction::Never(NoFrictionSuffices::BeyondF64) => {
             "no f64 friction coefficient suffices (it would exceed the largest f64)".to_string()
         }
@@ -237,10 +237,16 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
         }
         _ => {}
     }
+    let (m, scale) = crate::check::minimal_friction(cones);
+    let question = if scale {
+        "the smallest scale lambda of the contacts' own coefficients, force closure at lambda * mu_i"
+    } else {
+        "all contacts sharing one mu"
+    };
     let _ = writeln!(
         s,
-        "\nMinimal friction (all contacts sharing one mu):\n  {}",
-        min_mu_text(&min_friction(&contacts_of(cones)))
+        "\nMinimal friction ({question}):\n  {}",
+        min_mu_text(&m, scale)
     );
     let q = quality(cones, QualityFrame::default());
     let _ = writeln!(
@@ -296,12 +302,14 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
             "exact": u.exact().iter().map(|w| w.to_string()).collect::<Vec<_>>()}),
         _ => json!({"kind": "other"}),
     };
-    let (lo, hi, note) = crate::check::min_mu_columns(&min_friction(&contacts_of(cones)));
+    let (m, scale) = crate::check::minimal_friction(cones);
+    let (lo, hi, note) = crate::check::min_mu_columns(&m);
     let q = quality(cones, QualityFrame::default());
     let num = |s: &str| s.parse::<f64>().ok();
     json!({
         "id": id,
-        "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note},
+        "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note,
+                   "question": if scale { "scale_of_each_contacts_mu" } else { "shared_mu" }},
         "quality": {"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume},
         "force_closure": a.force_closure,
         "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),

@@ -410,7 +410,15 @@ fn examples_with_columns(flag: &str, extra: &[&str]) -> csv::Reader<std::io::Cur
 
 #[test]
 fn min_mu_columns_are_certified_by_the_reference() {
-    let mut out = examples_with_columns("--min-mu", &["mu_star_lower", "mu_star_upper"]);
+    let mut out = examples_with_columns(
+        "--min-mu",
+        &[
+            "mu_star_lower",
+            "mu_star_upper",
+            "mu_scale_lower",
+            "mu_scale_upper",
+        ],
+    );
     let mut rd = csv::Reader::from_path(EXAMPLES).unwrap();
     let mut brackets = 0;
     for (rec, row) in rd.records().zip(out.records()) {
@@ -430,8 +438,68 @@ fn min_mu_columns_are_certified_by_the_reference() {
                 brackets += 1;
             }
         }
+        // One mu a grasp: never the scale's columns.
+        assert_eq!((&row[5], &row[6]), ("", ""));
     }
     assert!(brackets >= 5);
+}
+
+/// Contacts with their own, different coefficients: `--min-mu` answers the scale
+/// `lambda*` of all of them (its own columns, and `explain` says so), certified by the
+/// reference at the rounded products `lambda mu_i`; equal coefficients keep `mu*`.
+#[test]
+fn per_contact_friction_gets_the_scale_of_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("own.csv");
+    std::fs::write(
+        &path,
+        "id,mu1,mu2,mu3,p1x,p1y,n1x,n1y,p2x,p2y,n2x,n2y,p3x,p3y,n3x,n3y\n\
+         differ,0.2,0.4,0.1,0,-1,0,1,1,1,-1,-1,-1,1,1,-1\n\
+         equal,0.3,0.3,0.3,-1,0,1,1,1,0,-1,-1,0,5,0,-1\n",
+    )
+    .unwrap();
+    let text = stdout_of(bin().args(["check", path.to_str().unwrap(), "--min-mu"]));
+    let mut out = csv::Reader::from_reader(text.as_bytes());
+    let rows: Vec<csv::StringRecord> = out.records().map(Result::unwrap).collect();
+    let contacts = |row: usize| -> Vec<forceclosure::Contact> {
+        let v = [
+            [
+                [0.0, -1.0, 0.0, 1.0],
+                [1.0, 1.0, -1.0, -1.0],
+                [-1.0, 1.0, 1.0, -1.0],
+            ],
+            [
+                [-1.0, 0.0, 1.0, 1.0],
+                [1.0, 0.0, -1.0, -1.0],
+                [0.0, 5.0, 0.0, -1.0],
+            ],
+        ][row];
+        v.iter()
+            .map(|c| forceclosure::Contact::new([c[0], c[1]], [c[2], c[3]]).unwrap())
+            .collect()
+    };
+    let scaled = |lambda: f64| -> bool {
+        let cones: Vec<forceclosure::FrictionCone> = contacts(0)
+            .into_iter()
+            .zip([0.2, 0.4, 0.1])
+            .map(|(c, m)| {
+                forceclosure::FrictionCone::new(c, forceclosure::Friction::new(lambda * m).unwrap())
+            })
+            .collect();
+        reference::salisbury_roth(&cones)
+    };
+    assert_eq!((&rows[0][3], &rows[0][4]), ("", ""));
+    let (lo, hi): (f64, f64) = (rows[0][5].parse().unwrap(), rows[0][6].parse().unwrap());
+    assert_eq!(lo.next_up(), hi);
+    assert!(!scaled(lo) && scaled(hi), "{lo} {hi}");
+    let (lo, hi): (f64, f64) = (rows[1][3].parse().unwrap(), rows[1][4].parse().unwrap());
+    assert_eq!(lo.next_up(), hi, "{:?}", rows[1]);
+    assert_eq!((&rows[1][5], &rows[1][6]), ("", ""));
+    let said = stdout_of(bin().args(["explain", path.to_str().unwrap(), "--id", "differ"]));
+    assert!(
+        said.contains("lambda*") && said.contains("own coefficients"),
+        "{said}"
+    );
 }
 
 #[test]

@@ -125,6 +125,20 @@ impl Scaled<'_> {
                         continue;
                     }
                     let q = [q3 / scale, q2 / scale, q1 / scale, q0 / scale];
+                    // Descartes' rule of signs: no change of sign among the coefficients,
+                    // no positive root (and nothing to solve).
+                    let signs = q
+                        .iter()
+                        .filter(|&&c| c != 0.0)
+                        .map(|c| c.is_sign_positive());
+                    let changes = signs
+                        .clone()
+                        .zip(signs.skip(1))
+                        .filter(|(a, b)| a != b)
+                        .count();
+                    if changes == 0 {
+                        continue;
+                    }
                     let found = roots::find_roots_cubic(q[0], q[1], q[2], q[3]);
                     roots.extend(
                         found
@@ -141,10 +155,10 @@ impl Scaled<'_> {
         roots
     }
 
-    /// The breakpoint where force closure starts, by exact tests at points between
-    /// breakpoints (a binary search: the verdict is monotone), or `None` when the
-    /// floating-point roots do not show it.
-    fn estimate(&self) -> Option<f64> {
+    /// The breakpoint where force closure starts and a scale known to hold, by exact
+    /// tests at points between breakpoints (a binary search: the verdict is monotone);
+    /// `None` when no point between them holds.
+    fn estimate(&self) -> Option<(f64, f64)> {
         let roots = self.breakpoints();
         // Between roots k and k + 1 (past the last for k = last).
         let between = |k: usize| match roots.get(k + 1) {
@@ -152,22 +166,26 @@ impl Scaled<'_> {
             None => (roots[k] * 2.0).min(self.top),
         };
         let (mut lo, mut hi) = (0usize, roots.len());
+        let mut holding = None;
         while lo < hi {
             let mid = lo + (hi - lo) / 2;
             if self.holds(between(mid)) {
                 hi = mid;
+                holding = Some(between(mid));
             } else {
                 lo = mid + 1;
             }
         }
-        roots.get(lo).copied()
+        // Something held, so the search ended on a root below it.
+        let holding = holding?;
+        Some((roots[lo], holding))
     }
 
-    /// The certified bracket, given force closure at `top` and not at 0: an exact search
-    /// in the bits of `f64`, galloping out from the estimate and then halving.
-    fn bracket(&self) -> MinFriction {
-        let (mut lo, mut hi) = (0u64, self.top.to_bits());
-        if let Some(start) = self.estimate() {
+    /// The certified bracket, given no force closure at 0 and force closure at `holds`:
+    /// an exact search in the bits of `f64`, galloping out from `start` and then halving.
+    fn bracket(&self, start: Option<f64>, holds: f64) -> MinFriction {
+        let (mut lo, mut hi) = (0u64, holds.to_bits());
+        if let Some(start) = start.filter(|&s| s > 0.0 && s < holds) {
             let s = start.to_bits().clamp(lo + 1, hi - 1);
             if self.holds(f64::from_bits(s)) {
                 hi = s;
@@ -300,6 +318,14 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
     if scaled.holds(0.0) {
         return MinFriction::Frictionless;
     }
+    if heaviest > 0.0 {
+        if let Some((start, holds)) = scaled.estimate() {
+            return scaled.bracket(Some(start), holds);
+        }
+    }
+    // No point between the floating-point breakpoints holds: the exact test at the
+    // largest scale says whether any does (a test on huge coefficients, the slow stage of
+    // the filter, so only here).
     if heaviest == 0.0 || !scaled.holds(top) {
         return MinFriction::Never(if closure_with_half_planes(contacts, weights) {
             NoFrictionSuffices::BeyondF64
@@ -307,7 +333,7 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
             NoFrictionSuffices::HalfPlanesInsufficient
         });
     }
-    scaled.bracket()
+    scaled.bracket(None, top)
 }
 
 /// The same bracket by plain bisection on the bits of `f64`, about 64 exact tests: the

@@ -123,3 +123,151 @@ fn a_squeeze_almost_along_the_surface_needs_more_than_f64_holds() {
     assert_eq!(lower, 2f64.powi(1000));
     assert!(!reference_at(&near, lower) && reference_at(&near, upper));
 }
+
+/// The contacts of a raw grasp, if valid.
+fn contacts_of(cs: &[[f64; 4]]) -> Option<Vec<Contact>> {
+    cs.iter()
+        .map(|c| Contact::new([c[0], c[1]], [c[2], c[3]]))
+        .collect::<Result<Vec<_>, _>>()
+        .ok()
+}
+
+/// The structural search gives the bisection's bracket, bit for bit (both certify the
+/// unique adjacent pair where the verdict switches; this checks the search finds it):
+/// on every stress family with 2 to 8 fingers (integer grids, concurrent lines, ulp
+/// nudges, far scales, tiny friction), the fixture corpus and, when present, the public
+/// data set. `FORCECLOSURE_MIN_MU_GRASPS` sets the number of generated grasps (default
+/// 20,000; CI runs more).
+#[test]
+fn the_fast_search_equals_the_bisection_bit_for_bit() {
+    use forceclosure::friction::min_friction_by_bisection;
+    let n: usize = std::env::var("FORCECLOSURE_MIN_MU_GRASPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_000);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+    let mut compared = 0;
+    let mut slower = 0;
+    for i in 0..n {
+        let family = stress::FAMILIES[i % stress::FAMILIES.len()];
+        let d = 2 + (i / stress::FAMILIES.len()) % 7;
+        let (_, cs) = stress::grasp(&mut rng, family, d);
+        let Some(contacts) = contacts_of(&cs) else {
+            continue;
+        };
+        let t = std::time::Instant::now();
+        let fast = min_friction(&contacts);
+        let fast_time = t.elapsed();
+        let t = std::time::Instant::now();
+        let slow = min_friction_by_bisection(&contacts);
+        slower += usize::from(fast_time > t.elapsed() * 2);
+        assert_eq!(fast, slow, "{family} {contacts:?}");
+        compared += 1;
+    }
+    let mut files =
+        vec![concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/grasps.csv").to_string()];
+    let public = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/grasps-public.csv"
+    );
+    if std::path::Path::new(public).exists() {
+        files.push(public.to_string());
+    } else {
+        println!("SKIPPED the public data set: {public} is not present");
+    }
+    for file in &files {
+        for row in common::read_dataset_rows(file).expect("the file reads") {
+            let Some(contacts) = contacts_of(&row.contacts) else {
+                continue;
+            };
+            assert_eq!(
+                min_friction(&contacts),
+                min_friction_by_bisection(&contacts),
+                "{}",
+                row.id
+            );
+            compared += 1;
+        }
+    }
+    println!(
+        "{compared} grasps agree; the fast search took over twice the bisection's time on {slower}"
+    );
+    assert!(compared > n / 2);
+}
+
+/// The scale of friction per contact: the bracket equals a bisection on the scale with
+/// exact tests at the rounded products, and is certified by the reference; weights of
+/// zero stay frictionless; equal weights of 1 give `min_friction`.
+#[test]
+fn the_friction_scale_is_certified_and_equals_its_bisection() {
+    use forceclosure::friction::min_friction_scale;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(43);
+    let mut brackets = 0;
+    for i in 0..3000 {
+        let d = 2 + i % 5;
+        let (_, (_, cs)) = stress::any_grasp(&mut rng, d);
+        let Some(contacts) = contacts_of(&cs) else {
+            continue;
+        };
+        let weights: Vec<f64> = (0..d)
+            .map(|k| match (i + k) % 5 {
+                0 => 0.0,
+                1 => 1.0,
+                2 => 0.25,
+                _ => rand::Rng::random_range(&mut rng, 0.05..4.0),
+            })
+            .collect();
+        let cones: Vec<FrictionCone> = contacts
+            .iter()
+            .zip(&weights)
+            .map(|(&c, &w)| FrictionCone::new(c, Friction::new(w).unwrap()))
+            .collect();
+        let at = |lambda: f64| -> Vec<FrictionCone> {
+            contacts
+                .iter()
+                .zip(&weights)
+                .map(|(&c, &w)| FrictionCone::new(c, Friction::new(lambda * w).unwrap()))
+                .collect()
+        };
+        let holds = |lambda: f64| forceclosure::is_force_closure_cones(&at(lambda));
+        let result = min_friction_scale(&cones);
+        // The oracle: bisection on the bits of the scale, below the largest finite one.
+        let mut top = f64::MAX / weights.iter().copied().fold(1.0, f64::max);
+        while weights.iter().any(|&w| !(top * w).is_finite()) {
+            top = top.next_down();
+        }
+        let expected = if holds(0.0) {
+            MinFriction::Frictionless
+        } else if !holds(top) {
+            match result {
+                MinFriction::Never(_) => result,
+                other => panic!("{other:?}: not force closure at the largest scale"),
+            }
+        } else {
+            let (mut lo, mut hi) = (0u64, top.to_bits());
+            while hi - lo > 1 {
+                let mid = lo + (hi - lo) / 2;
+                if holds(f64::from_bits(mid)) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            MinFriction::Bracket {
+                lower: f64::from_bits(lo),
+                upper: f64::from_bits(hi),
+            }
+        };
+        assert_eq!(result, expected, "{contacts:?} {weights:?}");
+        if let MinFriction::Bracket { lower, upper } = result {
+            assert!(
+                !reference::salisbury_roth(&at(lower)) && reference::salisbury_roth(&at(upper))
+            );
+            brackets += 1;
+        }
+        if weights.iter().all(|&w| w == 1.0) {
+            assert_eq!(result, min_friction(&contacts));
+        }
+    }
+    assert!(brackets > 500, "{brackets}");
+}

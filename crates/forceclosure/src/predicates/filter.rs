@@ -379,6 +379,12 @@ pub(crate) fn inverse_power_of_two(x: f64) -> Option<f64> {
         .then(|| f64::from_bits((e as u64) << 52))
 }
 
+/// Whether a rounding count lies within the proof (for the double-double stage too).
+#[inline]
+pub(crate) fn threshold_rounding_count(roundings: u32) -> bool {
+    roundings <= MAX_CERTIFIED_ROUNDINGS
+}
+
 /// `(k + 1) u`: the certified-sign threshold factor for a tree of rounding count `k`.
 #[inline]
 pub(crate) const fn threshold(roundings: u32) -> f64 {

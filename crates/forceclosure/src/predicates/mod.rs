@@ -47,6 +47,7 @@
 //! lives with the decision it serves (`three_fingers`).
 
 mod by_powers;
+pub(crate) mod double;
 mod dyadic;
 mod edge_signs;
 pub(crate) mod filter;

@@ -86,7 +86,9 @@ macro_rules! exact_sign {
                         })
                     }
                 } else {
-                    $poly::<$crate::predicates::filter::Unrounded>($($arg),*).exact_sign()
+                    $poly::<$crate::predicates::filter::Unrounded>($($arg),*)
+                        .exact_sign()
+                        .or_else(|| $poly::<$crate::predicates::double::DoubleDouble>($($arg),*).certified_sign())
                 };
                 decided.unwrap_or_else(|| {
                     $crate::predicates::signs::EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
