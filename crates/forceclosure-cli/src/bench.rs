@@ -237,13 +237,9 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         .transpose()?;
     // The minimal friction coefficient and the quality measures, on a few grasps.
     let few = &grasps[..n.min(1000)];
-    let t = Instant::now();
-    for g in few {
-        black_box(forceclosure::friction::min_friction(&contacts_of(
-            g.cones(),
-        )));
-    }
-    let min_mu_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
+    let min_mu = MinMuTimes::measure(few.iter().map(|g| contacts_of(g.cones())));
+    let hard_contacts = forceclosure::sampling::hard_cases(few);
+    let min_mu_hard = MinMuTimes::measure(hard_contacts.iter().map(|g| contacts_of(g.cones())));
     let t = Instant::now();
     for g in few {
         black_box(forceclosure::quality::quality(
@@ -322,11 +318,14 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             out,
             "  verdicts agree  {agree:>10}   (random and hard cases against the reference)"
         )?;
-        writeln!(
-            out,
-            "  min_friction    {min_mu_us:>10.1}   us per grasp (first {} grasps)",
-            few.len()
-        )?;
+        for (name, m) in [("random", &min_mu), ("hard cases", &min_mu_hard)] {
+            writeln!(
+                out,
+                "  min_friction    {:>10.2}   us median, p99 {:.2}, {name} ({} grasps); bisection {:.2} / {:.2}; {:.0}x / {:.0}x one verdict ({:.0} ns); slower than the bisection on {}",
+                m.median[0], m.p99[0], m.grasps, m.median[1], m.p99[1],
+                m.median[0] * 1e3 / dual_ns, m.p99[0] * 1e3 / dual_ns, dual_ns, m.slower
+            )?;
+        }
         writeln!(
             out,
             "  quality         {quality_us:>10.1}   us per grasp (both epsilons, first {} grasps)",
@@ -338,6 +337,50 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         bail!("the dual-plane test and the reference disagree");
     }
     Ok(())
+}
+
+/// Minimal friction timed grasp by grasp, the structural search (`[0]`) against the
+/// bisection it replaced (`[1]`), alternating, in microseconds; they must agree.
+struct MinMuTimes {
+    grasps: usize,
+    median: [f64; 2],
+    p99: [f64; 2],
+    /// Grasps where the search took longer than the bisection.
+    slower: usize,
+}
+
+impl MinMuTimes {
+    fn measure(grasps: impl Iterator<Item = Vec<forceclosure::Contact>>) -> MinMuTimes {
+        use forceclosure::friction::{min_friction, min_friction_by_bisection};
+        let (mut fast, mut slow, mut slower) = (Vec::new(), Vec::new(), 0);
+        for c in grasps {
+            let t = Instant::now();
+            let a = black_box(min_friction(&c));
+            let f = t.elapsed().as_secs_f64() * 1e6;
+            let t = Instant::now();
+            let b = black_box(min_friction_by_bisection(&c));
+            let s = t.elapsed().as_secs_f64() * 1e6;
+            assert_eq!(
+                a, b,
+                "minimal friction: the search and the bisection disagree on {c:?}"
+            );
+            slower += usize::from(f > s);
+            fast.push(f);
+            slow.push(s);
+        }
+        let q = |v: &mut Vec<f64>, p: f64| {
+            v.sort_by(f64::total_cmp);
+            v.get(((v.len().max(1) - 1) as f64 * p).round() as usize)
+                .copied()
+                .unwrap_or(0.0)
+        };
+        MinMuTimes {
+            grasps: fast.len(),
+            median: [q(&mut fast, 0.5), q(&mut slow, 0.5)],
+            p99: [q(&mut fast, 0.99), q(&mut slow, 0.99)],
+            slower,
+        }
+    }
 }
 
 /// `forceclosure bench --plan`: the planner's rate (exact feasibility, the widest region on

@@ -108,9 +108,29 @@ impl Scaled<'_> {
         };
         let n = base.len();
         let mut roots = Vec::new();
+        let mut keep = |r: f64| {
+            if r > 0.0 && r < self.top && r.is_finite() {
+                roots.push(r);
+            }
+        };
+        // Both edges of one contact with an edge of another: the determinant is `-2 lambda
+        // w |n|^2` times the moment of the third edge about the contact's point (the pair's
+        // forces act at that point), affine in `lambda`: one root, by a division.
+        for c in 0..self.contacts.len() {
+            let p = self.contacts[c].point();
+            for k in (0..n).filter(|&k| k / 2 != c) {
+                let q = self.contacts[k / 2].point();
+                let (rx, ry) = (q.x - p.x, q.y - p.y);
+                let moment = |v: &[f64; 3]| rx * v[1] - ry * v[0];
+                keep(-moment(&base[k]) / moment(&slope[k]));
+            }
+        }
         for i in 0..n {
             for j in i + 1..n {
                 for k in j + 1..n {
+                    if i / 2 == j / 2 || j / 2 == k / 2 {
+                        continue;
+                    }
                     let (a, b, c) = (
                         (&base[i], &slope[i]),
                         (&base[j], &slope[j]),
@@ -140,13 +160,9 @@ impl Scaled<'_> {
                         continue;
                     }
                     let found = roots::find_roots_cubic(q[0], q[1], q[2], q[3]);
-                    roots.extend(
-                        found
-                            .as_ref()
-                            .iter()
-                            .copied()
-                            .filter(|&r| r > 0.0 && r < self.top && r.is_finite()),
-                    );
+                    for &r in found.as_ref() {
+                        keep(r);
+                    }
                 }
             }
         }
