@@ -19,7 +19,9 @@
 //! that stop at the first one that can prove the sign: `filter::Bounded`, an `f64`
 //! evaluation carrying a proven error bound (see the `filter` module docs); when it misses,
 //! `filter::Unrounded`, `f64` that proves it did not round (the cancelled zeros of integer
-//! grids), or, if a leaf was out of the filter's range, both of these on the coefficients
+//! grids), then `double::DoubleDouble`, the polynomial in double-double arithmetic with
+//! its own error bound (values next to zero but not zero: grasps one `f64` step from a
+//! change of verdict), or, if a leaf was out of the filter's range, both of these on the coefficients
 //! of powers of `2^128` (the `by_powers` module: tiny friction, far-scaled contacts); last,
 //! exact dyadic arithmetic ([`Dyadic`]) on the exact input values. [`filter_misses`] and
 //! [`exact_evaluations`] count the second and the last. Rounding the wrenches
@@ -38,8 +40,8 @@
 //!   of the hand-written filters beside them;
 //! * `signs`: the public predicates and the staged evaluation behind them;
 //! * the rings: `filter` (`Bounded`, `Unrounded`, and the pieces the hand-written filters
-//!   share), `by_powers` (the same filters on coefficients of powers of `2^128`) and
-//!   `dyadic` ([`Dyadic`], exact);
+//!   share), `double` (`DoubleDouble`, about 106 bits with an error bound), `by_powers`
+//!   (the first two on coefficients of powers of `2^128`) and `dyadic` ([`Dyadic`], exact);
 //! * `edge_signs`: `EdgeSigns`, every sign of one dual plane, filtered once per grasp and
 //!   always answered.
 //!
