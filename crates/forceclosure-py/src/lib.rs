@@ -5,7 +5,7 @@
 //! layer (`python/forceclosure/__init__.py`) checks shapes and dtypes and broadcasts
 //! `mu`.
 
-use forceclosure::friction::{min_friction, MinFriction, NoFrictionSuffices};
+use forceclosure::friction::{min_friction, min_friction_scale, MinFriction, NoFrictionSuffices};
 use forceclosure::quality::{quality, QualityFrame};
 use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
 use forceclosure::{
@@ -242,23 +242,26 @@ fn is_force_closure<'py>(
     Ok(out.into_pyarray(py))
 }
 
-/// The certified minimal friction coefficient of each grasp: `(lower, upper, outcome)`,
-/// outcome 0 a bracket `(lower, upper]`, 1 frictionless (`upper = 0`), 2 no finite `mu`
-/// (it would exceed the largest `f64`), 3 no finite `mu` (half-plane cones leave a wrench
-/// unresisted); `lower`, `upper` NaN where there is none.
+/// The certified minimal friction of each grasp: `(lower, upper, outcome)`, outcome 0 a
+/// bracket `(lower, upper]`, 1 frictionless (`upper = 0`), 2 no finite value (it would
+/// exceed the largest `f64`), 3 no finite value (half-plane cones leave a wrench
+/// unresisted); `lower`, `upper` NaN where there is none. Without `mu`, the shared
+/// coefficient `mu*`; with `mu` (one per contact), the scale `lambda*` of those.
 #[pyfunction]
-#[pyo3(signature = (contacts, threads=None))]
+#[pyo3(signature = (contacts, mu=None, threads=None))]
 #[allow(clippy::type_complexity)]
 fn min_friction_batch<'py>(
     py: Python<'py>,
     contacts: PyReadonlyArray3<'py, f64>,
+    mu: Option<PyReadonlyArray2<'py, f64>>,
     threads: Option<usize>,
 ) -> PyResult<(
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<u8>>,
 )> {
-    let b = batch(&contacts, None)?;
+    let b = batch(&contacts, mu.as_ref())?;
+    let scale = mu.is_some();
     let out = run_batch(
         py,
         b.n,
@@ -266,8 +269,14 @@ fn min_friction_batch<'py>(
         SLOW_CHUNK,
         |start, out: &mut [(f64, f64, u8)]| {
             for (k, slot) in out.iter_mut().enumerate() {
-                let c = b.contacts_only(start + k)?;
-                *slot = match min_friction(&c) {
+                let i = start + k;
+                let m = if scale {
+                    let cones: Vec<FrictionCone> = b.cones(i)?;
+                    min_friction_scale(&cones)
+                } else {
+                    min_friction(&b.contacts_only(i)?)
+                };
+                *slot = match m {
                     MinFriction::Bracket { lower, upper } => (lower, upper, 0),
                     MinFriction::Frictionless => (f64::NAN, 0.0, 1),
                     MinFriction::Never(NoFrictionSuffices::BeyondF64) => (f64::NAN, f64::NAN, 2),

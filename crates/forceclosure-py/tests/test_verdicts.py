@@ -134,3 +134,30 @@ def test_more_fingers_equal_the_command(cli: str, tmp_path: Path) -> None:
     assert isinstance(ours, np.ndarray)
     assert [expected[f"g{g}"]["force_closure"] == "true" for g in range(n)] == ours.tolist()
     assert 0 < ours.sum() < n
+
+
+def test_min_friction_scale_equals_check_mu_scale_bit_for_bit(cli: str, tmp_path: Path) -> None:
+    rng = np.random.default_rng(5)
+    n = 1500
+    c = np.concatenate([rng.uniform(-2, 2, (n, 3, 2)), rng.uniform(-1, 1, (n, 3, 2))], axis=-1)
+    mu = rng.choice([0.0, 0.25, 0.5, 1.0, 1.7], size=(n, 3))
+    mu[:, 0] = rng.uniform(0.05, 2.0, n)  # the coefficients differ: the scale question
+    path = tmp_path / "own.csv"
+    head = ["id", "mu1", "mu2", "mu3"] + [f"{k}{i}{a}" for i in (1, 2, 3) for k, a in (("p", "x"), ("p", "y"), ("n", "x"), ("n", "y"))]
+    with open(path, "w") as f:
+        f.write(",".join(head) + "\n")
+        for g in range(n):
+            f.write(f"g{g}," + ",".join(repr(float(x)) for x in [*mu[g], *c[g].ravel()]) + "\n")
+    expected = check_columns(cli, path, "--min-mu")
+    result = fc.min_friction(c, mu)
+    brackets = 0
+    for g in range(n):
+        e = expected[f"g{g}"]
+        assert (e["mu_star_lower"], e["mu_star_upper"]) == ("", "")
+        lo, hi = _bits(e["mu_scale_lower"]), _bits(e["mu_scale_upper"])
+        assert np.array_equal(result.lower[g], lo, equal_nan=True), g
+        assert np.array_equal(result.upper[g], hi, equal_nan=True), g
+        brackets += int(result.outcome[g] == "bracket")
+    assert brackets > n // 4
+    with pytest.raises(fc.InvalidGraspError, match="one coefficient per contact"):
+        fc.min_friction(c, 0.5)

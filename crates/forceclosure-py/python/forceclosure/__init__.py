@@ -189,12 +189,30 @@ class MinFriction(NamedTuple):
 _OUTCOMES = np.array(["bracket", "frictionless", "never_beyond_f64", "never_half_planes"])
 
 
-def min_friction(contacts: ArrayLike, *, threads: Optional[int] = None) -> MinFriction:
+def min_friction(
+    contacts: ArrayLike, mu: Optional[ArrayLike] = None, *, threads: Optional[int] = None
+) -> MinFriction:
     """The smallest shared friction coefficient at which each grasp is force closure,
-    certified: the same values as ``forceclosure check --min-mu``, bit for bit."""
-    p = _prepare(contacts, None, with_mu=False)
+    certified: the same values as ``forceclosure check --min-mu``, bit for bit.
+
+    With ``mu`` of one value per contact (shape ``(..., d)``), the question is the scale
+    instead: the smallest ``lambda`` with force closure at ``lambda * mu_i`` (each product
+    rounded to float64), as ``check --min-mu`` answers it in ``mu_scale_lower`` and
+    ``mu_scale_upper`` for contacts with different coefficients."""
+    if mu is None:
+        p = _prepare(contacts, None, with_mu=False)
+        native_mu = None
+    else:
+        p = _prepare(contacts, mu)
+        assert p.mu is not None
+        if p.mu.shape[1] == 1 and p.contacts.shape[1] != 1:
+            raise InvalidGraspError(
+                "mu: the scale question needs one coefficient per contact, shape (..., d)",
+                field="mu",
+            )
+        native_mu = p.mu
     try:
-        lower, upper, code = _native.min_friction_batch(p.contacts, threads)
+        lower, upper, code = _native.min_friction_batch(p.contacts, native_mu, threads)
     except _native.NativeInvalidGrasp as e:
         _raise_from(e, p.batch)
         raise

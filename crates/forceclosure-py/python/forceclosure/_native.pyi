@@ -27,7 +27,9 @@ def is_force_closure(
     contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
 ) -> NDArray[np.bool_]: ...
 def min_friction_batch(
-    contacts: NDArray[np.float64], threads: Optional[int] = None
+    contacts: NDArray[np.float64],
+    mu: Optional[NDArray[np.float64]] = None,
+    threads: Optional[int] = None,
 ) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.uint8]]: ...
 def quality_batch(
     contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
