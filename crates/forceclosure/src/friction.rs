@@ -230,18 +230,7 @@ impl Scaled<'_> {
                 }
             }
         }
-        while hi - lo > 1 {
-            let mid = lo + (hi - lo) / 2;
-            if self.holds(f64::from_bits(mid)) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        MinFriction::Bracket {
-            lower: f64::from_bits(lo),
-            upper: f64::from_bits(hi),
-        }
+        halve(lo, hi, |x| self.holds(x))
     }
 }
 
@@ -366,10 +355,15 @@ pub fn min_friction_by_bisection(contacts: &[Contact]) -> MinFriction {
             NoFrictionSuffices::HalfPlanesInsufficient
         });
     }
-    let (mut lo, mut hi) = (0u64, f64::MAX.to_bits());
+    halve(0, f64::MAX.to_bits(), |mu| closure_at(contacts, mu))
+}
+
+/// Bisection on the bits of non-negative `f64` values (ordered as their bit patterns)
+/// between `lo`, known not to hold, and `hi`, known to hold, down to adjacent values.
+fn halve(mut lo: u64, mut hi: u64, holds: impl Fn(f64) -> bool) -> MinFriction {
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
-        if closure_at(contacts, f64::from_bits(mid)) {
+        if holds(f64::from_bits(mid)) {
             hi = mid;
         } else {
             lo = mid;
