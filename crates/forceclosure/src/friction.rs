@@ -323,14 +323,18 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
     if scaled.holds(0.0) {
         return MinFriction::Frictionless;
     }
-    if heaviest > 0.0 {
-        if let Some((start, holds)) = scaled.estimate() {
-            return scaled.bracket(Some(start), holds);
-        }
+    // A large scale still in the fast filter's range: grasps that do not hold there (most
+    // of those no friction saves) skip the estimate, whose tests would all fail.
+    let large = 2f64.powi(60).min(top);
+    if heaviest > 0.0 && scaled.holds(large) {
+        return match scaled.estimate() {
+            Some((start, holds)) => scaled.bracket(Some(start), holds.min(large)),
+            None => scaled.bracket(None, large),
+        };
     }
-    // No point between the floating-point breakpoints holds: the exact test at the
-    // largest scale says whether any does (a test on huge coefficients, the slow stage of
-    // the filter, so only here).
+    // Nothing holds up to `large`: the exact test at the largest scale says whether
+    // anything does (a test on huge coefficients, the slow stage of the filter, so only
+    // here).
     if heaviest == 0.0 || !scaled.holds(top) {
         return MinFriction::Never(if closure_with_half_planes(contacts, weights) {
             NoFrictionSuffices::BeyondF64
@@ -338,7 +342,7 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
             NoFrictionSuffices::HalfPlanesInsufficient
         });
     }
-    scaled.bracket(None, top)
+    halve(large.to_bits(), top.to_bits(), |x| scaled.holds(x))
 }
 
 /// The same bracket by plain bisection on the bits of `f64`, about 64 exact tests: the
