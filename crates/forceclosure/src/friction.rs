@@ -332,15 +332,15 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
             None => scaled.bracket(None, large),
         };
     }
-    // Nothing holds up to `large`: the exact test at the largest scale says whether
-    // anything does (a test on huge coefficients, the slow stage of the filter, so only
-    // here).
+    // Nothing holds up to `large`. Cones opened to half-planes contain every cone, so if
+    // even they leave a wrench unresisted no scale helps; otherwise the exact test at the
+    // largest scale says whether any does (a test on huge coefficients, the slow stage of
+    // the filter, so only here).
+    if !closure_with_half_planes(contacts, weights) {
+        return MinFriction::Never(NoFrictionSuffices::HalfPlanesInsufficient);
+    }
     if heaviest == 0.0 || !scaled.holds(top) {
-        return MinFriction::Never(if closure_with_half_planes(contacts, weights) {
-            NoFrictionSuffices::BeyondF64
-        } else {
-            NoFrictionSuffices::HalfPlanesInsufficient
-        });
+        return MinFriction::Never(NoFrictionSuffices::BeyondF64);
     }
     halve(large.to_bits(), top.to_bits(), |x| scaled.holds(x))
 }
