@@ -18,7 +18,11 @@ fn value(mode: u8, bytes: &[u8]) -> f64 {
             let steps = i32::from(b(1) % 15) - 7;
             let mut y = x;
             for _ in 0..steps.abs() {
-                y = if steps > 0 { y.next_up() } else { y.next_down() };
+                y = if steps > 0 {
+                    y.next_up()
+                } else {
+                    y.next_down()
+                };
             }
             y
         }
@@ -28,15 +32,23 @@ fn value(mode: u8, bytes: &[u8]) -> f64 {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&head, rest)) = data.split_first() else { return };
+    let Some((&head, rest)) = data.split_first() else {
+        return;
+    };
     let d = 2 + usize::from(head % 7);
     let mode = head / 7;
     let width = if mode % 3 == 2 { 8 } else { 2 };
-    let v: Vec<f64> = (0..5 * d).map(|i| value(mode, rest.get(i * width..).unwrap_or(&[]))).collect();
+    let v: Vec<f64> = (0..5 * d)
+        .map(|i| value(mode, rest.get(i * width..).unwrap_or(&[])))
+        .collect();
     let mut cones = Vec::with_capacity(d);
     for c in v.chunks(5) {
-        let Ok(contact) = Contact::new([c[0], c[1]], [c[2], c[3]]) else { return };
-        let Ok(friction) = Friction::new(c[4].abs()) else { return };
+        let Ok(contact) = Contact::new([c[0], c[1]], [c[2], c[3]]) else {
+            return;
+        };
+        let Ok(friction) = Friction::new(c[4].abs()) else {
+            return;
+        };
         cones.push(FrictionCone::new(contact, friction));
     }
     let fast = is_force_closure_cones(&cones);

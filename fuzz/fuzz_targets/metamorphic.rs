@@ -48,13 +48,23 @@ fuzz_target!(|data: &[u8]| {
     assert_eq!(verdict(mu, turned), Some(v), "quarter turn of {c:?}");
     let mirrored = c.map(|[x, y, nx, ny]| [x, -y, nx, -ny]);
     assert_eq!(verdict(mu, mirrored), Some(v), "mirror of {c:?}");
-    assert_eq!(verdict(mu, [c[2], c[0], c[1]]), Some(v), "rotation of {c:?}");
+    assert_eq!(
+        verdict(mu, [c[2], c[0], c[1]]),
+        Some(v),
+        "rotation of {c:?}"
+    );
     assert_eq!(verdict(mu, [c[1], c[0], c[2]]), Some(v), "swap of {c:?}");
     let k = i32::from(data.get(i).copied().unwrap_or(3) as i8);
-    let points: Option<Vec<[f64; 4]>> =
-        c.iter().map(|&[x, y, nx, ny]| Some([scaled(x, k)?, scaled(y, k)?, nx, ny])).collect();
+    let points: Option<Vec<[f64; 4]>> = c
+        .iter()
+        .map(|&[x, y, nx, ny]| Some([scaled(x, k)?, scaled(y, k)?, nx, ny]))
+        .collect();
     if let Some(p) = points {
-        assert_eq!(verdict(mu, [p[0], p[1], p[2]]), Some(v), "points * 2^{k} of {c:?}");
+        assert_eq!(
+            verdict(mu, [p[0], p[1], p[2]]),
+            Some(v),
+            "points * 2^{k} of {c:?}"
+        );
     }
     if let (Some(a), Some(b)) = (scaled(c[1][2], k), scaled(c[1][3], k)) {
         let mut s = c;

@@ -90,9 +90,15 @@ fuzz_target!(|data: &[u8]| {
     // Repeating cones makes paired determinants and coincident contacts.
     let pick = data.first().copied().unwrap_or(0);
     let k = |i: usize| &cones[(usize::from(pick) >> (2 * i)) % 4];
-    let e = [0, 1, 2, 3].map(|i| ConeEdge { cone: k(i), side: Side::BOTH[(usize::from(pick) >> i) % 2] });
+    let e = [0, 1, 2, 3].map(|i| ConeEdge {
+        cone: k(i),
+        side: Side::BOTH[(usize::from(pick) >> i) % 2],
+    });
 
-    assert_eq!(predicates::moment_sign(e[0], o), exact_moment(e[0], o).sign());
+    assert_eq!(
+        predicates::moment_sign(e[0], o),
+        exact_moment(e[0], o).sign()
+    );
     assert_eq!(
         predicates::edge_cross_sign(e[0], e[1]),
         cross(&exact_edge(e[0]), &exact_edge(e[1])).sign()
@@ -103,15 +109,25 @@ fuzz_target!(|data: &[u8]| {
     );
     let w = e.map(exact_wrench);
     let det = det3(&w[0], &w[1], &w[2]);
-    assert_eq!(predicates::wrench_orientation(e[0], e[1], e[2]), det.sign(), "{e:?}");
+    assert_eq!(
+        predicates::wrench_orientation(e[0], e[1], e[2]),
+        det.sign(),
+        "{e:?}"
+    );
     let (ta, tb) = (exact_moment(e[0], o), exact_moment(e[1], o));
     let (ea, eb) = (exact_edge(e[0]), exact_edge(e[1]));
     let x_order = &(&ea[1] * &tb) - &(&eb[1] * &ta);
     let y_order = &(&eb[0] * &ta) - &(&ea[0] * &tb);
-    assert_eq!(predicates::dual_coordinate_order(e[0], e[1], o, Axis::X), x_order.sign());
-    assert_eq!(predicates::dual_coordinate_order(e[0], e[1], o, Axis::Y), y_order.sign());
-    let turn = &(&det3(&w[0], &w[1], &w[3]) * &exact_moment(e[2], o))
-        - &(&det * &exact_moment(e[3], o));
+    assert_eq!(
+        predicates::dual_coordinate_order(e[0], e[1], o, Axis::X),
+        x_order.sign()
+    );
+    assert_eq!(
+        predicates::dual_coordinate_order(e[0], e[1], o, Axis::Y),
+        y_order.sign()
+    );
+    let turn =
+        &(&det3(&w[0], &w[1], &w[3]) * &exact_moment(e[2], o)) - &(&det * &exact_moment(e[3], o));
     let s = predicates::dual_turn(e, o);
     assert_eq!(s, turn.sign(), "{e:?} {o:?}");
     let _: Sign = s;

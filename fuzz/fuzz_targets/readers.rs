@@ -7,17 +7,34 @@ use forceclosure_cli::input::{CsvBlocks, Format, JsonlBlocks, RecordBlocks, Reco
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&selector, body)) = data.split_first() else { return };
-    let format = if selector & 1 == 0 { Format::Csv } else { Format::Jsonl };
+    let Some((&selector, body)) = data.split_first() else {
+        return;
+    };
+    let format = if selector & 1 == 0 {
+        Format::Csv
+    } else {
+        Format::Jsonl
+    };
     let Ok(mut records) = Records::new(body, format) else {
         // Only a header can be rejected, and only for CSV; the block reader agrees.
         assert_eq!(format, Format::Csv);
-        assert!(CsvBlocks::new(body).is_err(), "the block reader accepts a header the sequential one rejects");
+        assert!(
+            CsvBlocks::new(body).is_err(),
+            "the block reader accepts a header the sequential one rejects"
+        );
         return;
     };
     // The parallel block readers (what `check` uses) give exactly the sequential reader's
     // records: same ids, same validated grasps or messages, same line numbers.
-    let key = |r: &forceclosure_cli::input::Record| (r.id.clone(), r.cones.as_ref().map(|c| format!("{c:?}")).map_err(Clone::clone));
+    let key = |r: &forceclosure_cli::input::Record| {
+        (
+            r.id.clone(),
+            r.cones
+                .as_ref()
+                .map(|c| format!("{c:?}"))
+                .map_err(Clone::clone),
+        )
+    };
     let mut seq = Records::new(body, format).unwrap();
     let mut expected = Vec::new();
     while let Some(r) = seq.next_record().unwrap() {
@@ -25,7 +42,8 @@ fuzz_target!(|data: &[u8]| {
     }
     let mut got = Vec::new();
     if format == Format::Csv {
-        let mut blocks = CsvBlocks::new(body).expect("the block reader rejects a header the sequential one accepts");
+        let mut blocks = CsvBlocks::new(body)
+            .expect("the block reader rejects a header the sequential one accepts");
         while let Some(b) = blocks.next_block().unwrap() {
             got.extend(b.iter().map(key));
         }
@@ -42,7 +60,10 @@ fuzz_target!(|data: &[u8]| {
     while let Some(r) = records.next_record().expect("in-memory reads do not fail") {
         writer.write(&check::evaluate(r)).unwrap();
         rows += 1;
-        assert!(rows <= body.len() + 1, "more rows than bytes: a reader loops");
+        assert!(
+            rows <= body.len() + 1,
+            "more rows than bytes: a reader loops"
+        );
     }
     writer.finish().unwrap();
     // One output line per record read.

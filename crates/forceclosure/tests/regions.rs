@@ -477,4 +477,22 @@ fn the_planner_speaks_in_the_edges_as_given() {
         assert_eq!(plan_tuple(&p, &[], &[f], 4), Err(PlanError::NoFingers));
     }
     assert!(checked > 30, "{checked}");
+    // Found by the planner fuzz target: on this clockwise sliver the witness sat at a
+    // parameter of 1e-323, whose flip 1 - s rounds to the vertex, which does not hold.
+    // Now every witness is checked in the parameters as given.
+    let sliver = Polygon::new(&[[0.0, 1e-323], [0.0, 1.3125], [1e-323, 0.0]]).unwrap();
+    let f = Friction::new(0.328125).unwrap();
+    let plan = plan_tuple(&sliver, &[1, 0], &[f], 1).unwrap();
+    match &plan.feasibility {
+        Feasibility::Possible(w) => {
+            let grasp: Vec<EdgeContact> = [1, 0]
+                .iter()
+                .zip(w)
+                .map(|(&e, &s)| sliver.edge_contact(e, s, f).unwrap())
+                .collect();
+            assert!(is_force_closure_on_edges(&grasp), "{w:?}");
+        }
+        Feasibility::PossibleBetweenFloats => {}
+        other => panic!("{other:?}"),
+    }
 }

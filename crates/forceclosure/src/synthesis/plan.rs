@@ -14,7 +14,7 @@ pub struct TuplePlan {
     /// The edges, 0-based as given: edge `i` runs from vertex `i` to vertex `i + 1`.
     pub edges: Vec<usize>,
     /// Whether some grasp on the edges is force closure: a witness (parameters as given,
-    /// exactly) or the proof that none is.
+    /// checked there by the exact test) or the proof that none is.
     pub feasibility: Feasibility,
     /// The widest certified region on the grid, in the parameters as given (`lower <=
     /// upper`); `None` when impossible or when no grid point holds.
@@ -111,33 +111,44 @@ pub fn plan_tuple(
     let flip = !polygon.is_counter_clockwise();
     let given = |s: f64| if flip { 1.0 - s } else { s };
     let mut feasibility = feasibility(&contacts);
-    if let Feasibility::Possible(witness) = &mut feasibility {
-        // A witness whose flip would round is moved to the nearest grid of 2^-53 toward
-        // the centre, if that still holds (else it stays, rounded).
-        if flip && !witness.iter().all(|&s| flips_exactly(s)) {
-            let snapped: Vec<f64> = witness
+    if let Feasibility::Possible(witness) = &feasibility {
+        // The witness in the parameters as given, checked there: a user passes them to
+        // `Polygon::edge_contact`, which flips a clockwise polygon's edges by `1 - s`.
+        let holds_as_given = |given: &[f64]| -> bool {
+            let grasp: Option<Vec<EdgeContact>> = edges
                 .iter()
-                .map(|&s| {
-                    if flips_exactly(s) {
-                        s
-                    } else {
-                        (s * 2f64.powi(53)).ceil() / 2f64.powi(53)
-                    }
+                .zip(given)
+                .enumerate()
+                .map(|(finger, (&e, &s))| {
+                    polygon
+                        .edge_contact(e, s, friction[finger.min(friction.len() - 1)])
+                        .ok()
                 })
                 .collect();
-            if super::is_force_closure_on_edges(
-                &contacts
-                    .iter()
-                    .zip(&snapped)
-                    .map(|(c, &s)| c.at(s))
-                    .collect::<Vec<_>>(),
-            ) {
-                *witness = snapped;
-            }
-        }
-        for s in witness.iter_mut() {
-            *s = given(*s);
-        }
+            grasp.is_some_and(|g| super::is_force_closure_on_edges(&g))
+        };
+        let direct: Vec<f64> = witness.iter().map(|&s| given(s)).collect();
+        // A flip that rounds moves the point: then a point of the 2^-53 grid toward the
+        // centre, whose flip is exact, if it still holds.
+        let snapped: Vec<f64> = witness
+            .iter()
+            .map(|&s| {
+                let s = if flips_exactly(s) {
+                    s
+                } else {
+                    (s * 2f64.powi(53)).ceil() / 2f64.powi(53)
+                };
+                given(s)
+            })
+            .collect();
+        feasibility = if holds_as_given(&direct) {
+            Feasibility::Possible(direct)
+        } else if holds_as_given(&snapped) {
+            Feasibility::Possible(snapped)
+        } else {
+            // The region is thinner than f64 can follow there once the edge is flipped.
+            Feasibility::PossibleBetweenFloats
+        };
     }
     let icr = match feasibility {
         Feasibility::Impossible(_) => None,
