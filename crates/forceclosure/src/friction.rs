@@ -347,6 +347,13 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
 
 /// The same bracket by plain bisection on the bits of `f64`, about 64 exact tests: the
 /// reference [`min_friction`] is held to (by the tests, bit for bit).
+///
+/// ```
+/// use forceclosure::{friction::{min_friction, min_friction_by_bisection}, Contact};
+/// let contacts = [Contact::new([-1.0, 0.0], [1.0, 1.0])?, Contact::new([1.0, 0.0], [-1.0, -1.0])?];
+/// assert_eq!(min_friction_by_bisection(&contacts), min_friction(&contacts));
+/// # Ok::<(), forceclosure::InputError>(())
+/// ```
 pub fn min_friction_by_bisection(contacts: &[Contact]) -> MinFriction {
     if closure_at(contacts, 0.0) {
         return MinFriction::Frictionless;

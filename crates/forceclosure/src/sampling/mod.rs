@@ -93,6 +93,11 @@ pub fn hard_cases(grasps: &[Grasp]) -> Vec<Grasp> {
 /// The regular `n`-gon of radius 10 about the origin, counter-clockwise from `(10, 0)`, its
 /// vertices the rounded `10 cos`, `10 sin` (the planner's benchmark shapes).
 ///
+/// ```
+/// let hexagon = forceclosure::sampling::regular_polygon(6);
+/// assert!(hexagon.is_counter_clockwise() && hexagon.len() == 6);
+/// ```
+///
 /// # Panics
 /// When `n < 3`.
 pub fn regular_polygon(n: usize) -> crate::synthesis::Polygon {
@@ -107,6 +112,11 @@ pub fn regular_polygon(n: usize) -> crate::synthesis::Polygon {
 
 /// `count` tuples of `fingers` edges of an `n`-gon, drawn uniformly with repetition from
 /// seed `seed`, each sorted (as [`crate::synthesis::edge_tuples`] lists them).
+///
+/// ```
+/// let t = forceclosure::sampling::random_edge_tuples(16, 3, 5, 1);
+/// assert!(t.iter().all(|e| e.len() == 3 && e.windows(2).all(|w| w[0] <= w[1]) && e[2] < 16));
+/// ```
 pub fn random_edge_tuples(n: usize, fingers: usize, count: usize, seed: u64) -> Vec<Vec<usize>> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     (0..count)

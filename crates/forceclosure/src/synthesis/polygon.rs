@@ -143,6 +143,14 @@ impl Polygon {
     /// (finite for every polygon), for display and output; the predicates use the exact
     /// point.
     ///
+    /// ```
+    /// use forceclosure::synthesis::Polygon;
+    /// let huge = Polygon::new(&[[-1.7e308, -1.7e308], [1.7e308, -1.7e308], [0.0, 1.7e308]])?;
+    /// // b - a overflows on edge 1, the rounded point does not.
+    /// assert!(huge.approximate_point(1, 0.5).x.is_finite());
+    /// # Ok::<(), forceclosure::synthesis::PolygonError>(())
+    /// ```
+    ///
     /// # Panics
     /// When `i` is not an edge.
     pub fn approximate_point(&self, i: usize, s: f64) -> Point {
