@@ -27,17 +27,9 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VENV = os.path.join(HERE, ".venv")
-
-
-def ensure_venv():
-    py = os.path.join(VENV, "bin", "python")
-    if sys.prefix == VENV:
-        return
-    if not os.path.exists(py):
-        subprocess.check_call([sys.executable, "-m", "venv", VENV])
-        subprocess.check_call([py, "-m", "pip", "install", "-q", "numpy", "scipy"])
-    os.execv(py, [py] + sys.argv)
+# The same virtualenv as peers.py (numpy, scipy), made on first use.
+sys.path.insert(0, HERE)
+from peers import ensure_venv  # noqa: E402
 
 
 def regular(n, r=10.0):

@@ -19,6 +19,7 @@ import json
 import os
 import statistics
 import subprocess
+import sys
 import time
 from typing import Callable, List
 
@@ -27,17 +28,9 @@ import numpy as np
 import forceclosure as fc
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def grasps(n: int, seed: int) -> "tuple[np.ndarray, np.ndarray]":
-    rng = np.random.default_rng(seed)
-    span = np.where(rng.random(n) < 0.5, 1.0, 10.0)
-    mu = np.exp(rng.uniform(np.log(0.05), np.log(2.0), n))
-    p = rng.uniform(-1, 1, (n, 3, 2)) * span[:, None, None]
-    ang = rng.uniform(0, 2 * np.pi, (n, 3))
-    ln = rng.uniform(0.1, 3.0, (n, 3))
-    nrm = np.stack([ln * np.cos(ang), ln * np.sin(ang)], axis=-1)
-    return np.concatenate([p, nrm], axis=-1), mu
+# The public data set's `random` distribution, as the peers script draws it.
+sys.path.insert(0, os.path.join(HERE, "..", "peers"))
+from peers import grasps as random_grasps  # noqa: E402
 
 
 def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
@@ -69,7 +62,8 @@ def main() -> None:
     ap.add_argument("--grasps", type=int, default=1_000_000)
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
-    c, mu = grasps(a.grasps, 1)
+    mu, p, n = random_grasps(a.grasps, 1)
+    c = np.concatenate([p, n], axis=-1)
     one = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu, threads=1))
     every = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu))
     rust = json.loads(subprocess.run([a.bin, "bench", "--grasps", str(a.grasps), "--json"],
