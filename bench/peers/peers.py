@@ -58,6 +58,7 @@ def wrenches(mu, p, n):
 
 
 def qhull_fc(w):
+    import numpy as np
     from scipy.spatial import ConvexHull, QhullError
 
     try:

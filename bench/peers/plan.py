@@ -29,7 +29,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 # The same virtualenv as peers.py (numpy, scipy), made on first use.
 sys.path.insert(0, HERE)
-from peers import ensure_venv  # noqa: E402
+from peers import ensure_venv, wrenches  # noqa: E402
+from peers import qhull_fc as peers_qhull_fc  # noqa: E402
 
 
 def regular(n, r=10.0):
@@ -49,18 +50,8 @@ def contact(poly, e, s):
 
 
 def qhull_fc(points, normals, mu):
-    from scipy.spatial import ConvexHull, QhullError
-
-    w = []
-    for (px, py), (nx, ny) in zip(points, normals):
-        for sgn in (1.0, -1.0):
-            ex, ey = nx - sgn * mu * ny, ny + sgn * mu * nx
-            w.append((ex, ey, px * ey - py * ex))
-    try:
-        h = ConvexHull(np.array(w))
-    except (QhullError, ValueError):
-        return False
-    return bool(np.all(h.equations[:, 3] < -1e-12))
+    """peers.py's qhull test on the wrenches of these contacts."""
+    return peers_qhull_fc(wrenches(mu, np.array(points), np.array(normals)))
 
 
 def float_plan(poly, edges, mu, bits):

@@ -31,6 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # The public data set's `random` distribution, as the peers script draws it.
 sys.path.insert(0, os.path.join(HERE, "..", "peers"))
 from peers import grasps as random_grasps  # noqa: E402
+from peers import qhull_fc, wrenches  # noqa: E402
 
 
 def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
@@ -40,21 +41,6 @@ def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
         f()
         times.append((time.perf_counter() - t) / n * 1e9)
     return statistics.median(times)
-
-
-def qhull_fc(c: np.ndarray, mu: float) -> bool:
-    from scipy.spatial import ConvexHull, QhullError
-
-    w = []
-    for x, y, nx, ny in c:
-        for s in (1.0, -1.0):
-            ex, ey = nx - s * mu * ny, ny + s * mu * nx
-            w.append((ex, ey, x * ey - y * ex))
-    try:
-        h = ConvexHull(np.array(w))
-    except (QhullError, ValueError):
-        return False
-    return bool(np.all(h.equations[:, 3] < -1e-12))
 
 
 def main() -> None:
@@ -71,7 +57,7 @@ def main() -> None:
     sub = 5000
     verdicts = fc.is_force_closure(c[:sub], mu[:sub])
     t = time.perf_counter()
-    hull = [qhull_fc(c[i], float(mu[i])) for i in range(sub)]
+    hull = [qhull_fc(wrenches(float(mu[i]), p[i], n[i])) for i in range(sub)]
     qhull_ns = (time.perf_counter() - t) / sub * 1e9
     agree = int(sum(h == v for h, v in zip(hull, np.asarray(verdicts).tolist())))
     batch_ns, par_ns = rust["batch_ns"], rust["batch_parallel_ns"]
