@@ -1,9 +1,10 @@
 //! `forceclosure check FILE`: one verdict per grasp, streamed in bounded memory.
 
-use crate::input::{contacts_of, Cones, CsvBlocks, Format, JsonlBlocks, Record, RecordBlocks};
+use crate::input::{Cones, CsvBlocks, Format, JsonlBlocks, Record, RecordBlocks};
 use anyhow::{Context, Result};
-use forceclosure::friction::{MinFriction, NoFrictionSuffices};
+use forceclosure::friction::MinFriction;
 use forceclosure::quality::{Quality, QualityFrame};
+pub use forceclosure_report::friction::{min_mu_columns, minimal_friction};
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
 
@@ -79,44 +80,6 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
         outcome: record.cones.map(|_| force_closure),
         min_mu,
         quality,
-    }
-}
-
-/// The question minimal friction answers for these cones: with one coefficient shared by
-/// every contact, the shared `mu*` (`false`); with coefficients that differ, the smallest
-/// scale `lambda*` of all of them at once (`true`).
-pub fn minimal_friction(cones: &[forceclosure::FrictionCone]) -> (MinFriction, bool) {
-    let shared = cones.windows(2).all(|w| w[0].mu() == w[1].mu());
-    if shared {
-        (
-            forceclosure::friction::min_friction(&contacts_of(cones)),
-            false,
-        )
-    } else {
-        (forceclosure::friction::min_friction_scale(cones), true)
-    }
-}
-
-/// `(lower, upper, note)` columns for a minimal friction coefficient.
-pub fn min_mu_columns(m: &MinFriction) -> (String, String, &'static str) {
-    match m {
-        MinFriction::Bracket { lower, upper } => (format!("{lower:?}"), format!("{upper:?}"), ""),
-        MinFriction::Frictionless => (
-            String::new(),
-            "0.0".to_string(),
-            "force closure without friction",
-        ),
-        MinFriction::Never(NoFrictionSuffices::BeyondF64) => (
-            String::new(),
-            String::new(),
-            "no finite mu suffices: it would exceed the largest f64",
-        ),
-        MinFriction::Never(_) => (
-            String::new(),
-            String::new(),
-            "no finite mu suffices: even half-plane friction cones leave a wrench unresisted",
-        ),
-        _ => (String::new(), String::new(), ""),
     }
 }
 

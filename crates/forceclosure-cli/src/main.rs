@@ -5,7 +5,8 @@
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
 
-use forceclosure_cli::{bench, check, explain, input, plan, plot, sample};
+use forceclosure_cli::{bench, check, input, plan, sample};
+use forceclosure_report::{explain, plot};
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};

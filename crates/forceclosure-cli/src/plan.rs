@@ -1,88 +1,15 @@
 //! `forceclosure plan POLYGON.json`: for tuples of edges of a polygon, whether a
 //! force-closure grasp exists on them (exact, with the proof when none does), and the
 //! widest independent contact region on the grid. Every decision is the library's
-//! (`forceclosure::synthesis::plan_tuple`); this module reads the polygon and writes rows.
+//! (`forceclosure::synthesis::plan_tuple`); this module plans the tuples and writes rows
+//! (their JSON is `forceclosure_report::plan`'s).
 
-use anyhow::{bail, Context, Result};
-use forceclosure::synthesis::{
-    edge_tuples, plan_tuple, Feasibility, Impossibility, Polygon, TuplePlan,
-};
+use anyhow::Result;
+use forceclosure::synthesis::{edge_tuples, plan_tuple, Feasibility, Polygon, TuplePlan};
 use forceclosure::Friction;
+pub use forceclosure_report::plan::{plan_json, proof_name, read_polygon};
 use rayon::prelude::*;
-use serde_json::{json, Value};
 use std::io::Write;
-
-/// Reads `{"vertices": [[x, y], ...]}`; errors name the file and the vertex.
-pub fn read_polygon(text: &str, path: &str) -> Result<Polygon> {
-    let value: Value =
-        serde_json::from_str(text).with_context(|| format!("{path}: not valid JSON"))?;
-    let Some(list) = value.get("vertices").and_then(Value::as_array) else {
-        bail!("{path}: expected an object with a \"vertices\" array of [x, y] pairs");
-    };
-    let mut vertices = Vec::with_capacity(list.len());
-    for (i, v) in list.iter().enumerate() {
-        let pair = v.as_array().filter(|a| a.len() == 2);
-        let xy = pair.and_then(|a| Some([a[0].as_f64()?, a[1].as_f64()?]));
-        let Some(xy) = xy else {
-            bail!("{path}: vertex {i}: expected [x, y] with two numbers, found {v}");
-        };
-        vertices.push(xy);
-    }
-    Polygon::new(&vertices).map_err(|e| anyhow::anyhow!("{path}: {e}"))
-}
-
-fn proof_name(why: &Impossibility) -> &'static str {
-    match why {
-        Impossibility::ForcesDoNotSpan => "forces_do_not_span",
-        Impossibility::EveryGraspTurnsOneWay => "every_grasp_turns_one_way",
-        Impossibility::EveryGraspTurnsTheOtherWay => "every_grasp_turns_the_other_way",
-        Impossibility::EveryGraspTurnsOneWayOrTheOther => "every_grasp_turns_one_way_or_the_other",
-        _ => "other",
-    }
-}
-
-/// The JSON object of one plan.
-pub fn plan_json(polygon: &Polygon, p: &TuplePlan) -> Value {
-    let possible = !matches!(p.feasibility, Feasibility::Impossible(_));
-    let mut row = json!({ "edges": p.edges, "possible": possible });
-    match &p.feasibility {
-        Feasibility::Impossible(why) => row["proof"] = json!(proof_name(why)),
-        Feasibility::PossibleBetweenFloats => {
-            row["note"] =
-                json!("force-closure grasps exist, but only between adjacent f64 parameters")
-        }
-        _ => {}
-    }
-    if let Feasibility::Possible(witness) = &p.feasibility {
-        row["witness"] = json!(witness);
-    }
-    match &p.icr {
-        Some(icr) => {
-            let (lower, upper) = (&icr.lower, &icr.upper);
-            let point = |e: usize, s: f64| {
-                let q = polygon.approximate_point(e, s);
-                [q.x, q.y]
-            };
-            let points: Vec<[[f64; 2]; 2]> = p
-                .edges
-                .iter()
-                .zip(lower.iter().zip(upper))
-                .map(|(&e, (&l, &u))| [point(e, l), point(e, u)])
-                .collect();
-            row["method"] = json!("widest");
-            row["icr"] = json!({ "lower": lower, "upper": upper });
-            row["width"] = json!(icr.width);
-            row["points"] = json!(points);
-            row["quality"] = json!(p.quality);
-        }
-        None => {
-            for key in ["icr", "width", "points", "quality"] {
-                row[key] = Value::Null;
-            }
-        }
-    }
-    row
-}
 
 /// Output formats of `plan`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]

@@ -350,8 +350,8 @@ fn analyze(
     let mu: Vec<f64> = mu.as_array().iter().copied().collect();
     let cones: Vec<FrictionCone> = cones_from_values(&values, &mu).map_err(|e| invalid((0, e)))?;
     let a = analyze_cones(&cones);
-    let json = forceclosure_cli::explain::json(None, &cones, &a).to_string();
-    let svg = forceclosure_cli::plot::figure(&cones, &a).to_string();
+    let json = forceclosure_report::explain::json(None, &cones, &a).to_string();
+    let svg = forceclosure_report::plot::figure(&cones, &a).to_string();
     Ok((json, svg))
 }
 
@@ -382,7 +382,7 @@ fn plan_edges(
     let polygon = polygon_of(&vertices)?;
     let plan = plan_tuple(&polygon, &edges, &frictions(&mu)?, bits)
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    Ok(forceclosure_cli::plan::plan_json(&polygon, &plan).to_string())
+    Ok(forceclosure_report::plan::plan_json(&polygon, &plan).to_string())
 }
 
 /// Every tuple of `fingers` edges, ranked widest first, as a JSON array of `plan`'s
@@ -408,7 +408,7 @@ fn plan_all(
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let rows: Vec<serde_json::Value> = plans
         .iter()
-        .map(|p| forceclosure_cli::plan::plan_json(&polygon, p))
+        .map(|p| forceclosure_report::plan::plan_json(&polygon, p))
         .collect();
     Ok(serde_json::Value::Array(rows).to_string())
 }

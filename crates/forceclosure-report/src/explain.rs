@@ -237,7 +237,7 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
         }
         _ => {}
     }
-    let (m, scale) = crate::check::minimal_friction(cones);
+    let (m, scale) = crate::friction::minimal_friction(cones);
     let question = if scale {
         "the smallest scale lambda of the contacts' own coefficients, force closure at lambda * mu_i"
     } else {
@@ -302,8 +302,8 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
             "exact": u.exact().iter().map(|w| w.to_string()).collect::<Vec<_>>()}),
         _ => json!({"kind": "other"}),
     };
-    let (m, scale) = crate::check::minimal_friction(cones);
-    let (lo, hi, note) = crate::check::min_mu_columns(&m);
+    let (m, scale) = crate::friction::minimal_friction(cones);
+    let (lo, hi, note) = crate::friction::min_mu_columns(&m);
     let q = quality(cones, QualityFrame::default());
     let num = |s: &str| s.parse::<f64>().ok();
     json!({
