@@ -1,6 +1,6 @@
 //! The object: a simple polygon, convex or not, without holes, validated exactly.
 
-use crate::contact::{Friction, Point};
+use crate::contact::{Contact, Friction, Point};
 use crate::edge_contact::EdgeContact;
 use crate::error::InputError;
 use crate::predicates::plane::{doubled_area_sign, orientation};
@@ -156,6 +156,36 @@ impl Polygon {
     pub fn approximate_point(&self, i: usize, s: f64) -> Point {
         let (a, b) = self.edge(i);
         crate::edge_contact::approximate_point(a, b, s)
+    }
+
+    /// The contact at parameter `s` of edge `i` rounded to `f64`: the point of
+    /// [`approximate_point`](Polygon::approximate_point) with the edge's inward normal
+    /// (`perp` of the edge's direction, turned by the orientation), for the ordinary tests
+    /// and for drawing. The exact contact on the edge is
+    /// [`edge_contact`](Polygon::edge_contact)'s; near a region's boundary the two can
+    /// disagree, and the planner's certificates are about the exact one.
+    ///
+    /// ```
+    /// use forceclosure::synthesis::Polygon;
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+    /// let c = square.approximate_contact(0, 0.25)?;
+    /// assert_eq!((c.point().x, c.point().y), (0.5, 0.0));
+    /// assert!(c.normal().y > 0.0 && c.normal().x == 0.0, "into the square");
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    ///
+    /// # Errors
+    /// `i` out of range or `s` outside `[0, 1]`, as an [`InputError`].
+    pub fn approximate_contact(&self, i: usize, s: f64) -> Result<Contact, InputError> {
+        let on_edge = self.edge_contact(i, s, Friction::new(0.0)?)?;
+        let (a, b) = self.edge(i);
+        let [dx, dy] = crate::edge_contact::approximate_direction(a, b);
+        let normal = if self.counter_clockwise {
+            [-dy, dx]
+        } else {
+            [dy, -dx]
+        };
+        Contact::new(on_edge.approximate_point(), normal)
     }
 
     /// Edge `i`, from vertex `i` to vertex `i + 1`.

@@ -1,0 +1,86 @@
+//! The library in the browser: WebAssembly bindings (wasm-bindgen) for the interactive
+//! page in `web/`. Every verdict, analysis, minimal friction, quality and plan the page
+//! shows comes from here, so from the same exact code as `forceclosure check`; the page's
+//! JavaScript only draws and handles input.
+//!
+//! Grasps cross the boundary as flat `Float64Array`s of `x, y, nx, ny` per contact (so the
+//! page's `f64` values arrive bit for bit) and results come back as the JSON the command
+//! prints (`forceclosure explain --json`, `forceclosure plan`), written with shortest
+//! round-trip numbers, so `JSON.parse` restores every `f64` exactly.
+//!
+//! Each binding is a thin wrapper over a plain Rust function of the same name in
+//! [`native`], which the crate's tests call without a browser.
+
+use wasm_bindgen::prelude::*;
+
+pub mod native;
+
+fn js<T>(r: Result<T, String>) -> Result<T, JsError> {
+    r.map_err(|e| JsError::new(&e))
+}
+
+/// The analysis of a grasp as `forceclosure explain --json` prints it: verdict, Section V
+/// outcome, origin, dual points with signs, Lemma 2 segments, the deciding condition, the
+/// witness, minimal friction and the epsilon quality. `contacts` holds `x, y, nx, ny` per
+/// contact; `mu` one coefficient for all or one per contact.
+#[wasm_bindgen]
+pub fn analyze(contacts: &[f64], mu: &[f64]) -> Result<String, JsError> {
+    js(native::analyze(contacts, mu))
+}
+
+/// The verdict alone (`forceclosure::is_force_closure_cones`).
+#[wasm_bindgen(js_name = isForceClosure)]
+pub fn is_force_closure(contacts: &[f64], mu: &[f64]) -> Result<bool, JsError> {
+    js(native::is_force_closure(contacts, mu))
+}
+
+/// The command line that checks this grasp: `forceclosure check --mu MU --contact=...`.
+#[wasm_bindgen(js_name = checkCommand)]
+pub fn check_command(contacts: &[f64], mu: f64) -> Result<String, JsError> {
+    js(native::check_command(contacts, mu))
+}
+
+/// `x` as Rust prints it: the shortest decimal that parses back to the same `f64`.
+#[wasm_bindgen(js_name = formatF64)]
+pub fn format_f64(x: f64) -> String {
+    native::format_f64(x)
+}
+
+/// Contacts on a polygon's edges: `{"contacts": [[x, y, nx, ny], ...], "force_closure":
+/// bool}` with the rounded contacts (for drawing and for `analyze`) and the exact verdict
+/// on the edges (`synthesis::is_force_closure_on_edges`). `polygon` is the JSON of
+/// `forceclosure plan`'s file; `edges[i]`, `params[i]` place finger `i`.
+#[wasm_bindgen(js_name = edgeGrasp)]
+pub fn edge_grasp(
+    polygon: &str,
+    edges: &[u32],
+    params: &[f64],
+    mu: &[f64],
+) -> Result<String, JsError> {
+    js(native::edge_grasp(polygon, edges, params, mu))
+}
+
+/// One tuple's plan, as the JSON object `forceclosure plan --edges` prints.
+#[wasm_bindgen]
+pub fn plan(polygon: &str, edges: &[u32], mu: &[f64], bits: u32) -> Result<String, JsError> {
+    js(native::plan(polygon, edges, mu, bits))
+}
+
+/// Every tuple of `fingers` edges planned, widest region first, as a JSON array of
+/// `forceclosure plan --rank`'s objects (the first `best` of them).
+#[wasm_bindgen(js_name = planPolygon)]
+pub fn plan_polygon(
+    polygon: &str,
+    fingers: usize,
+    mu: &[f64],
+    bits: u32,
+    best: usize,
+) -> Result<String, JsError> {
+    js(native::plan_polygon(polygon, fingers, mu, bits, best))
+}
+
+/// The library's version.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}

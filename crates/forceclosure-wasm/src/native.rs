@@ -1,0 +1,180 @@
+//! The bindings as plain Rust: each returns the JSON (or value) the page receives, or the
+//! error message it shows, naming the contact, finger or field at fault.
+//!
+//! ```
+//! use forceclosure_wasm::native;
+//! // Three fingers around the unit circle, pushing inward, mu = 0.3.
+//! let contacts = [1.0, 0.0, -1.0, 0.0, -0.5, 0.9, 0.5, -0.9, -0.5, -0.9, 0.5, 0.9];
+//! assert_eq!(native::is_force_closure(&contacts, &[0.3]), Ok(true));
+//! let json: serde_json::Value = serde_json::from_str(&native::analyze(&contacts, &[0.3])?).unwrap();
+//! assert_eq!(json["force_closure"], true);
+//! assert_eq!(native::is_force_closure(&contacts[..5], &[0.3]).unwrap_err(),
+//!            "expected 4 numbers per contact (x, y, nx, ny), got 5");
+//! # Ok::<(), String>(())
+//! ```
+
+use forceclosure::analysis::analyze_cones;
+use forceclosure::synthesis::{self, is_force_closure_on_edges, plan_tuple, Polygon};
+use forceclosure::{cones_from_values, EdgeContact, Friction, FrictionCone};
+use forceclosure_report::plan::{plan_json, read_polygon};
+use serde_json::{json, Value};
+
+/// The page's polygons have few edges; planning every tuple of more would keep the tab
+/// busy for seconds, so the page plans at most this many tuples at once.
+pub const MAX_TUPLES: usize = 20_000;
+
+/// The largest grid the page plans on (`m / 2^bits`).
+pub const MAX_BITS: u32 = 16;
+
+fn cones(contacts: &[f64], mu: &[f64]) -> Result<Vec<FrictionCone>, String> {
+    if !contacts.len().is_multiple_of(4) {
+        return Err(format!(
+            "expected 4 numbers per contact (x, y, nx, ny), got {}",
+            contacts.len()
+        ));
+    }
+    let values: Vec<[f64; 4]> = contacts
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect();
+    cones_from_values(&values, mu).map_err(|e| e.to_string())
+}
+
+/// `forceclosure explain --json` for the grasp.
+pub fn analyze(contacts: &[f64], mu: &[f64]) -> Result<String, String> {
+    let cones = cones(contacts, mu)?;
+    let a = analyze_cones(&cones);
+    Ok(forceclosure_report::explain::json(None, &cones, &a).to_string())
+}
+
+/// The exact verdict.
+pub fn is_force_closure(contacts: &[f64], mu: &[f64]) -> Result<bool, String> {
+    Ok(forceclosure::is_force_closure_cones(&cones(contacts, mu)?))
+}
+
+/// `x` with Rust's shortest round-trip formatting, as the command prints numbers.
+pub fn format_f64(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// The `forceclosure check` line for the grasp (validated first, so the line runs).
+///
+/// ```
+/// use forceclosure_wasm::native::check_command;
+/// let line = check_command(&[1.0, 0.0, -1.0, 0.0, -1.0, 0.1, 1.0, 0.0], 0.5)?;
+/// assert_eq!(line, "forceclosure check --mu 0.5 --contact=1.0,0.0,-1.0,0.0 --contact=-1.0,0.1,1.0,0.0");
+/// # Ok::<(), String>(())
+/// ```
+pub fn check_command(contacts: &[f64], mu: f64) -> Result<String, String> {
+    cones(contacts, &[mu])?;
+    let mut line = format!("forceclosure check --mu {}", format_f64(mu));
+    for c in contacts.chunks_exact(4) {
+        let values: Vec<String> = c.iter().map(|&v| format_f64(v)).collect();
+        line.push_str(&format!(" --contact={}", values.join(",")));
+    }
+    Ok(line)
+}
+
+fn polygon(text: &str) -> Result<Polygon, String> {
+    read_polygon(text, "polygon").map_err(|e| format!("{e:#}"))
+}
+
+fn frictions(mu: &[f64]) -> Result<Vec<Friction>, String> {
+    mu.iter()
+        .enumerate()
+        .map(|(i, &m)| Friction::new(m).map_err(|e| format!("mu {}: {e}", i + 1)))
+        .collect()
+}
+
+fn edge_list(edges: &[u32]) -> Vec<usize> {
+    edges.iter().map(|&e| e as usize).collect()
+}
+
+/// Fingers at `params[i]` along `edges[i]`: the rounded contacts and the exact verdict on
+/// the edges.
+pub fn edge_grasp(
+    polygon_json: &str,
+    edges: &[u32],
+    params: &[f64],
+    mu: &[f64],
+) -> Result<String, String> {
+    let shape = polygon(polygon_json)?;
+    if edges.len() != params.len() {
+        return Err(format!(
+            "{} edges but {} parameters: one of each per finger",
+            edges.len(),
+            params.len()
+        ));
+    }
+    if mu.len() != 1 && mu.len() != edges.len() {
+        return Err(format!(
+            "expected one friction coefficient or one per finger ({}), got {}",
+            edges.len(),
+            mu.len()
+        ));
+    }
+    let friction = frictions(mu)?;
+    let mut on_edges: Vec<EdgeContact> = Vec::with_capacity(edges.len());
+    let mut rounded: Vec<[f64; 4]> = Vec::with_capacity(edges.len());
+    for (finger, (&e, &s)) in edges.iter().zip(params).enumerate() {
+        let f = friction[finger.min(friction.len() - 1)];
+        let at = |err: forceclosure::InputError| format!("finger {}: {err}", finger + 1);
+        let e = e as usize;
+        if e >= shape.len() {
+            return Err(format!(
+                "finger {}: no edge {e} (the polygon has {} edges, 0 to {})",
+                finger + 1,
+                shape.len(),
+                shape.len() - 1
+            ));
+        }
+        on_edges.push(shape.edge_contact(e, s, f).map_err(at)?);
+        let c = shape.approximate_contact(e, s).map_err(at)?;
+        rounded.push([c.point().x, c.point().y, c.normal().x, c.normal().y]);
+    }
+    Ok(json!({
+        "contacts": rounded,
+        "force_closure": is_force_closure_on_edges(&on_edges),
+    })
+    .to_string())
+}
+
+/// One tuple's plan (`forceclosure plan --edges`).
+pub fn plan(polygon_json: &str, edges: &[u32], mu: &[f64], bits: u32) -> Result<String, String> {
+    let shape = polygon(polygon_json)?;
+    if bits > MAX_BITS {
+        return Err(format!("bits: at most {MAX_BITS} on the page, got {bits}"));
+    }
+    let p =
+        plan_tuple(&shape, &edge_list(edges), &frictions(mu)?, bits).map_err(|e| e.to_string())?;
+    Ok(plan_json(&shape, &p).to_string())
+}
+
+/// Every tuple of `fingers` edges, widest region first (`forceclosure plan --rank`), the
+/// first `best` of them.
+pub fn plan_polygon(
+    polygon_json: &str,
+    fingers: usize,
+    mu: &[f64],
+    bits: u32,
+    best: usize,
+) -> Result<String, String> {
+    let shape = polygon(polygon_json)?;
+    if bits > MAX_BITS {
+        return Err(format!("bits: at most {MAX_BITS} on the page, got {bits}"));
+    }
+    let tuples = synthesis::edge_tuples(shape.len(), fingers).count();
+    if tuples > MAX_TUPLES {
+        return Err(format!(
+            "{tuples} tuples of {fingers} edges: the page plans at most {MAX_TUPLES} (use `forceclosure plan`)"
+        ));
+    }
+    let plans = synthesis::plan_polygon(&shape, fingers, &frictions(mu)?, bits)
+        .map_err(|e| e.to_string())?;
+    let rows: Vec<Value> = plans
+        .iter()
+        .take(best)
+        .map(|p| plan_json(&shape, p))
+        .collect();
+    Ok(Value::Array(rows).to_string())
+}
