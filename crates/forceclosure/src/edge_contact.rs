@@ -116,10 +116,10 @@ pub(crate) fn approximate_point(a: Point, b: Point, s: f64) -> Point {
 pub(crate) fn scaled_length(k: f64, a: Point, b: Point) -> f64 {
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     if dx.is_finite() && dy.is_finite() {
-        k * dx.hypot(dy)
+        k * crate::portable::hypot(dx, dy)
     } else {
         // A quarter: each difference is then at most MAX / 2 and their hypotenuse finite.
-        4.0 * (k * (b.x / 4.0 - a.x / 4.0).hypot(b.y / 4.0 - a.y / 4.0))
+        4.0 * (k * crate::portable::hypot(b.x / 4.0 - a.x / 4.0, b.y / 4.0 - a.y / 4.0))
     }
 }
 

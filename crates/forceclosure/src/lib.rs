@@ -85,6 +85,7 @@ pub mod edge_contact;
 pub mod error;
 pub mod friction;
 pub mod origin;
+mod portable;
 pub mod predicates;
 pub mod quality;
 #[cfg(feature = "sampling")]

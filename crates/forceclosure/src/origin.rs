@@ -83,7 +83,7 @@ fn unit(p: Point) -> Point {
     // Scale first so the norm neither overflows nor underflows.
     let s = p.x.abs().max(p.y.abs());
     let (x, y) = (p.x / s, p.y / s);
-    let n = x.hypot(y);
+    let n = crate::portable::hypot(x, y);
     Point::new(x / n, y / n)
 }
 
@@ -238,7 +238,7 @@ fn point_outside_on_line(cones: &[FrictionCone], apex: usize, v: Point) -> Optio
     // and not much farther from the grasp: the dual plane then stays readable (any of them
     // is correct).
     let centre = centroid(cones);
-    let distance = |a: Point, b: Point| (a.x - b.x).hypot(a.y - b.y);
+    let distance = |a: Point, b: Point| crate::portable::hypot(a.x - b.x, a.y - b.y);
     let size = cones
         .iter()
         .map(|k| distance(k.contact().point(), centre))
@@ -288,9 +288,9 @@ pub fn origin_off_edge_lines(cones: &[FrictionCone]) -> Point {
     let size = extent(cones);
     let lines = 2 * cones.len();
     // 2^s with t^2 2^s finite for every t used.
-    let headroom = ((2 * lines + 1) as f64).powi(2).log2().ceil() as i32;
+    let headroom = crate::portable::ceil_log2(((2 * lines + 1) as f64).powi(2));
     let s = if size > 0.0 {
-        (size.log2().floor() as i32).clamp(-1074, 1023 - headroom)
+        crate::portable::floor_log2(size).clamp(-1074, 1023 - headroom)
     } else {
         0
     };

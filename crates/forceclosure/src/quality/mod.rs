@@ -93,30 +93,15 @@ fn sub(a: &W, b: &W) -> W {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+use crate::portable::{binary_exponent, times_power_of_two};
+
+// libm's `hypot`, not `portable::hypot`: the measures may differ in the last bits between
+// targets (natively and in WebAssembly). With the portable one, the great-circle sweep's
+// L-infinity value on seed 17's degenerate grasps (several contacts at one point, parallel
+// normals) moves by 7% while the enumeration's does not: the sweep is sensitive to how
+// near-ties round, and the enumeration (used up to 48 contacts) is not.
 fn norm(a: &W) -> f64 {
     a[0].hypot(a[1]).hypot(a[2])
-}
-
-/// The binary exponent `e` of a positive finite `x` (`x / 2^e` in `[1, 2)`), subnormals
-/// included; 0 for zero or a non-finite `x`.
-fn binary_exponent(x: f64) -> i32 {
-    if x == 0.0 || !x.is_finite() {
-        return 0;
-    }
-    let bits = x.abs().to_bits();
-    let biased = ((bits >> 52) & 0x7ff) as i32;
-    if biased == 0 {
-        // Subnormal: the leading one's position in the fraction.
-        -1011 - (bits & ((1u64 << 52) - 1)).leading_zeros() as i32
-    } else {
-        biased - 1023
-    }
-}
-
-/// `x * 2^k`, in two steps so that neither factor leaves the range of `f64`: exact unless
-/// the result underflows.
-fn times_power_of_two(x: f64, k: i32) -> f64 {
-    x * 2f64.powi(k / 2) * 2f64.powi(k - k / 2)
 }
 
 /// The scaled edge wrenches `[w+, w-]` per contact, and the power of two `2^e` by which
