@@ -46,6 +46,12 @@ pub fn format_f64(x: f64) -> String {
     native::format_f64(x)
 }
 
+/// `text` as an `f64`, correctly rounded by Rust's parser, as the command reads it.
+#[wasm_bindgen(js_name = parseF64)]
+pub fn parse_f64(text: &str) -> Result<f64, JsError> {
+    js(native::parse_f64(text))
+}
+
 /// Contacts on a polygon's edges: `{"contacts": [[x, y, nx, ny], ...], "force_closure":
 /// bool}` with the rounded contacts (for drawing and for `analyze`) and the exact verdict
 /// on the edges (`synthesis::is_force_closure_on_edges`). `polygon` is the JSON of

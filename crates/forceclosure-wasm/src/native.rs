@@ -57,6 +57,22 @@ pub fn format_f64(x: f64) -> String {
     format!("{x:?}")
 }
 
+/// `text` as an `f64`, correctly rounded, as the command reads numbers (Rust's parser:
+/// decimal or scientific notation; `inf` and `NaN` parse, and the library then rejects
+/// them naming the contact and field).
+///
+/// ```
+/// use forceclosure_wasm::native::parse_f64;
+/// assert_eq!(parse_f64(" 0.1 "), Ok(0.1));
+/// assert_eq!(parse_f64("1e-400"), Ok(0.0));
+/// assert!(parse_f64("0x10").unwrap_err().contains("not a number"));
+/// ```
+pub fn parse_f64(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    t.parse::<f64>()
+        .map_err(|_| format!("{t:?} is not a number (write it as 0.25, -3 or 1e-7)"))
+}
+
 /// The `forceclosure check` line for the grasp (validated first, so the line runs).
 ///
 /// ```
