@@ -249,9 +249,12 @@ function drawPrimal() {
     const u = unit([nx, ny]);
     const h = [p[0] + 40 * u[0], p[1] - 40 * u[1]];
     line(g, p, h, { stroke: '#444', 'stroke-width': 1.5 });
-    const handle = el('circle', { cx: h[0], cy: h[1], r: 6, fill: '#fff', stroke: '#444', class: 'handle normal-handle', tabindex: 0, 'data-index': i, role: 'slider', 'aria-label': `normal of contact ${i + 1}: drag or use the arrow keys to turn` }, g);
-    handle.addEventListener('pointerdown', (ev) => startDrag(ev, i, 'normal'));
-    handle.addEventListener('keydown', (ev) => keyTurn(ev, i));
+    // On a polygon the edge fixes the normal: no handle to turn it.
+    if (state.mode === 'free') {
+      const handle = el('circle', { cx: h[0], cy: h[1], r: 6, fill: '#fff', stroke: '#444', class: 'handle normal-handle', tabindex: 0, 'data-index': i, role: 'slider', 'aria-label': `normal of contact ${i + 1}: drag or use the arrow keys to turn` }, g);
+      handle.addEventListener('pointerdown', (ev) => startDrag(ev, i, 'normal'));
+      handle.addEventListener('keydown', (ev) => keyTurn(ev, i));
+    }
     const dot = el('circle', { cx: p[0], cy: p[1], r: 8, fill: '#333', class: 'handle contact-handle', tabindex: 0, 'data-index': i, role: 'button', 'aria-label': `contact ${i + 1}: drag or use the arrow keys to move` }, g);
     dot.addEventListener('pointerdown', (ev) => startDrag(ev, i, 'point'));
     dot.addEventListener('keydown', (ev) => keyMove(ev, i));

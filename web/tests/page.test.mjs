@@ -5,6 +5,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { gzipSync } from 'node:zlib';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   open, verdict, screenshot, runCommand, argsOf, resultsDir, webDir,
@@ -86,13 +88,15 @@ test('the page loads with no console errors and reports its size and time to fir
       wasm_transfer_bytes: wasm ? wasm.encodedBodySize : null,
     };
   });
-  const bytes = statSync(join(webDir, 'pkg/forceclosure_wasm_bg.wasm')).size;
+  const module = join(webDir, 'pkg/forceclosure_wasm_bg.wasm');
+  const bytes = statSync(module).size;
   assert.equal(metrics.wasm_transfer_bytes, bytes, 'the page loaded the built module');
   assert.ok(metrics.first_verdict_ms > 0);
-  const report = { wasm_bytes: bytes, ...metrics };
+  const gzipped = gzipSync(readFileSync(module), { level: 9 }).length;
+  const report = { wasm_bytes: bytes, wasm_gzip_bytes: gzipped, ...metrics };
   mkdirSync(resultsDir, { recursive: true });
   writeFileSync(join(resultsDir, 'metrics.json'), `${JSON.stringify(report, null, 2)}\n`);
-  console.log(`wasm module ${bytes} bytes; first verdict ${metrics.first_verdict_ms.toFixed(1)} ms after navigation start (module init ${metrics.wasm_init_ms.toFixed(1)} ms)`);
+  console.log(`wasm module ${bytes} bytes (${gzipped} gzipped); first verdict ${metrics.first_verdict_ms.toFixed(1)} ms after navigation start (module init ${metrics.wasm_init_ms.toFixed(1)} ms)`);
 });
 
 test("the default grasp's verdict and whole analysis equal the command's", async () => {
@@ -240,6 +244,24 @@ test('a contact moves and turns from the keyboard', async () => {
   const turned = await page.evaluate(() => window.forceclosurePage.state.contacts[1]);
   assert.notEqual(turned[3], moved[3], 'the normal turned');
   assert.equal(await verdict(page), commandVerdict(await command()));
+});
+
+test("dragging a normal's handle turns the normal", async () => {
+  await setGrasp([[-1, 0, 1, 0], [1, 0, -1, 0]], 0.2);
+  assert.equal(await verdict(page), 'true');
+  const handle = page.locator('#primal .normal-handle[data-index="0"]');
+  const box = await handle.boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  // Round to straight up from contact 1: its force can no longer push along the pinch.
+  const [u, v] = await screenOf([-1, 0.5]);
+  await page.mouse.move(u, v, { steps: 6 });
+  await page.mouse.up();
+  const [x, y, nx, ny] = await page.evaluate(() => window.forceclosurePage.state.contacts[0]);
+  assert.deepEqual([x, y], [-1, 0], 'the contact stayed');
+  assert.ok(ny > 0 && Math.abs(nx) < 0.05 * ny, `the normal points up (${nx}, ${ny})`);
+  assert.equal(await verdict(page), 'false');
+  assert.equal(commandVerdict(await command()), 'false');
 });
 
 test('a Section V case: the origin inside a cone moves, as the command says', async () => {
