@@ -34,6 +34,18 @@ pub fn is_force_closure(contacts: &[f64], mu: &[f64]) -> Result<bool, JsError> {
     js(native::is_force_closure(contacts, mu))
 }
 
+/// Minimal friction: `{"lower", "upper", "note", "question"}` as in `analyze`'s `min_mu`.
+#[wasm_bindgen(js_name = minFriction)]
+pub fn min_friction(contacts: &[f64], mu: &[f64]) -> Result<String, JsError> {
+    js(native::min_friction(contacts, mu))
+}
+
+/// The Ferrari-Canny measures: `{"epsilon_l1", "epsilon_linf", "l1_volume"}`.
+#[wasm_bindgen]
+pub fn quality(contacts: &[f64], mu: &[f64]) -> Result<String, JsError> {
+    js(native::quality(contacts, mu))
+}
+
 /// The command line that checks this grasp: `forceclosure check --mu MU --contact=...`.
 #[wasm_bindgen(js_name = checkCommand)]
 pub fn check_command(contacts: &[f64], mu: f64) -> Result<String, JsError> {

@@ -52,6 +52,42 @@ pub fn is_force_closure(contacts: &[f64], mu: &[f64]) -> Result<bool, String> {
     Ok(forceclosure::is_force_closure_cones(&cones(contacts, mu)?))
 }
 
+/// Minimal friction, as `explain --json`'s `min_mu` object: `{"lower", "upper", "note",
+/// "question"}` (`shared_mu` when every contact has the same coefficient, otherwise
+/// `scale_of_each_contacts_mu`).
+///
+/// ```
+/// use forceclosure_wasm::native::min_friction;
+/// // Two opposed fingers 2 apart, offset by 0.8: the slope is the f64 0.4 itself (0.8 / 2
+/// // is exact), and force closure needs mu strictly above it.
+/// let m: serde_json::Value = serde_json::from_str(&min_friction(&[-1.0, 0.0, 1.0, 0.0, 1.0, 0.8, -1.0, 0.0], &[0.5])?).unwrap();
+/// assert_eq!(m["question"], "shared_mu");
+/// assert_eq!((m["lower"].as_f64(), m["upper"].as_f64()), (Some(0.4), Some(0.4000000000000001)));
+/// # Ok::<(), String>(())
+/// ```
+pub fn min_friction(contacts: &[f64], mu: &[f64]) -> Result<String, String> {
+    let cones = cones(contacts, mu)?;
+    let (m, scale) = forceclosure_report::friction::minimal_friction(&cones);
+    let (lower, upper, note) = forceclosure_report::friction::min_mu_columns(&m);
+    let num = |s: &str| s.parse::<f64>().ok();
+    let question = if scale {
+        "scale_of_each_contacts_mu"
+    } else {
+        "shared_mu"
+    };
+    Ok(
+        json!({"lower": num(&lower), "upper": num(&upper), "note": note, "question": question})
+            .to_string(),
+    )
+}
+
+/// The Ferrari-Canny measures, as `explain --json`'s `quality` object (reference point the
+/// contacts' centroid, length the farthest contact).
+pub fn quality(contacts: &[f64], mu: &[f64]) -> Result<String, String> {
+    let q = forceclosure::quality::quality(&cones(contacts, mu)?, Default::default());
+    Ok(json!({"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume}).to_string())
+}
+
 /// `x` with Rust's shortest round-trip formatting, as the command prints numbers.
 pub fn format_f64(x: f64) -> String {
     format!("{x:?}")
