@@ -622,6 +622,7 @@ function wire() {
 // For the browser tests and for the console: the state, and a way to set a grasp.
 window.forceclosurePage = {
   state,
+  wasm: fc,
   setGrasp(contacts, mu) {
     setMode('free');
     document.querySelector('input[name="mode"][value="free"]').checked = true;

@@ -109,6 +109,16 @@ test("the default grasp's verdict and whole analysis equal the command's", async
   // Same f64 inputs, same library: the same JSON, witness and dual points included.
   assertSameAnalysis(fromPage, fromCommand);
   assert.equal(fromPage.section_v.outcome, 'not_needed');
+  // The bindings' single answers are the analysis's parts.
+  const parts = await page.evaluate(() => {
+    const { wasm, state } = window.forceclosurePage;
+    const c = new Float64Array(state.contacts.flat());
+    const mu = new Float64Array([state.mu]);
+    return { min_mu: JSON.parse(wasm.minFriction(c, mu)), quality: JSON.parse(wasm.quality(c, mu)), verdict: wasm.isForceClosure(c, mu) };
+  });
+  assert.deepEqual(parts.min_mu, fromPage.min_mu);
+  assert.deepEqual(parts.quality, fromPage.quality);
+  assert.equal(parts.verdict, fromPage.force_closure);
   await screenshot(page, 'force-closure');
 });
 
