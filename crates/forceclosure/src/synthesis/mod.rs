@@ -37,12 +37,14 @@
 //! The other diagonal proves nothing: its corners can hold while the inside does not (the
 //! tests show such a box).
 
+mod gait;
 mod plan;
 mod polygon;
 mod region;
 mod search;
 mod tuple;
 
+pub use gait::{plan_gait, FingerAt, Gait, GaitError, GaitOptions, GaitStep, MAX_GAIT_FINGERS};
 pub use plan::{edge_tuples, plan_polygon, plan_tuple, PlanError, TuplePlan};
 pub use polygon::{Polygon, PolygonError};
 pub use region::{

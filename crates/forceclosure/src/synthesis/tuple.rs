@@ -5,6 +5,7 @@
 use crate::edge_contact::EdgeContact;
 use crate::predicates::on_edges::{force_cross_sign, force_dot_sign, Circuit, EdgeForce};
 use crate::predicates::{EdgeId, Sign};
+use std::borrow::Cow;
 use std::cell::Cell;
 
 /// Where a grasp on edges stands (module docs of [`super`]): the forces do not span the
@@ -23,7 +24,7 @@ pub(crate) enum Standing {
 
 /// The edges of a tuple with their circuits.
 pub(crate) struct EdgeTuple<'a> {
-    edges: &'a [EdgeContact],
+    edges: Cow<'a, [EdgeContact]>,
     spans: bool,
     circuits: Vec<Circuit>,
     /// The circuit that answered last for each sign (grasps asked about one after the
@@ -35,6 +36,16 @@ impl<'a> EdgeTuple<'a> {
     /// Prepares `edges` (their parameters are ignored): the `C(2d, 2)` signs of the force
     /// crosses, whether the forces positively span the plane, and the circuits.
     pub(crate) fn new(edges: &'a [EdgeContact]) -> EdgeTuple<'a> {
+        EdgeTuple::prepare(Cow::Borrowed(edges))
+    }
+
+    /// [`EdgeTuple::new`] keeping its own copy of the edges (for caches of tuples).
+    pub(crate) fn owned(edges: Vec<EdgeContact>) -> EdgeTuple<'static> {
+        EdgeTuple::prepare(Cow::Owned(edges))
+    }
+
+    fn prepare(owned: Cow<'a, [EdgeContact]>) -> EdgeTuple<'a> {
+        let edges: &[EdgeContact] = &owned;
         let n = 2 * edges.len();
         let force = |i: usize| {
             let e = EdgeId::from_index(i);
@@ -82,15 +93,15 @@ impl<'a> EdgeTuple<'a> {
             }
         }
         EdgeTuple {
-            edges,
+            edges: owned,
             spans,
             circuits,
             last: [Cell::new(0), Cell::new(0)],
         }
     }
 
-    pub(crate) fn edges(&self) -> &'a [EdgeContact] {
-        self.edges
+    pub(crate) fn edges(&self) -> &[EdgeContact] {
+        &self.edges
     }
 
     pub(crate) fn len(&self) -> usize {

@@ -1,0 +1,704 @@
+//! Regrasping: finger gaits between force-closure grasps on a polygon, over boxes the
+//! planner's certificate proves (`docs/planning-notes.md`, section 9).
+//!
+//! A hand holds the object with `hold` fingers in force closure and may have one more
+//! finger free. A step *places* the free finger (the `hold + 1` contacts must be force
+//! closure), *lifts* one (the `hold` left must be), or *slides* one along its edge while
+//! the others stay. Contacts sit on the grid `m / 2^bits` of each edge, and each stands
+//! for the box `[m - r, m + r] / 2^bits` around it (`r`, the tolerance, in grid steps): a
+//! held grasp is accepted only when **every** grasp of its box is force closure, proved by
+//! the two corners ([`super::box_is_force_closure`]), so a plan survives placing each
+//! finger anywhere within `r` steps of where it says. A slide from `m` to `m'` is accepted
+//! when the box spanning both positions (and the others' boxes) is proved, so every
+//! grasp met on the way holds.
+//!
+//! Since the grasps that are not force closure on a tuple of edges are a down-set `D` and
+//! an up-set `U` of parameters (module docs of [`super`]), a box holds iff its lower corner
+//! is outside `D` and its upper corner outside `U`; both conditions are monotone in any
+//! one finger's parameter. So the positions a finger can slide to, and those where the free
+//! finger can be placed on an edge, are intervals found by binary search: `O(log 2^bits)`
+//! exact tests each, not `2^bits`.
+//!
+//! The search is breadth-first over grasps (fingers unlabelled: which finger holds where
+//! does not change what a step can do), so a returned gait has the fewest steps of any at
+//! this resolution; labels are given back by replaying it. Two fingers never share a grid
+//! point, and a sliding finger does not pass another on its edge.
+
+use super::polygon::Polygon;
+use super::tuple::{EdgeTuple, Standing};
+use crate::contact::Friction;
+use crate::edge_contact::EdgeContact;
+use arrayvec::ArrayVec;
+use std::collections::{HashMap, VecDeque};
+
+/// The most fingers a gait can hold at once, the free one included.
+pub const MAX_GAIT_FINGERS: usize = 8;
+
+/// A finger on the object: at parameter `s` of edge `edge` (the point
+/// `v_edge + s (v_{edge+1} - v_edge)`, as [`Polygon::edge_contact`] takes it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FingerAt {
+    /// The edge, 0-based.
+    pub edge: usize,
+    /// The parameter along it.
+    pub s: f64,
+}
+
+/// One step of a gait. Fingers are numbered from 0; the start grasp has fingers
+/// `0..hold` on the object, in the order given, and finger `hold` free.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum GaitStep {
+    /// The free finger goes onto the object.
+    Place {
+        /// Which finger.
+        finger: usize,
+        /// Where.
+        edge: usize,
+        /// The parameter along the edge.
+        s: f64,
+    },
+    /// A finger leaves the object.
+    Lift {
+        /// Which finger.
+        finger: usize,
+    },
+    /// A finger slides along its edge, the others still.
+    Slide {
+        /// Which finger.
+        finger: usize,
+        /// Its edge.
+        edge: usize,
+        /// The parameter it leaves.
+        from: f64,
+        /// The parameter it reaches.
+        to: f64,
+    },
+}
+
+/// A gait: the steps, and the fingers on the object before and after each.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gait {
+    /// The steps, fewest possible at this resolution.
+    pub steps: Vec<GaitStep>,
+    /// `grasps[0]` is the start, `grasps[i + 1]` the grasp after `steps[i]`; entry `f` is
+    /// finger `f`'s contact, or `None` while it is free.
+    pub grasps: Vec<Vec<Option<FingerAt>>>,
+    /// How many grasps the search took from its queue.
+    pub explored: usize,
+}
+
+/// What a gait search may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GaitOptions {
+    /// Fingers holding the object between steps (2 or more).
+    pub hold: usize,
+    /// Contacts on the grid `m / 2^bits`, `1 <= bits <= 20`.
+    pub bits: u32,
+    /// Each contact stands for the box of `tolerance` grid steps either side of it.
+    pub tolerance: u32,
+    /// Whether the hand has a free finger to place (without one, fingers only slide).
+    pub spare_finger: bool,
+    /// Give up after taking this many grasps from the queue.
+    pub max_explored: usize,
+}
+
+impl GaitOptions {
+    /// `hold` fingers on the grid `m / 2^bits`, points (tolerance 0), a spare finger, and
+    /// a limit of 2,000,000 grasps explored.
+    pub fn new(hold: usize, bits: u32) -> GaitOptions {
+        GaitOptions {
+            hold,
+            bits,
+            tolerance: 0,
+            spare_finger: true,
+            max_explored: 2_000_000,
+        }
+    }
+}
+
+/// Why no gait was returned: bad input, naming the grasp, finger and value; a start or
+/// goal that does not hold (checked before any search); or no gait at this resolution.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum GaitError {
+    /// `hold` is below 2 or the fingers exceed [`MAX_GAIT_FINGERS`].
+    #[error("hold: {hold} fingers; a gait holds 2 to {} (one more with the spare finger)", MAX_GAIT_FINGERS - 1)]
+    Hold {
+        /// The `hold` given.
+        hold: usize,
+    },
+    /// `bits` is outside `1..=20`.
+    #[error("bits: {bits}; the grid m / 2^bits takes bits from 1 to 20")]
+    Bits {
+        /// The `bits` given.
+        bits: u32,
+    },
+    /// The tolerance leaves no grid point whose box lies strictly inside an edge.
+    #[error("tolerance: {tolerance} grid steps either side leave no point of the 2^-{bits} grid strictly inside an edge")]
+    Tolerance {
+        /// The tolerance given.
+        tolerance: u32,
+        /// The grid.
+        bits: u32,
+    },
+    /// A grasp does not have `hold` fingers.
+    #[error("{which} grasp: expected {expected} fingers, got {got}")]
+    FingerCount {
+        /// `"start"` or `"goal"`.
+        which: &'static str,
+        /// `hold`.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// A finger names an edge the polygon does not have.
+    #[error("{which} grasp, finger {finger}: no edge {edge} (the polygon has {edges}, 0 to {})", .edges - 1)]
+    NoSuchEdge {
+        /// `"start"` or `"goal"`.
+        which: &'static str,
+        /// The finger, 0-based.
+        finger: usize,
+        /// The edge given.
+        edge: usize,
+        /// How many edges there are.
+        edges: usize,
+    },
+    /// A finger's parameter is not a grid point whose box lies inside the edge.
+    #[error("{which} grasp, finger {finger}: s = {s:?} is not a point m / 2^{bits} with {lowest} <= m <= {highest}")]
+    OffGrid {
+        /// `"start"` or `"goal"`.
+        which: &'static str,
+        /// The finger, 0-based.
+        finger: usize,
+        /// The parameter given.
+        s: f64,
+        /// The grid.
+        bits: u32,
+        /// The lowest grid index allowed (one more than the tolerance).
+        lowest: u64,
+        /// The highest.
+        highest: u64,
+    },
+    /// Two fingers of a grasp at one point.
+    #[error("{which} grasp: fingers {first} and {second} are at the same point")]
+    SamePoint {
+        /// `"start"` or `"goal"`.
+        which: &'static str,
+        /// The first finger, 0-based.
+        first: usize,
+        /// The second.
+        second: usize,
+    },
+    /// The start grasp is not force closure (the exact test at its points).
+    #[error("the start grasp is not force closure")]
+    StartNotForceClosure,
+    /// The goal grasp is not force closure.
+    #[error("the goal grasp is not force closure")]
+    GoalNotForceClosure,
+    /// The start is force closure, but some grasp within the tolerance is not.
+    #[error("the start grasp is force closure, but not everywhere within the tolerance")]
+    StartNotCertified,
+    /// The goal is force closure, but some grasp within the tolerance is not.
+    #[error("the goal grasp is force closure, but not everywhere within the tolerance")]
+    GoalNotCertified,
+    /// Every grasp reachable from the start was explored: the goal is not among them.
+    #[error("the goal is not reachable at this resolution ({explored} grasps reachable from the start, none of them the goal)")]
+    NotConnected {
+        /// Grasps explored.
+        explored: usize,
+    },
+    /// The search stopped at [`GaitOptions::max_explored`].
+    #[error("gave up after exploring {explored} grasps (the limit) without reaching the goal")]
+    SearchLimit {
+        /// Grasps explored.
+        explored: usize,
+    },
+}
+
+/// A held grasp: position codes `edge * 2^bits + m`, sorted.
+type Held = ArrayVec<u64, MAX_GAIT_FINGERS>;
+
+#[derive(Clone, Copy, Debug)]
+enum Move {
+    Slide { from: u64, to: u64 },
+    Place { at: u64 },
+    Lift { at: u64 },
+}
+
+struct Search<'p> {
+    polygon: &'p Polygon,
+    friction: Friction,
+    scale: u64,
+    bits: u32,
+    r: u64,
+    lowest: u64,
+    highest: u64,
+    flip: bool,
+    tuples: HashMap<ArrayVec<usize, MAX_GAIT_FINGERS>, EdgeTuple<'static>>,
+}
+
+impl<'p> Search<'p> {
+    fn edge(&self, code: u64) -> usize {
+        (code / self.scale) as usize
+    }
+
+    fn index(&self, code: u64) -> u64 {
+        code % self.scale
+    }
+
+    fn finger(&self, code: u64) -> FingerAt {
+        FingerAt {
+            edge: self.edge(code),
+            s: self.index(code) as f64 / self.scale as f64,
+        }
+    }
+
+    /// The standing of the grasp at one end of every finger's interval in `boxes`
+    /// (`(edge, lowest index, highest index)`): the highest indices (`use_hi`) or the
+    /// lowest, in the parameters the library's contacts use (a clockwise polygon's edges
+    /// run from their end, at `1 - s`, exact on the grid).
+    fn standing_at(&mut self, boxes: &[(usize, u64, u64)], use_hi: bool) -> Standing {
+        let key: ArrayVec<usize, MAX_GAIT_FINGERS> = boxes.iter().map(|b| b.0).collect();
+        let (polygon, friction) = (self.polygon, self.friction);
+        let tuple = self.tuples.entry(key).or_insert_with_key(|key| {
+            let contacts: Vec<EdgeContact> = key
+                .iter()
+                .map(|&e| {
+                    polygon
+                        .edge_contact(e, 0.5, friction)
+                        .expect("edges are checked when the search starts")
+                })
+                .collect();
+            EdgeTuple::owned(contacts)
+        });
+        if !tuple.spans() {
+            return Standing::NotSpanning;
+        }
+        let scale = self.scale as f64;
+        let s: ArrayVec<f64, MAX_GAIT_FINGERS> = boxes
+            .iter()
+            .map(|&(_, lo, hi)| {
+                let m = if use_hi { hi } else { lo } as f64 / scale;
+                if self.flip {
+                    1.0 - m
+                } else {
+                    m
+                }
+            })
+            .collect();
+        tuple.standing(&s)
+    }
+
+    /// The half of the box certificate the highest indices decide: the library's upper
+    /// corner outside `U`, or, flipped, its lower corner (`1 - hi`) outside `D`. True, then
+    /// false, as one finger's highest index grows.
+    fn upper_clear(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
+        let flip = self.flip;
+        match self.standing_at(boxes, true) {
+            Standing::ForceClosure => true,
+            Standing::NotSpanning => false,
+            Standing::Stuck { in_d, in_u } => !(if flip { in_d } else { in_u }),
+        }
+    }
+
+    /// The half the lowest indices decide: the library's lower corner outside `D`, or,
+    /// flipped, its upper corner (`1 - lo`) outside `U`. False, then true, as one finger's
+    /// lowest index grows.
+    fn lower_clear(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
+        let flip = self.flip;
+        match self.standing_at(boxes, false) {
+            Standing::ForceClosure => true,
+            Standing::NotSpanning => false,
+            Standing::Stuck { in_d, in_u } => !(if flip { in_u } else { in_d }),
+        }
+    }
+
+    /// Every grasp of the box is force closure: the lower corner outside `D`, the upper
+    /// outside `U` (a box meets `D` iff its lower corner is in it, `U` iff its upper is).
+    fn box_holds(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
+        self.lower_clear(boxes) && self.upper_clear(boxes)
+    }
+
+    fn boxes_of(&self, held: &[u64]) -> ArrayVec<(usize, u64, u64), MAX_GAIT_FINGERS> {
+        held.iter()
+            .map(|&c| {
+                let m = self.index(c);
+                (self.edge(c), m - self.r, m + self.r)
+            })
+            .collect()
+    }
+
+    fn holds(&mut self, held: &[u64]) -> bool {
+        let b = self.boxes_of(held);
+        self.box_holds(&b)
+    }
+
+    fn point_holds(&mut self, held: &[u64]) -> bool {
+        let b: ArrayVec<(usize, u64, u64), MAX_GAIT_FINGERS> = held
+            .iter()
+            .map(|&c| (self.edge(c), self.index(c), self.index(c)))
+            .collect();
+        self.box_holds(&b)
+    }
+
+    /// The grasps one step from `held`, with the step.
+    fn neighbours(&mut self, held: &Held, hold: usize, spare: bool, out: &mut Vec<(Held, Move)>) {
+        out.clear();
+        if held.len() == hold {
+            for i in 0..held.len() {
+                self.slides(held, i, out);
+            }
+            if spare {
+                for e in 0..self.polygon.len() {
+                    self.places(held, e, out);
+                }
+            }
+        } else {
+            for i in 0..held.len() {
+                let mut rest = held.clone();
+                let at = rest.remove(i);
+                if self.holds(&rest) {
+                    out.push((rest, Move::Lift { at }));
+                }
+            }
+        }
+    }
+
+    /// Finger `i` sliding: up to the last index whose box's upper corner stays outside
+    /// `U`, down to the first whose lower corner stays outside `D` (binary searches), never
+    /// onto or past another finger on the edge.
+    fn slides(&mut self, held: &Held, i: usize, out: &mut Vec<(Held, Move)>) {
+        let code = held[i];
+        let (e, m) = (self.edge(code), self.index(code));
+        let same_edge = |j: usize| j != i && self.edge(held[j]) == e;
+        let above = (0..held.len())
+            .filter(|&j| same_edge(j) && held[j] > code)
+            .map(|j| self.index(held[j]) - 1)
+            .min()
+            .unwrap_or(self.highest)
+            .min(self.highest);
+        let below = (0..held.len())
+            .filter(|&j| same_edge(j) && held[j] < code)
+            .map(|j| self.index(held[j]) + 1)
+            .max()
+            .unwrap_or(self.lowest)
+            .max(self.lowest);
+        let base = self.boxes_of(held);
+        let r = self.r;
+        let with = |lo: u64, hi: u64| {
+            let mut b = base.clone();
+            b[i].1 = lo;
+            b[i].2 = hi;
+            b
+        };
+        // The largest m' in (m, above] with the upper corner of [m - r, m' + r] clear.
+        let top = last_true(m + 1, above, |t| self.upper_clear(&with(m - r, t + r)));
+        // The smallest m' in [below, m) with the lower corner of [m' - r, m + r] clear.
+        let bottom = first_true(below, m.saturating_sub(1), |t| {
+            self.lower_clear(&with(t - r, m + r))
+        });
+        let targets = bottom
+            .map(|b| b..m)
+            .into_iter()
+            .flatten()
+            .chain(top.map(|t| m + 1..t + 1).into_iter().flatten());
+        for t in targets {
+            let to = e as u64 * self.scale + t;
+            let mut next = held.clone();
+            next[i] = to;
+            out.push((next, Move::Slide { from: code, to }));
+        }
+    }
+
+    /// The free finger onto edge `e`: the indices where the box of all `hold + 1` fingers
+    /// holds form an interval (lower corner clear from some index on, upper corner clear
+    /// up to some index), found by two binary searches.
+    fn places(&mut self, held: &Held, e: usize, out: &mut Vec<(Held, Move)>) {
+        let (lowest, highest, r) = (self.lowest, self.highest, self.r);
+        let base = self.boxes_of(held);
+        let insert = |m: u64| {
+            let mut b = base.clone();
+            let at = b.iter().position(|x| x.0 > e).unwrap_or(b.len());
+            b.insert(at, (e, m - r, m + r));
+            b
+        };
+        let Some(from) = first_true(lowest, highest, |m| self.lower_clear(&insert(m))) else {
+            return;
+        };
+        let Some(to) = last_true(from, highest, |m| self.upper_clear(&insert(m))) else {
+            return;
+        };
+        for m in from..=to {
+            let at = e as u64 * self.scale + m;
+            if held.contains(&at) {
+                continue;
+            }
+            let mut next = held.clone();
+            let pos = next.iter().position(|&c| c > at).unwrap_or(next.len());
+            next.insert(pos, at);
+            out.push((next, Move::Place { at }));
+        }
+    }
+}
+
+/// The smallest `t` in `[lo, hi]` with `pred(t)`, for a `pred` false then true.
+fn first_true(lo: u64, hi: u64, mut pred: impl FnMut(u64) -> bool) -> Option<u64> {
+    if lo > hi || !pred(hi) {
+        return None;
+    }
+    let (mut a, mut b) = (lo, hi);
+    while a < b {
+        let mid = a + (b - a) / 2;
+        if pred(mid) {
+            b = mid;
+        } else {
+            a = mid + 1;
+        }
+    }
+    Some(a)
+}
+
+/// The largest `t` in `[lo, hi]` with `pred(t)`, for a `pred` true then false.
+fn last_true(lo: u64, hi: u64, mut pred: impl FnMut(u64) -> bool) -> Option<u64> {
+    if lo > hi || !pred(lo) {
+        return None;
+    }
+    let (mut a, mut b) = (lo, hi);
+    while a < b {
+        let mid = a + (b - a).div_ceil(2);
+        if pred(mid) {
+            a = mid;
+        } else {
+            b = mid - 1;
+        }
+    }
+    Some(a)
+}
+
+/// A gait with the fewest steps from `start` to `goal` (each `options.hold` fingers on the
+/// polygon's edges, at grid points), under friction `friction` at every finger, or why
+/// there is none. The start and goal are checked before any search: first the exact test
+/// at their points, then their boxes. The goal is reached when the fingers on the object
+/// sit at the goal's points, whichever finger is where.
+///
+/// ```
+/// use forceclosure::synthesis::{plan_gait, FingerAt, GaitOptions, GaitStep, Polygon};
+/// use forceclosure::Friction;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])?;
+/// let at = |edge, s| FingerAt { edge, s };
+/// // Two fingers pinch bottom and top; end pinching left and right.
+/// // Friction above 1, so two fingers on adjacent sides can hold too (near the corner).
+/// let gait = plan_gait(&square, Friction::new(1.5)?, GaitOptions::new(2, 3),
+///     &[at(0, 0.5), at(2, 0.5)], &[at(1, 0.5), at(3, 0.5)])?;
+/// assert!(gait.steps.len() >= 4, "at least two places and two lifts");
+/// assert!(matches!(gait.steps[0], GaitStep::Place { finger: 2, .. } | GaitStep::Slide { .. }));
+/// assert_eq!(gait.grasps.len(), gait.steps.len() + 1);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// A [`GaitError`]: the input named, a start or goal that does not hold, no gait at this
+/// resolution, or the search limit.
+pub fn plan_gait(
+    polygon: &Polygon,
+    friction: Friction,
+    options: GaitOptions,
+    start: &[FingerAt],
+    goal: &[FingerAt],
+) -> Result<Gait, GaitError> {
+    let GaitOptions {
+        hold,
+        bits,
+        tolerance,
+        spare_finger,
+        max_explored,
+    } = options;
+    let fingers = hold + usize::from(spare_finger);
+    if hold < 2 || fingers > MAX_GAIT_FINGERS {
+        return Err(GaitError::Hold { hold });
+    }
+    if !(1..=20).contains(&bits) {
+        return Err(GaitError::Bits { bits });
+    }
+    let scale = 1u64 << bits;
+    let r = u64::from(tolerance);
+    let (lowest, highest) = (1 + r, (scale - 1).saturating_sub(r));
+    if lowest > highest {
+        return Err(GaitError::Tolerance { tolerance, bits });
+    }
+    let mut search = Search {
+        polygon,
+        friction,
+        scale,
+        bits,
+        r,
+        lowest,
+        highest,
+        flip: !polygon.is_counter_clockwise(),
+        tuples: HashMap::new(),
+    };
+    let start = search.read(start, "start", hold)?;
+    let goal = search.read(goal, "goal", hold)?;
+    if !search.point_holds(&start) {
+        return Err(GaitError::StartNotForceClosure);
+    }
+    if !search.point_holds(&goal) {
+        return Err(GaitError::GoalNotForceClosure);
+    }
+    if !search.holds(&start) {
+        return Err(GaitError::StartNotCertified);
+    }
+    if !search.holds(&goal) {
+        return Err(GaitError::GoalNotCertified);
+    }
+    // Finger i starts at start[i]; the search runs on sorted codes.
+    let first: Vec<Option<u64>> = start.iter().map(|&c| Some(c)).collect();
+    let (mut start, mut goal) = (start, goal);
+    start.sort_unstable();
+    goal.sort_unstable();
+    let mut parent: HashMap<Held, (Held, Move)> = HashMap::new();
+    let mut queue = VecDeque::from([start.clone()]);
+    let mut explored = 0;
+    let mut next = Vec::new();
+    let mut found = start == goal;
+    while !found {
+        let Some(held) = queue.pop_front() else {
+            return Err(GaitError::NotConnected { explored });
+        };
+        explored += 1;
+        if explored > max_explored {
+            return Err(GaitError::SearchLimit {
+                explored: explored - 1,
+            });
+        }
+        search.neighbours(&held, hold, spare_finger, &mut next);
+        for (grasp, step) in next.drain(..) {
+            if grasp == start || parent.contains_key(&grasp) {
+                continue;
+            }
+            parent.insert(grasp.clone(), (held.clone(), step));
+            if grasp == goal {
+                found = true;
+                break;
+            }
+            queue.push_back(grasp);
+        }
+    }
+    // The moves back from the goal, then replayed with finger labels.
+    let mut moves = Vec::new();
+    let mut at = goal;
+    while at != start {
+        let (before, step) = parent[&at].clone();
+        moves.push(step);
+        at = before;
+    }
+    moves.reverse();
+    Ok(replay(&search, first, fingers, &moves, explored))
+}
+
+fn replay(
+    search: &Search<'_>,
+    mut on: Vec<Option<u64>>,
+    fingers: usize,
+    moves: &[Move],
+    explored: usize,
+) -> Gait {
+    on.resize(fingers, None);
+    let view = |on: &[Option<u64>]| on.iter().map(|c| c.map(|c| search.finger(c))).collect();
+    let mut grasps = vec![view(&on)];
+    let mut steps = Vec::with_capacity(moves.len());
+    for &m in moves {
+        let label = |on: &[Option<u64>], code: Option<u64>| {
+            on.iter()
+                .position(|&c| c == code)
+                .expect("a move's finger is in the grasp it leaves")
+        };
+        let step = match m {
+            Move::Slide { from, to } => {
+                let f = label(&on, Some(from));
+                on[f] = Some(to);
+                let (a, b) = (search.finger(from), search.finger(to));
+                GaitStep::Slide {
+                    finger: f,
+                    edge: a.edge,
+                    from: a.s,
+                    to: b.s,
+                }
+            }
+            Move::Place { at } => {
+                let f = label(&on, None);
+                on[f] = Some(at);
+                let p = search.finger(at);
+                GaitStep::Place {
+                    finger: f,
+                    edge: p.edge,
+                    s: p.s,
+                }
+            }
+            Move::Lift { at } => {
+                let f = label(&on, Some(at));
+                on[f] = None;
+                GaitStep::Lift { finger: f }
+            }
+        };
+        steps.push(step);
+        grasps.push(view(&on));
+    }
+    Gait {
+        steps,
+        grasps,
+        explored,
+    }
+}
+
+impl Search<'_> {
+    /// A grasp's codes in the order given, checked: count, edges, grid, distinct points.
+    fn read(
+        &self,
+        grasp: &[FingerAt],
+        which: &'static str,
+        hold: usize,
+    ) -> Result<Held, GaitError> {
+        if grasp.len() != hold {
+            return Err(GaitError::FingerCount {
+                which,
+                expected: hold,
+                got: grasp.len(),
+            });
+        }
+        let mut codes = Held::new();
+        for (finger, f) in grasp.iter().enumerate() {
+            if f.edge >= self.polygon.len() {
+                return Err(GaitError::NoSuchEdge {
+                    which,
+                    finger,
+                    edge: f.edge,
+                    edges: self.polygon.len(),
+                });
+            }
+            let m = f.s * self.scale as f64;
+            let on_grid = m.fract() == 0.0 && m >= self.lowest as f64 && m <= self.highest as f64;
+            if !on_grid {
+                return Err(GaitError::OffGrid {
+                    which,
+                    finger,
+                    s: f.s,
+                    bits: self.bits,
+                    lowest: self.lowest,
+                    highest: self.highest,
+                });
+            }
+            let code = f.edge as u64 * self.scale + m as u64;
+            if let Some(first) = codes.iter().position(|&c| c == code) {
+                return Err(GaitError::SamePoint {
+                    which,
+                    first,
+                    second: finger,
+                });
+            }
+            codes.push(code);
+        }
+        Ok(codes)
+    }
+}
