@@ -4,6 +4,7 @@
 //! * `forceclosure check --mu M --contact x,y,nx,ny ...` checks one grasp.
 //! * `forceclosure explain ...` says why, in the paper's terms.
 //! * `forceclosure plot ... -o fig.svg` draws the primal and dual planes.
+//! * `forceclosure plan POLYGON.json` finds regions; `forceclosure gait` finger gaits.
 
 use forceclosure_cli::{bench, check, input, plan, sample};
 use forceclosure_report::{explain, plot};
@@ -41,6 +42,46 @@ enum Command {
     /// For tuples of a polygon's edges: whether a force-closure grasp exists there
     /// (exact), and the widest independent contact region on the grid.
     Plan(PlanArgs),
+    /// A finger gait on a polygon: from one force-closure grasp to another without letting
+    /// go, placing, lifting and sliding fingers over certified boxes (fewest steps).
+    Gait(GaitArgs),
+}
+
+#[derive(Args)]
+struct GaitArgs {
+    /// The polygon: JSON {"vertices": [[x, y], ...]}, either orientation, simple.
+    polygon: String,
+    /// Friction coefficient of every finger.
+    #[arg(long, allow_hyphen_values = true)]
+    mu: f64,
+    /// Fingers holding the object between steps.
+    #[arg(long, default_value_t = 3)]
+    hold: usize,
+    /// The start grasp, EDGE:S per finger (`0:0.5,1:0.25,2:0.75`), S on the grid m / 2^BITS.
+    #[arg(long, value_name = "EDGE:S,..")]
+    from: String,
+    /// The goal grasp, the same way (reached whichever finger sits where).
+    #[arg(long, value_name = "EDGE:S,..")]
+    to: String,
+    /// Contacts on the grid of parameters m / 2^BITS.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=20))]
+    bits: u32,
+    /// Each contact must hold anywhere within this many grid steps either side (the
+    /// placement error a plan tolerates).
+    #[arg(long, default_value_t = 0)]
+    tolerance: u32,
+    /// No spare finger: fingers only slide.
+    #[arg(long)]
+    no_spare: bool,
+    /// Give up after exploring this many grasps.
+    #[arg(long, default_value_t = 2_000_000)]
+    max_explored: usize,
+    /// Write the JSON here instead of stdout.
+    #[arg(short, long, value_name = "OUT")]
+    output: Option<String>,
+    /// Draw the storyboard (one panel a grasp) as SVG.
+    #[arg(long, value_name = "FIG.svg")]
+    svg: Option<String>,
 }
 
 #[derive(Args)]
@@ -233,6 +274,7 @@ fn run(cli: Cli) -> Result<()> {
             }
         },
         Command::Plan(a) => plan_command(a),
+        Command::Gait(a) => gait_command(a),
         Command::Explain(a) => {
             let (id, cones) = one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
             let analysis = forceclosure::analyze_cones(&cones);
@@ -392,6 +434,53 @@ fn one_grasp(
         bail!("give --id to pick a grasp from the file");
     }
     Ok((None, flag_grasp(g)?))
+}
+
+/// Prints the gait's JSON, or the JSON of why there is none (`"found": false`); bad input
+/// is an error.
+fn gait_command(a: GaitArgs) -> Result<()> {
+    use forceclosure::synthesis::{plan_gait, GaitOptions};
+    use forceclosure_report::gait::{gait_json, parse_grasp, reason_name};
+    let text = std::fs::read_to_string(&a.polygon)
+        .with_context(|| format!("cannot read {}", a.polygon))?;
+    let polygon = plan::read_polygon(&text, &a.polygon)?;
+    let friction = forceclosure::Friction::new(a.mu).map_err(|e| anyhow!("--mu: {e}"))?;
+    let from = parse_grasp(&a.from).map_err(|e| anyhow!("--from: {e}"))?;
+    let to = parse_grasp(&a.to).map_err(|e| anyhow!("--to: {e}"))?;
+    let options = GaitOptions {
+        tolerance: a.tolerance,
+        spare_finger: !a.no_spare,
+        max_explored: a.max_explored,
+        ..GaitOptions::new(a.hold, a.bits)
+    };
+    let started = std::time::Instant::now();
+    let gait = plan_gait(&polygon, friction, options, &from, &to);
+    if let Err(e) = &gait {
+        if reason_name(e).is_none() {
+            bail!("{e}");
+        }
+    }
+    let json = gait_json(&polygon, &gait);
+    match a.output.as_deref() {
+        None | Some("-") => println!("{json}"),
+        Some(path) => std::fs::write(path, format!("{json}\n"))
+            .with_context(|| format!("cannot write {path}"))?,
+    }
+    if let (Some(path), Ok(g)) = (&a.svg, &gait) {
+        let doc = plot::gait_figure(&polygon, g, a.mu);
+        svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
+    }
+    let _ = match &gait {
+        Ok(g) => writeln!(
+            io::stderr(),
+            "forceclosure: a gait of {} steps ({} grasps explored); {:.2} s",
+            g.steps.len(),
+            g.explored,
+            started.elapsed().as_secs_f64()
+        ),
+        Err(e) => writeln!(io::stderr(), "forceclosure: no gait: {e}"),
+    };
+    Ok(())
 }
 
 fn plan_command(a: PlanArgs) -> Result<()> {

@@ -1,7 +1,8 @@
 //! How forceclosure reports what it decides, in one place for every front: the
 //! explanation of a verdict (text and JSON, [`explain`]), the SVG figures of the primal
 //! and dual planes and of plans ([`plot`]), the JSON of a planned edge tuple and the
-//! polygon file it reads ([`plan`]), and which minimal-friction question a grasp asks
+//! polygon file it reads ([`plan`]), a finger gait's JSON and the storyboard ([`gait`],
+//! [`plot::gait_figure`]), and which minimal-friction question a grasp asks
 //! ([`friction`]).
 //!
 //! The command (`forceclosure-cli`), the Python package (`forceclosure-py`) and the
@@ -26,5 +27,6 @@
 
 pub mod explain;
 pub mod friction;
+pub mod gait;
 pub mod plan;
 pub mod plot;

@@ -11,8 +11,10 @@ use forceclosure::origin::SectionV;
 use forceclosure::predicates::Sign;
 use forceclosure::{FrictionCone, Point, Side};
 mod draw;
+mod gait;
 mod plan;
 
+pub use gait::gait_figure;
 pub use plan::{heatmap_figure, plan_figure};
 
 use draw::{
