@@ -413,6 +413,51 @@ fn plan_all(
     Ok(serde_json::Value::Array(rows).to_string())
 }
 
+/// A finger gait as the JSON of `forceclosure gait` (`found`, `steps`, `grasps`, or
+/// `reason`), and its storyboard's SVG when one was found; bad input raises `ValueError`.
+/// The GIL is released during the search.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (vertices, mu, hold, start, goal, bits, tolerance, spare_finger, max_explored))]
+fn gait(
+    py: Python<'_>,
+    vertices: Vec<[f64; 2]>,
+    mu: f64,
+    hold: usize,
+    start: Vec<(usize, f64)>,
+    goal: Vec<(usize, f64)>,
+    bits: u32,
+    tolerance: u32,
+    spare_finger: bool,
+    max_explored: usize,
+) -> PyResult<(String, Option<String>)> {
+    use forceclosure::synthesis::{plan_gait, FingerAt, GaitOptions};
+    let polygon = polygon_of(&vertices)?;
+    let friction = Friction::new(mu).map_err(|e| PyValueError::new_err(format!("mu: {e}")))?;
+    let at = |v: &[(usize, f64)]| -> Vec<FingerAt> {
+        v.iter().map(|&(edge, s)| FingerAt { edge, s }).collect()
+    };
+    let (start, goal) = (at(&start), at(&goal));
+    let options = GaitOptions {
+        tolerance,
+        spare_finger,
+        max_explored,
+        ..GaitOptions::new(hold, bits)
+    };
+    let result = py.detach(|| plan_gait(&polygon, friction, options, &start, &goal));
+    if let Err(e) = &result {
+        if forceclosure_report::gait::reason_name(e).is_none() {
+            return Err(PyValueError::new_err(e.to_string()));
+        }
+    }
+    let json = forceclosure_report::gait::gait_json(&polygon, &result).to_string();
+    let svg = result
+        .as_ref()
+        .ok()
+        .map(|g| forceclosure_report::plot::gait_figure(&polygon, g, mu).to_string());
+    Ok((json, svg))
+}
+
 /// The module `forceclosure._native`.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -423,6 +468,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check_polygon, m)?)?;
     m.add_function(wrap_pyfunction!(plan_edges, m)?)?;
     m.add_function(wrap_pyfunction!(plan_all, m)?)?;
+    m.add_function(wrap_pyfunction!(gait, m)?)?;
     m.add(
         "NativeInvalidGrasp",
         m.py().get_type::<NativeInvalidGrasp>(),

@@ -40,6 +40,8 @@ __all__ = [
     "Polygon",
     "plan",
     "plan_polygon",
+    "gait",
+    "Gait",
 ]
 
 
@@ -359,4 +361,50 @@ def plan_polygon(
     out: List[Dict[str, Any]] = json.loads(
         _native.plan_all(polygon._list, fingers, _mu_list(mu), bits, threads)
     )
+    return out
+
+
+class Gait(Dict[str, Any]):
+    """A finger gait, the JSON object of ``forceclosure gait`` as a dict: ``found``; then
+    ``steps`` (each ``{"step": "place" | "lift" | "slide", "finger", ...}``), ``grasps``
+    (per finger ``{"edge", "s", "point"}`` or ``None`` while free; the start first) and
+    ``explored``; or ``reason`` (``"start_not_force_closure"``, ``"goal_not_force_closure"``,
+    ``"start_not_certified"``, ``"goal_not_certified"``, ``"not_connected"``,
+    ``"search_limit"``) and ``message``. Jupyter shows the storyboard."""
+
+    svg: Optional[str]
+
+    def _repr_svg_(self) -> Optional[str]:
+        return self.svg
+
+
+def gait(
+    polygon: Polygon,
+    mu: float,
+    start: Sequence[Tuple[int, float]],
+    goal: Sequence[Tuple[int, float]],
+    *,
+    hold: Optional[int] = None,
+    bits: int = 4,
+    tolerance: int = 0,
+    spare_finger: bool = True,
+    max_explored: int = 2_000_000,
+) -> Gait:
+    """The fewest steps (place the spare finger, lift one, or slide one along its edge)
+    from the grasp ``start`` to ``goal``, each a list of ``(edge, s)`` with ``s`` on the
+    grid ``m / 2**bits``, every grasp held on the way force closure everywhere within
+    ``tolerance`` grid steps of its contacts (certified exactly). ``hold`` defaults to
+    ``len(start)``. Bad input raises ``ValueError``; a gait that does not exist comes back
+    with ``found`` false and the reason. The GIL is released during the search."""
+    hold = len(start) if hold is None else hold
+
+    def pairs(g: Sequence[Tuple[int, float]]) -> List[Tuple[int, float]]:
+        return [(int(e), float(s)) for e, s in g]
+
+    text, svg = _native.gait(
+        polygon._list, float(mu), hold, pairs(start), pairs(goal),
+        bits, tolerance, spare_finger, max_explored,
+    )
+    out = Gait(json.loads(text))
+    out.svg = svg
     return out

@@ -11,6 +11,7 @@ __all__ = [
     "NativeInvalidPolygon",
     "analyze",
     "check_polygon",
+    "gait",
     "is_force_closure",
     "min_friction_batch",
     "plan_all",
@@ -46,3 +47,14 @@ def plan_all(
     bits: int,
     threads: Optional[int] = None,
 ) -> str: ...
+def gait(
+    vertices: List[List[float]],
+    mu: float,
+    hold: int,
+    start: List[Tuple[int, float]],
+    goal: List[Tuple[int, float]],
+    bits: int,
+    tolerance: int,
+    spare_finger: bool,
+    max_explored: int,
+) -> Tuple[str, Optional[str]]: ...
