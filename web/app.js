@@ -34,6 +34,10 @@ const state = {
   plan: null,
   edgeVerdict: null,
   view: null,
+  gaitStart: null,
+  gaitGoal: null,
+  gait: null,
+  gaitIndex: 0,
 };
 
 // ---- numbers -------------------------------------------------------------------------
@@ -184,7 +188,8 @@ function drawPrimal() {
     el('polygon', { points: state.vertices.map((v) => view.to(v).join(',')).join(' '), fill: '#f4f4f4', stroke: '#888' }, g);
     state.vertices.forEach((v, i) => {
       const w = state.vertices[(i + 1) % state.vertices.length];
-      label(g, view.to([(v[0] + w[0]) / 2, (v[1] + w[1]) / 2]), `e${i}`, { fill: '#999' });
+      // A quarter along, where fingers (often at the middle) do not cover it.
+      label(g, view.to([0.75 * v[0] + 0.25 * w[0], 0.75 * v[1] + 0.25 * w[1]]), `e${i}`, { fill: '#999' });
     });
     if (state.plan && state.plan.points) {
       state.plan.points.forEach(([p, q]) => {
@@ -258,7 +263,9 @@ function drawPrimal() {
     const dot = el('circle', { cx: p[0], cy: p[1], r: 8, fill: '#333', class: 'handle contact-handle', tabindex: 0, 'data-index': i, role: 'button', 'aria-label': `contact ${i + 1}: drag or use the arrow keys to move` }, g);
     dot.addEventListener('pointerdown', (ev) => startDrag(ev, i, 'point'));
     dot.addEventListener('keydown', (ev) => keyMove(ev, i));
-    label(g, p, String(i + 1), { 'font-weight': 'bold' });
+    // A gait's fingers keep their numbers as fingers come and go.
+    const name = state.mode === 'polygon' && state.fingers[i] && state.fingers[i].label !== undefined ? state.fingers[i].label + 1 : i + 1;
+    label(g, p, String(name), { 'font-weight': 'bold' });
   });
 }
 
@@ -377,6 +384,10 @@ function renderCommand() {
   if (state.mode === 'polygon') {
     const edges = state.fingers.map((f) => f.edge).join(',');
     pc.value = `echo '${polygonJson()}' > polygon.json && forceclosure plan polygon.json --mu ${show(state.mu)} --edges ${edges} --bits ${state.bits}`;
+    if (state.gaitStart && state.gaitGoal) {
+      const g = (fs) => fs.map((f) => `${f.edge}:${show(f.s)}`).join(',');
+      pc.value += `\nforceclosure gait polygon.json --mu ${show(state.mu)} --hold ${state.gaitStart.length} --bits ${state.bits} --from ${g(state.gaitStart)} --to ${g(state.gaitGoal)}`;
+    }
   }
 }
 
@@ -434,7 +445,7 @@ function renderTables() {
     const icr = state.plan && state.plan.icr;
     state.fingers.forEach((f, i) => {
       const tr = document.createElement('tr');
-      const cells = [String(i + 1), String(f.edge), show(f.s), icr ? show(icr.lower[i]) : '\u2013', icr ? show(icr.upper[i]) : '\u2013'];
+      const cells = [String(f.label !== undefined ? f.label + 1 : i + 1), String(f.edge), show(f.s), icr ? show(icr.lower[i]) : '\u2013', icr ? show(icr.upper[i]) : '\u2013'];
       cells.forEach((t) => { const td = document.createElement('td'); td.textContent = t; tr.appendChild(td); });
       body.appendChild(tr);
     });
@@ -608,6 +619,11 @@ function wire() {
     if (Number.isInteger(b) && b >= 1 && b <= 12) { state.bits = b; compute(); } else { $('error').textContent = 'grid bits: a whole number from 1 to 12'; }
   });
   $('best').addEventListener('click', best);
+  $('gait-start').addEventListener('click', () => recordGait('gaitStart'));
+  $('gait-goal').addEventListener('click', () => recordGait('gaitGoal'));
+  $('gait-find').addEventListener('click', findGait);
+  $('gait-prev').addEventListener('click', () => showGaitStep(state.gaitIndex - 1));
+  $('gait-next').addEventListener('click', () => showGaitStep(state.gaitIndex + 1));
   $('apply-polygon').addEventListener('click', () => {
     try {
       const v = JSON.parse($('polygon-json').value);
@@ -617,6 +633,78 @@ function wire() {
       $('error').textContent = `vertices: ${e.message || e}`;
     }
   });
+}
+
+// ---- finger gaits -------------------------------------------------------------------
+
+// The fingers moved to the nearest points m / 2^bits strictly inside their edges.
+function snapFingers() {
+  const scale = 2 ** state.bits;
+  state.fingers = state.fingers.map((f) => ({ edge: f.edge, s: Math.min(scale - 1, Math.max(1, Math.round(f.s * scale))) / scale }));
+  state.planKey = null;
+}
+
+function recordGait(which) {
+  snapFingers();
+  state[which] = state.fingers.map((f) => ({ ...f }));
+  state.gait = null;
+  compute();
+  renderGait();
+}
+
+// Fingers numbered from 1 as on the plane (the JSON's are 0-based, like its edges).
+const STEP_TEXT = {
+  place: (s) => `place finger ${s.finger + 1} on edge ${s.edge} at ${show(s.s)}`,
+  lift: (s) => `lift finger ${s.finger + 1}`,
+  slide: (s) => `slide finger ${s.finger + 1} along edge ${s.edge} from ${show(s.from)} to ${show(s.to)}`,
+};
+
+function renderGait() {
+  const g = state.gait;
+  const where = (f) => (f ? f.map((x) => `${x.edge}:${show(x.s)}`).join(', ') : 'not set');
+  let text = `start ${where(state.gaitStart)}; goal ${where(state.gaitGoal)}.`;
+  const list = $('gait-steps');
+  list.replaceChildren();
+  if (g && g.found) {
+    text += ` ${g.steps.length} steps (${g.explored} grasps explored); every grasp held on the way is force closure, slides included.`;
+    ['start', ...g.steps.map((s) => STEP_TEXT[s.step](s))].forEach((t, i) => {
+      const li = document.createElement('li');
+      li.textContent = t;
+      if (i === state.gaitIndex) li.className = 'current';
+      list.appendChild(li);
+    });
+  } else if (g) {
+    text += ` No gait: ${g.message}`;
+  }
+  $('gait-summary').textContent = text;
+  $('gait-prev').disabled = !(g && g.found && state.gaitIndex > 0);
+  $('gait-next').disabled = !(g && g.found && state.gaitIndex < g.steps.length);
+}
+
+function showGaitStep(i) {
+  const g = state.gait;
+  state.gaitIndex = i;
+  state.fingers = g.grasps[i].flatMap((f, label) => (f === null ? [] : [{ edge: f.edge, s: f.s, label }]));
+  state.planKey = null;
+  compute();
+  renderGait();
+}
+
+function findGait() {
+  if (!state.gaitStart || !state.gaitGoal) {
+    $('error').textContent = 'finger gait: set a start and a goal first';
+    return;
+  }
+  try {
+    const start = state.gaitStart, goal = state.gaitGoal;
+    state.gait = JSON.parse(fc.gait(polygonJson(), state.mu, start.length,
+      new Uint32Array(start.map((f) => f.edge)), new Float64Array(start.map((f) => f.s)),
+      new Uint32Array(goal.map((f) => f.edge)), new Float64Array(goal.map((f) => f.s)),
+      state.bits, 0, true));
+    if (state.gait.found) showGaitStep(0); else renderGait();
+  } catch (e) {
+    $('error').textContent = `finger gait: ${e.message || e}`;
+  }
 }
 
 // For the browser tests and for the console: the state, and a way to set a grasp.

@@ -353,6 +353,56 @@ test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s",
   assertSamePlan(after.plan, expected, 'after the drag');
 });
 
+test("polygon mode finds finger gaits equal to `forceclosure gait`'s, and steps through them", async () => {
+  await page.locator('input[name="mode"][value="polygon"]').check();
+  await page.locator('#polygon-select').selectOption('square');
+  await page.locator('#finger-count').selectOption('2');
+  await page.locator('#bits').fill('3');
+  await page.locator('#bits').press('Enter');
+  await page.locator('#mu').fill('1.2');
+  await page.locator('#mu').press('Enter');
+  // Start: the pinch the page places (edges 0 and 2, middles); goal: edges 1 and 3.
+  await page.locator('#gait-start').click();
+  await page.evaluate(() => window.forceclosurePage.setFingers([{ edge: 1, s: 0.5 }, { edge: 3, s: 0.5 }]));
+  await page.locator('#gait-goal').click();
+  await page.locator('#gait-find').click();
+  const s = await page.evaluate(() => {
+    const st = window.forceclosurePage.state;
+    return { vertices: st.vertices, gait: st.gait, start: st.gaitStart, goal: st.gaitGoal };
+  });
+  assert.deepEqual(s.start, [{ edge: 0, s: 0.5 }, { edge: 2, s: 0.5 }]);
+  const dir = join(tmpdir(), `fc-web-gait-${process.pid}`);
+  mkdirSync(dir, { recursive: true });
+  const file = join(dir, 'square.json');
+  writeFileSync(file, JSON.stringify({ vertices: s.vertices }));
+  const expected = JSON.parse(runCommand(['gait', file, '--mu', '1.2', '--hold', '2', '--bits', '3', '--from', '0:0.5,2:0.5', '--to', '1:0.5,3:0.5']));
+  assert.equal(expected.found, true);
+  assert.deepEqual(s.gait, expected);
+  // The page's own gait line is that command.
+  const line = (await page.$eval('#plan-command', (e) => e.value)).split('\n')[1];
+  assert.equal(line, 'forceclosure gait polygon.json --mu 1.2 --hold 2 --bits 3 --from 0:0.5,2:0.5 --to 1:0.5,3:0.5');
+  // Every grasp held on the way: the page's exact verdict on the edges is force closure,
+  // with the fingers the gait says.
+  assert.equal(await page.locator('#gait-steps li').count(), expected.steps.length + 1);
+  for (let i = 0; i <= expected.steps.length; i += 1) {
+    const held = expected.grasps[i].filter((f) => f !== null);
+    const shown = await page.evaluate(() => window.forceclosurePage.state.fingers);
+    const labels = expected.grasps[i].flatMap((f, label) => (f === null ? [] : [label]));
+    assert.deepEqual(shown, held.map((f, k) => ({ edge: f.edge, s: f.s, label: labels[k] })), `step ${i}`);
+    assert.equal(await verdict(page), 'true', `grasp ${i} holds`);
+    assert.equal(await page.locator('#primal .contact-handle').count(), held.length);
+    if (i === 1) await screenshot(page, 'gait');
+    if (i < expected.steps.length) await page.locator('#gait-next').click();
+  }
+  assert.ok(await page.locator('#gait-next').isDisabled());
+  // No gait: mu 0.5 leaves bottom-top and left-right unconnected; the page says why.
+  await page.locator('#mu').fill('0.5');
+  await page.locator('#mu').press('Enter');
+  await page.locator('#gait-find').click();
+  assert.equal(await page.evaluate(() => window.forceclosurePage.state.gait.reason), 'not_connected');
+  assert.match(await page.$eval('#gait-summary', (e) => e.textContent), /No gait: the goal is not reachable/);
+});
+
 test('the page is readable on a phone-sized viewport', async () => {
   const phone = await open({ viewport: { width: 390, height: 844 } });
   try {

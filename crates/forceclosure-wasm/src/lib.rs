@@ -97,6 +97,36 @@ pub fn plan_polygon(
     js(native::plan_polygon(polygon, fingers, mu, bits, best))
 }
 
+/// A finger gait, as the JSON `forceclosure gait` prints (`found`, `steps`, `grasps`, or
+/// `reason`); at most 200,000 grasps explored.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn gait(
+    polygon: &str,
+    mu: f64,
+    hold: usize,
+    start_edges: &[u32],
+    start_s: &[f64],
+    goal_edges: &[u32],
+    goal_s: &[f64],
+    bits: u32,
+    tolerance: u32,
+    spare_finger: bool,
+) -> Result<String, JsError> {
+    js(native::gait(
+        polygon,
+        mu,
+        hold,
+        start_edges,
+        start_s,
+        goal_edges,
+        goal_s,
+        bits,
+        tolerance,
+        spare_finger,
+    ))
+}
+
 /// The library's version.
 #[wasm_bindgen]
 pub fn version() -> String {

@@ -191,6 +191,74 @@ pub fn edge_grasp(
     .to_string())
 }
 
+/// A finger gait as `forceclosure gait` prints it: `hold` fingers from the start grasp
+/// (`start_edges[i]`, `start_s[i]` for finger `i`) to the goal, on the grid `m / 2^bits`,
+/// each contact certified within `tolerance` grid steps, with a spare finger or sliding
+/// only. A gait that does not exist is JSON with its reason; bad input is an error.
+///
+/// ```
+/// use forceclosure_wasm::native::gait;
+/// let square = r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]]}"#;
+/// let g: serde_json::Value = serde_json::from_str(
+///     &gait(square, 1.2, 2, &[0, 2], &[0.5, 0.5], &[1, 3], &[0.5, 0.5], 3, 0, true)?,
+/// ).unwrap();
+/// assert_eq!((g["found"].as_bool(), g["steps"].as_array().map(Vec::len)), (Some(true), Some(4)));
+/// # Ok::<(), String>(())
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn gait(
+    polygon_json: &str,
+    mu: f64,
+    hold: usize,
+    start_edges: &[u32],
+    start_s: &[f64],
+    goal_edges: &[u32],
+    goal_s: &[f64],
+    bits: u32,
+    tolerance: u32,
+    spare_finger: bool,
+) -> Result<String, String> {
+    use forceclosure::synthesis::{plan_gait, FingerAt, GaitOptions};
+    use forceclosure_report::gait::{gait_json, reason_name};
+    let shape = polygon(polygon_json)?;
+    let friction = Friction::new(mu).map_err(|e| format!("mu: {e}"))?;
+    let fingers = |which: &str, edges: &[u32], s: &[f64]| -> Result<Vec<FingerAt>, String> {
+        if edges.len() != s.len() {
+            return Err(format!(
+                "{which} grasp: {} edges but {} parameters",
+                edges.len(),
+                s.len()
+            ));
+        }
+        Ok(edges
+            .iter()
+            .zip(s)
+            .map(|(&e, &s)| FingerAt {
+                edge: e as usize,
+                s,
+            })
+            .collect())
+    };
+    let (start, goal) = (
+        fingers("start", start_edges, start_s)?,
+        fingers("goal", goal_edges, goal_s)?,
+    );
+    let options = GaitOptions {
+        tolerance,
+        spare_finger,
+        // The page waits for the answer: a search this long takes seconds.
+        max_explored: 200_000,
+        ..GaitOptions::new(hold, bits)
+    };
+    let result = plan_gait(&shape, friction, options, &start, &goal);
+    if let Err(e) = &result {
+        if reason_name(e).is_none() {
+            return Err(e.to_string());
+        }
+    }
+    Ok(gait_json(&shape, &result).to_string())
+}
+
 /// One tuple's plan (`forceclosure plan --edges`).
 pub fn plan(polygon_json: &str, edges: &[u32], mu: &[f64], bits: u32) -> Result<String, String> {
     let shape = polygon(polygon_json)?;
