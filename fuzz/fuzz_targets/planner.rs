@@ -1,10 +1,14 @@
 //! The planner on arbitrary small polygons (grids of sixteenths, nudged grids, any bit
 //! pattern): nothing panics, every witness and every region corner is force closure by
 //! the exact test on edges, an impossible tuple has no force-closure grid corner of the
-//! parameter box, and the region's smallest width is what its corners say.
+//! parameter box, the region's smallest width is what its corners say, and a finger gait
+//! across the region holds at every step.
 #![no_main]
 
-use forceclosure::synthesis::{is_force_closure_on_edges, plan_tuple, Feasibility, Polygon};
+use forceclosure::synthesis::{
+    is_force_closure_on_edges, plan_gait, plan_tuple, Feasibility, FingerAt, GaitError,
+    GaitOptions, Polygon,
+};
 use forceclosure::{EdgeContact, Friction};
 use libfuzzer_sys::fuzz_target;
 
@@ -81,5 +85,57 @@ fuzz_target!(|data: &[u8]| {
             .zip(&icr.upper)
             .all(|(l, u)| 0.0 < *l && l <= u && *u < 1.0));
         assert!(icr.width >= 0.0 && !icr.width.is_nan());
+        gait_across(&polygon, friction, &edges, &icr.lower, &icr.upper, bits);
     }
 });
+
+/// A finger gait from the region's lower corner to its upper one: with every finger on its
+/// own edge, sliding each across the certified box is a gait, so one of at most `d` steps is
+/// found; every grasp it holds is force closure by the exact test on points.
+fn gait_across(
+    polygon: &Polygon,
+    friction: Friction,
+    edges: &[usize],
+    lower: &[f64],
+    upper: &[f64],
+    bits: u32,
+) {
+    let at = |s: &[f64]| -> Vec<FingerAt> {
+        edges
+            .iter()
+            .zip(s)
+            .map(|(&edge, &s)| FingerAt { edge, s })
+            .collect()
+    };
+    let options = GaitOptions {
+        max_explored: 5_000,
+        ..GaitOptions::new(edges.len(), bits)
+    };
+    let distinct = (1..edges.len()).all(|i| !edges[..i].contains(&edges[i]));
+    match plan_gait(polygon, friction, options, &at(lower), &at(upper)) {
+        Ok(gait) => {
+            assert_eq!(gait.grasps.len(), gait.steps.len() + 1);
+            if distinct {
+                assert!(gait.steps.len() <= edges.len(), "{:?}", gait.steps);
+            }
+            for g in &gait.grasps {
+                let held: Vec<EdgeContact> = g
+                    .iter()
+                    .flatten()
+                    .map(|f| polygon.edge_contact(f.edge, f.s, friction).unwrap())
+                    .collect();
+                assert!(is_force_closure_on_edges(&held), "{g:?}");
+            }
+            for (step, pair) in gait.steps.iter().zip(gait.grasps.windows(2)) {
+                let changed = (0..pair[0].len())
+                    .filter(|&f| pair[0][f] != pair[1][f])
+                    .count();
+                assert_eq!(changed, 1, "{step:?}");
+            }
+        }
+        Err(GaitError::SearchLimit { .. }) => {}
+        // Fingers on one edge may share a corner parameter, or block each other's slides.
+        Err(GaitError::SamePoint { .. } | GaitError::NotConnected { .. }) if !distinct => {}
+        Err(e) => panic!("{e}: {edges:?} from {lower:?} to {upper:?}"),
+    }
+}
