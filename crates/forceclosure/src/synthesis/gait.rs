@@ -19,9 +19,10 @@
 //! finger can be placed on an edge, are intervals found by binary search: `O(log 2^bits)`
 //! exact tests each, not `2^bits`.
 //!
-//! The search is breadth-first over grasps (fingers unlabelled: which finger holds where
-//! does not change what a step can do), so a returned gait has the fewest steps of any at
-//! this resolution; labels are given back by replaying it. Two fingers never share a grid
+//! The search is A* over grasps on the number of steps (fingers unlabelled: which finger
+//! holds where does not change what a step can do), with the goal points not yet held as
+//! its estimate, so a returned gait has the fewest steps of any at this resolution; labels
+//! are given back by replaying it. Two fingers never share a grid
 //! point, and a sliding finger does not pass another on its edge.
 
 use super::polygon::Polygon;
@@ -29,7 +30,8 @@ use super::tuple::{EdgeTuple, Standing};
 use crate::contact::Friction;
 use crate::edge_contact::EdgeContact;
 use arrayvec::ArrayVec;
-use std::collections::{HashMap, VecDeque};
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
 
 /// The most fingers a gait can hold at once, the free one included.
 pub const MAX_GAIT_FINGERS: usize = 8;
@@ -557,15 +559,35 @@ pub fn plan_gait(
     let (mut start, mut goal) = (start, goal);
     start.sort_unstable();
     goal.sort_unstable();
-    let mut parent: HashMap<Held, (Held, Move)> = HashMap::new();
-    let mut queue = VecDeque::from([start.clone()]);
+    // A* on steps. Each step puts at most one finger on a goal point, and a grasp of
+    // hold + 1 fingers must lift one (which puts none there) before it can be the goal:
+    // so the goal points not held, plus one for the extra finger, never overestimate the
+    // steps left, and change by at most one a step (consistent). The first time the goal
+    // leaves the queue its number of steps is the fewest, as breadth-first search would
+    // find (the tests hold it to one), with far fewer grasps explored.
+    let estimate = |held: &Held| -> usize {
+        goal.iter().filter(|c| !held.contains(c)).count() + usize::from(held.len() > hold)
+    };
+    // Per grasp: the fewest steps found so far, and the grasp and move it came from.
+    let mut best: HashMap<Held, (usize, Option<(Held, Move)>)> = HashMap::new();
+    best.insert(start.clone(), (0, None));
+    // Smallest estimate of the total first; among equals the grasp farther along.
+    let mut open: BinaryHeap<(Reverse<usize>, usize, Reverse<u64>, Held)> = BinaryHeap::new();
+    let mut pushed = 0u64;
+    open.push((Reverse(estimate(&start)), 0, Reverse(pushed), start.clone()));
     let mut explored = 0;
     let mut next = Vec::new();
-    let mut found = start == goal;
-    while !found {
-        let Some(held) = queue.pop_front() else {
+    loop {
+        let Some((_, steps, _, held)) = open.pop() else {
             return Err(GaitError::NotConnected { explored });
         };
+        if best.get(&held).is_some_and(|&(g, _)| g < steps) {
+            // Reached again later with fewer steps: this entry is stale.
+            continue;
+        }
+        if held == goal {
+            break;
+        }
         explored += 1;
         if explored > max_explored {
             return Err(GaitError::SearchLimit {
@@ -574,22 +596,19 @@ pub fn plan_gait(
         }
         search.neighbours(&held, hold, spare_finger, &mut next);
         for (grasp, step) in next.drain(..) {
-            if grasp == start || parent.contains_key(&grasp) {
+            let g = steps + 1;
+            if best.get(&grasp).is_some_and(|&(known, _)| known <= g) {
                 continue;
             }
-            parent.insert(grasp.clone(), (held.clone(), step));
-            if grasp == goal {
-                found = true;
-                break;
-            }
-            queue.push_back(grasp);
+            best.insert(grasp.clone(), (g, Some((held.clone(), step))));
+            pushed += 1;
+            open.push((Reverse(g + estimate(&grasp)), g, Reverse(pushed), grasp));
         }
     }
     // The moves back from the goal, then replayed with finger labels.
     let mut moves = Vec::new();
     let mut at = goal;
-    while at != start {
-        let (before, step) = parent[&at].clone();
+    while let Some((before, step)) = best[&at].1.clone() {
         moves.push(step);
         at = before;
     }
