@@ -2,7 +2,7 @@
 //! exact test, its length is the library's, the storyboard is written, a gait that does not
 //! exist says why, and bad input names what is wrong.
 
-use assert_cmd::Command;
+mod common;
 use forceclosure::synthesis::{
     is_force_closure_on_edges, plan_gait, FingerAt, GaitOptions, Polygon,
 };
@@ -12,17 +12,7 @@ use serde_json::Value;
 const L_SHAPE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/l-shape.json");
 
 fn gait(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::cargo_bin("forceclosure")
-        .unwrap()
-        .arg("gait")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
+    common::run("gait", args)
 }
 
 fn l_shape() -> Polygon {

@@ -2,7 +2,7 @@
 //! certificate, every "impossible" has no force-closure grasp among samples, the rows do
 //! not depend on the polygon's orientation, and bad input names what is wrong.
 
-use assert_cmd::Command;
+mod common;
 use forceclosure::synthesis::{box_is_force_closure, is_force_closure_on_edges, Polygon};
 use forceclosure::Friction;
 use rand::{Rng, SeedableRng};
@@ -11,17 +11,7 @@ use serde_json::Value;
 const L_SHAPE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/l-shape.json");
 
 fn plan(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::cargo_bin("forceclosure")
-        .unwrap()
-        .arg("plan")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
+    common::run("plan", args)
 }
 
 fn rows(text: &str) -> Vec<Value> {

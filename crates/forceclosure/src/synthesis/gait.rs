@@ -292,28 +292,26 @@ impl<'p> Search<'p> {
         tuple.standing(&s)
     }
 
-    /// The half of the box certificate the highest indices decide: the library's upper
-    /// corner outside `U`, or, flipped, its lower corner (`1 - hi`) outside `D`. True, then
-    /// false, as one finger's highest index grows.
-    fn upper_clear(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
-        let flip = self.flip;
-        match self.standing_at(boxes, true) {
+    /// The half of the box certificate one end of the intervals decides: for the highest
+    /// indices (`use_hi`), the library's upper corner outside `U`; for the lowest, its
+    /// lower corner outside `D`. Flipped, the highest indices make the library's lower
+    /// corner (`1 - hi`), so the sets swap. As one finger's index grows this is true then
+    /// false for the highest, false then true for the lowest.
+    fn clear(&mut self, boxes: &[(usize, u64, u64)], use_hi: bool) -> bool {
+        let against_u = use_hi != self.flip;
+        match self.standing_at(boxes, use_hi) {
             Standing::ForceClosure => true,
             Standing::NotSpanning => false,
-            Standing::Stuck { in_d, in_u } => !(if flip { in_d } else { in_u }),
+            Standing::Stuck { in_d, in_u } => !(if against_u { in_u } else { in_d }),
         }
     }
 
-    /// The half the lowest indices decide: the library's lower corner outside `D`, or,
-    /// flipped, its upper corner (`1 - lo`) outside `U`. False, then true, as one finger's
-    /// lowest index grows.
+    fn upper_clear(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
+        self.clear(boxes, true)
+    }
+
     fn lower_clear(&mut self, boxes: &[(usize, u64, u64)]) -> bool {
-        let flip = self.flip;
-        match self.standing_at(boxes, false) {
-            Standing::ForceClosure => true,
-            Standing::NotSpanning => false,
-            Standing::Stuck { in_d, in_u } => !(if flip { in_u } else { in_d }),
-        }
+        self.clear(boxes, false)
     }
 
     /// Every grasp of the box is force closure: the lower corner outside `D`, the upper
