@@ -40,25 +40,15 @@ function commandExplain(line) {
   return JSON.parse(runCommand(['explain', '--json', ...args.slice(1)]));
 }
 
-// The page's analysis is the command's: equal JSON, but for the quality measures, which
-// use libm's hypot and may differ in the last bits between WebAssembly and the native
-// build (crates/forceclosure/src/quality): those within 1e-12 relative.
+// The page's analysis and plans are the command's, bit for bit: the same library on the
+// same f64 values, and its reported roundings use no platform libm
+// (crates/forceclosure/src/portable.rs).
 function assertSameAnalysis(fromPage, fromCommand, what = 'analysis') {
-  const { quality: q1, ...rest1 } = fromPage;
-  const { quality: q2, ...rest2 } = fromCommand;
-  assert.deepEqual(rest1, rest2, what);
-  for (const k of Object.keys(q2)) {
-    const [a, b] = [q1[k], q2[k]];
-    assert.ok(Object.is(a, b) || Math.abs(a - b) <= 1e-12 * Math.max(Math.abs(a), Math.abs(b)), `${what}: quality ${k} ${a} against ${b}`);
-  }
+  assert.deepEqual(fromPage, fromCommand, what);
 }
 
-// A plan is the command's: equal JSON, the region's quality (epsilon) within 1e-12.
 function assertSamePlan(fromPage, fromCommand, what) {
-  const { quality: q1, ...rest1 } = fromPage;
-  const { quality: q2, ...rest2 } = fromCommand;
-  assert.deepEqual(rest1, rest2, what);
-  assert.ok(Object.is(q1, q2) || Math.abs(q1 - q2) <= 1e-12 * Math.max(Math.abs(q1), Math.abs(q2)), `${what}: quality ${q1} against ${q2}`);
+  assert.deepEqual(fromPage, fromCommand, what);
 }
 
 async function setGrasp(contacts, mu) {

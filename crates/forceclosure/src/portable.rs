@@ -1,9 +1,8 @@
 //! Floating-point helpers that give the same bits on every target.
 //!
 //! The verdicts never depend on rounding, but the rounded values the library reports
-//! (region widths, Section V's moved origin and with it every dual point) should not
-//! change between the command, Python and the browser. (The quality measures still use
-//! libm's `hypot`; see `quality`.) Platform libm
+//! (quality measures, region widths, Section V's moved origin and with it every dual
+//! point) should not change between the command, Python and the browser. Platform libm
 //! functions (`hypot`, `log2`) are not correctly rounded and differ between glibc and the
 //! WebAssembly build, so these use only IEEE operations (`+ - * /`, `sqrt`) and exponent
 //! arithmetic, which round the same everywhere.

@@ -69,10 +69,19 @@ pub(super) fn hull_volume(points: &[W]) -> f64 {
                 if !facets.insert(on.clone()) {
                     continue;
                 }
-                // Project along the normal's largest component: one to one on the plane.
-                let normal = cross(&sub(&points[j], &points[i]), &sub(&points[k], &points[i]));
+                // Project along an axis the plane is not parallel to (one to one on it):
+                // one where i, j, k stay non-collinear, decided exactly. (The rounded
+                // normal's largest component can be a zero one for a nearly collinear
+                // triple, and the projection then flattens the facet.)
                 let drop = (0..3)
-                    .max_by(|&a, &b| normal[a].abs().total_cmp(&normal[b].abs()))
+                    .find(|&d| {
+                        let (u, v) = ((d + 1) % 3, (d + 2) % 3);
+                        let flat = |m: usize| Coord {
+                            x: points[m][u],
+                            y: points[m][v],
+                        };
+                        orient2d(flat(i), flat(j), flat(k)) != 0.0
+                    })
                     .unwrap_or(2);
                 let (u, v) = ((drop + 1) % 3, (drop + 2) % 3);
                 let flat = |m: usize| Coord {

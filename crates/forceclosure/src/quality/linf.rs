@@ -261,16 +261,47 @@ impl Sweep {
             return;
         }
         self.order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
-        let (order, planar) = (&self.order, &self.planar);
+        let (order, planar, summand) = (&self.order, &self.planar, &self.summand);
         let in_space = |xy: [f64; 2]| [0, 1, 2].map(|k| xy[0] * e1[k] + xy[1] * e2[k]);
-        // A direction strictly inside the arc after sorted event k, up to the next event
-        // at another angle.
+        // A summand's maximiser changes only at its own events, so after its event k it is
+        // read at a direction halfway to its next event at another angle. Halfway to the
+        // next event of any summand would do in exact arithmetic, but two summands' events
+        // can be an ulp apart, and in so thin an arc the rounding of the dot products
+        // decides, wrongly for the rest of the sweep.
+        let next_own: Vec<usize> = {
+            let mut next = vec![usize::MAX; count];
+            let mut first_of: Vec<usize> = vec![usize::MAX; w.len()];
+            let mut last_of: Vec<usize> = vec![usize::MAX; w.len()];
+            for k in 0..count {
+                let j = summand[order[k].1 as usize];
+                if last_of[j] == usize::MAX {
+                    first_of[j] = k;
+                } else {
+                    next[last_of[j]] = k;
+                }
+                last_of[j] = k;
+            }
+            for j in 0..w.len() {
+                if last_of[j] != usize::MAX {
+                    next[last_of[j]] = first_of[j];
+                }
+            }
+            next
+        };
         let arc_after = |k: usize| -> W {
             let here = planar[order[k].1 as usize];
-            let next = (1..=count)
-                .map(|s| order[(k + s) % count])
-                .find(|e| e.0 != order[k].0)
-                .map_or([-here[1], here[0]], |e| planar[e.1 as usize]);
+            // The summand's next event at another angle (cyclically).
+            let mut n = next_own[k];
+            let mut guard = 0;
+            while order[n].0 == order[k].0 && n != k && guard < count {
+                n = next_own[n];
+                guard += 1;
+            }
+            let next = if order[n].0 == order[k].0 {
+                [-here[1], here[0]]
+            } else {
+                planar[order[n].1 as usize]
+            };
             let mid = [here[0] + next[0], here[1] + next[1]];
             // Antipodal neighbours: the arc between them is a half circle.
             if mid[0] * mid[0] + mid[1] * mid[1] < 1e-18 {
@@ -279,12 +310,21 @@ impl Sweep {
                 in_space(mid)
             }
         };
-        // The state on the arc before the first event (after the last one).
-        let start = arc_after(count - 1);
+        // The state on the arc before the first event: each summand's maximiser on the arc
+        // from its last event round to its first.
         self.choice.clear();
         let mut sum = [0.0; 3];
-        for summand in w {
-            let (c, x) = attaining(summand, &start);
+        let mut last_event = vec![usize::MAX; w.len()];
+        for k in 0..count {
+            last_event[summand[order[k].1 as usize]] = k;
+        }
+        for (j, s) in w.iter().enumerate() {
+            let (c, x) = if last_event[j] == usize::MAX {
+                // No event: one vertex (or none) wins all round; any direction tells.
+                attaining(s, &in_space(planar[order[0].1 as usize]))
+            } else {
+                attaining(s, &arc_after(last_event[j]))
+            };
             self.choice.push(c);
             sum = [0, 1, 2].map(|k| sum[k] + x[k]);
         }

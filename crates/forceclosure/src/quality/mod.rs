@@ -93,15 +93,12 @@ fn sub(a: &W, b: &W) -> W {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
-use crate::portable::{binary_exponent, times_power_of_two};
+use crate::portable::{binary_exponent, hypot, times_power_of_two};
 
-// libm's `hypot`, not `portable::hypot`: the measures may differ in the last bits between
-// targets (natively and in WebAssembly). With the portable one, the great-circle sweep's
-// L-infinity value on seed 17's degenerate grasps (several contacts at one point, parallel
-// normals) moves by 7% while the enumeration's does not: the sweep is sensitive to how
-// near-ties round, and the enumeration (used up to 48 contacts) is not.
+// The portable `hypot`, so that the measures are the same bits natively and in
+// WebAssembly (libm's differs between them in the last bit).
 fn norm(a: &W) -> f64 {
-    a[0].hypot(a[1]).hypot(a[2])
+    hypot(hypot(a[0], a[1]), a[2])
 }
 
 /// The scaled edge wrenches `[w+, w-]` per contact, and the power of two `2^e` by which
@@ -143,7 +140,7 @@ fn unit_wrenches(cones: &[FrictionCone], frame: QualityFrame) -> (Vec<[W; 2]>, i
         || {
             let l = points
                 .iter()
-                .map(|c| (c.x - r.x).hypot(c.y - r.y))
+                .map(|c| hypot(c.x - r.x, c.y - r.y))
                 .fold(0.0f64, f64::max);
             if l > 0.0 {
                 l
@@ -167,7 +164,7 @@ fn unit_wrenches(cones: &[FrictionCone], frame: QualityFrame) -> (Vec<[W; 2]>, i
             let mu = times_power_of_two(k.mu(), force_exponent);
             let m = nn.x.abs().max(nn.y.abs());
             let (ux, uy) = (nn.x / m, nn.y / m);
-            let l = ux.hypot(uy);
+            let l = hypot(ux, uy);
             let (ux, uy) = (ux / l, uy / l);
             // The force `u +- mu perp(u)` times 2^force_exponent: the normal part scaled,
             // the coefficient of the tangential part scaled, the tangent itself not.
@@ -224,11 +221,25 @@ fn l1_measures(points: &[W], force_closure: bool) -> (f64, f64) {
         let d = dot(&sub(pa, &inner), &cross(&sub(pb, &inner), &sub(pc, &inner)));
         volume += d.abs() / 6.0;
         if force_closure {
-            // The support of the outward normal is attained on the facet's own points.
-            let v = cross(&sub(pb, pa), &sub(pc, pa));
+            let (ab, ac) = (sub(pb, pa), sub(pc, pa));
+            let v = cross(&ab, &ac);
             let len = norm(&v);
             if len > 0.0 && len.is_finite() {
-                let h = dot(&v, pa).max(dot(&v, pb)).max(dot(&v, pc));
+                // The support of the outward normal is attained on the facet's own points,
+                // when the normal is the facet's. A sliver (a coplanar facet split into
+                // triangles can leave nearly collinear ones) has a rounded normal tilted by
+                // about an ulp over the sine of its angle, and the tilted plane through its
+                // points can pass much nearer the origin than the facet: there the support
+                // is taken over every point, which no tilt can bring below the measure.
+                let sine = len / (norm(&ab) * norm(&ac));
+                let h = if sine > 1e-4 {
+                    dot(&v, pa).max(dot(&v, pb)).max(dot(&v, pc))
+                } else {
+                    points
+                        .iter()
+                        .map(|p| dot(&v, p))
+                        .fold(f64::NEG_INFINITY, f64::max)
+                };
                 epsilon = epsilon.min(h / len);
             }
         }

@@ -95,13 +95,23 @@ fn random_hulls_ignore_convex_combinations_and_order() {
 
 /// Random grasps of 2 to 9 contacts from the stress families: all three measures equal
 /// the brute-force oracle's within 1e-12 relative (the same formulas on the same
-/// candidate directions and facets, so only rounding may differ).
+/// candidate directions and facets, so only rounding may differ). Several seeds: with one
+/// seed of 1,500 grasps this passed while three bugs of degenerate grasps (several
+/// contacts at one point) hid behind it, found when the rounding of `hypot` changed: the
+/// sweep read a summand's maximiser in an arc an ulp wide, the L1 epsilon trusted a
+/// sliver triangle's rounded normal, and the oracle's volume flattened facets.
 #[test]
 fn the_fast_measures_equal_the_brute_force_ones_on_small_grasps() {
+    for seed in [17, 18, 19, 23] {
+        the_fast_measures_agree_on(seed);
+    }
+}
+
+fn the_fast_measures_agree_on(seed: u64) {
     use crate::sampling::stress;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let (mut closure, mut compared) = (0, 0);
-    for round in 0..1500 {
+    for round in 0..3000 {
         let d = 2 + round % 8;
         let (_, (mu, cs)) = stress::any_grasp(&mut rng, d);
         let Ok(cones) = crate::contact::cones_from_values::<Vec<_>>(&cs, &[mu]) else {
@@ -138,7 +148,10 @@ fn the_fast_measures_equal_the_brute_force_ones_on_small_grasps() {
         }
         compared += 1;
     }
-    assert!(compared > 1200 && closure > 300, "{compared} {closure}");
+    assert!(
+        compared > 2400 && closure > 600,
+        "seed {seed}: {compared} {closure}"
+    );
 }
 
 /// Contacts near `f64::MAX` are scaled first: finite measures, consistent with each
