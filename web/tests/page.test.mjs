@@ -1,5 +1,6 @@
 // The page against the command: every verdict, analysis and region the page shows must be
-// what `forceclosure` prints for the same f64 values. Run `bash web/build.sh` and
+// what `forceclosure` prints for the same f64 values, bit for bit (the same library, and
+// its reported roundings use no platform libm: crates/forceclosure/src/portable.rs). Run `bash web/build.sh` and
 // `cargo build --release -p forceclosure-cli` first (CI does both), then `npm test`.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -38,17 +39,6 @@ function commandExplain(line) {
   const args = argsOf(line);
   assert.equal(args[0], 'check');
   return JSON.parse(runCommand(['explain', '--json', ...args.slice(1)]));
-}
-
-// The page's analysis and plans are the command's, bit for bit: the same library on the
-// same f64 values, and its reported roundings use no platform libm
-// (crates/forceclosure/src/portable.rs).
-function assertSameAnalysis(fromPage, fromCommand, what = 'analysis') {
-  assert.deepEqual(fromPage, fromCommand, what);
-}
-
-function assertSamePlan(fromPage, fromCommand, what) {
-  assert.deepEqual(fromPage, fromCommand, what);
 }
 
 async function setGrasp(contacts, mu) {
@@ -97,7 +87,7 @@ test("the default grasp's verdict and whole analysis equal the command's", async
   const fromPage = await analysis();
   const fromCommand = commandExplain(line);
   // Same f64 inputs, same library: the same JSON, witness and dual points included.
-  assertSameAnalysis(fromPage, fromCommand);
+  assert.deepEqual(fromPage, fromCommand);
   assert.equal(fromPage.section_v.outcome, 'not_needed');
   // The bindings' single answers are the analysis's parts.
   const parts = await page.evaluate(() => {
@@ -140,7 +130,7 @@ test('dragging a contact with the mouse across a known boundary flips the verdic
   assert.ok(seen.some(([, v]) => v === 'true') && seen.some(([, v]) => v === 'false'), 'the drag crossed the boundary');
   const line = await command();
   assert.equal(commandVerdict(line), 'false');
-  assertSameAnalysis(await analysis(), commandExplain(line));
+  assert.deepEqual(await analysis(), commandExplain(line));
   assert.equal((await analysis()).witness.kind, 'unresisted_wrench');
   await screenshot(page, 'not-force-closure');
 });
@@ -215,7 +205,7 @@ test('typed coordinates round-trip exactly, and bad ones are named and refused',
     assert.ok(Object.is(c.p[0], x) && Object.is(c.p[1], y), `contact ${i + 1} point`);
     assert.ok(Object.is(c.n[0], nx) && Object.is(c.n[1], ny), `contact ${i + 1} normal`);
   });
-  assertSameAnalysis(await analysis(), fromCommand);
+  assert.deepEqual(await analysis(), fromCommand);
   // Bad input: named, refused, the last good value kept.
   const before = await command();
   const bad = page.locator('input[name="contact 2 y"]');
@@ -269,7 +259,7 @@ test('a Section V case: the origin inside a cone moves, as the command says', as
   await setGrasp(around, 0.3);
   const a = await analysis();
   assert.equal(a.section_v.outcome, 'moved');
-  assertSameAnalysis(a, commandExplain(await command()));
+  assert.deepEqual(a, commandExplain(await command()));
   assert.equal(await page.locator('#primal .moved-origin').count(), 1);
   assert.match(await page.$eval('#section-v', (e) => e.textContent), /moved/);
   await screenshot(page, 'section-v');
@@ -283,7 +273,7 @@ test('contacts can be added and removed, and any number of them is decided', asy
   let line = await command();
   assert.equal((line.match(/--contact=/g) || []).length, 4);
   assert.equal(await verdict(page), commandVerdict(line));
-  assertSameAnalysis(await analysis(), commandExplain(line));
+  assert.deepEqual(await analysis(), commandExplain(line));
   await page.locator('button[aria-label="remove contact 1"]').click();
   line = await command();
   assert.equal((line.match(/--contact=/g) || []).length, 3);
@@ -308,7 +298,7 @@ test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s",
       return { vertices: st.vertices, edges: st.fingers.map((f) => f.edge), plan: st.plan, bits: st.bits, mu: st.mu };
     });
     const [expected] = commandPlan(s.vertices, ['--mu', String(s.mu), '--edges', s.edges.join(','), '--bits', String(s.bits)]);
-    assertSamePlan(s.plan, expected, `${shape}: the tuple ${s.edges}`);
+    assert.deepEqual(s.plan, expected, `${shape}: the tuple ${s.edges}`);
     // What the table shows is that plan's region.
     if (expected.icr) {
       const rows = await page.$$eval('#icr-table tbody tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
@@ -321,7 +311,7 @@ test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s",
     await page.locator('#best').click();
     const best = await page.evaluate(() => window.forceclosurePage.state.plan);
     const [first] = commandPlan(s.vertices, ['--mu', String(s.mu), '--fingers', '3', '--bits', String(s.bits), '--rank']);
-    assertSamePlan(best, first, `${shape}: the widest tuple`);
+    assert.deepEqual(best, first, `${shape}: the widest tuple`);
     assert.equal(await verdict(page), 'true', `${shape}: the region's centre is force closure`);
     if (shape === 'triangle') await screenshot(page, 'polygon');
   }
@@ -340,7 +330,7 @@ test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s",
   assert.equal(after.fingers[2].edge, 3, 'the finger slid onto the left edge');
   assert.notDeepEqual(after.plan.edges, before);
   const [expected] = commandPlan(after.vertices, ['--mu', String(after.mu), '--edges', after.fingers.map((f) => f.edge).join(','), '--bits', String(after.bits)]);
-  assertSamePlan(after.plan, expected, 'after the drag');
+  assert.deepEqual(after.plan, expected, 'after the drag');
 });
 
 test("polygon mode finds finger gaits equal to `forceclosure gait`'s, and steps through them", async () => {
