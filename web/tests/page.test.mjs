@@ -1,7 +1,8 @@
 // The page against the command: every verdict, analysis and region the page shows must be
 // what `forceclosure` prints for the same f64 values, bit for bit (the same library, and
-// its reported roundings use no platform libm: crates/forceclosure/src/portable.rs). Run `bash web/build.sh` and
-// `cargo build --release -p forceclosure-cli` first (CI does both), then `npm test`.
+// its reported roundings use no platform libm: crates/forceclosure/src/portable.rs).
+// Run `bash web/build.sh` and `cargo build --release -p forceclosure-cli` first (CI does
+// both), then `npm test`.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, statSync, writeFileSync } from 'node:fs';
