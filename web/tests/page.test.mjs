@@ -316,6 +316,18 @@ test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s",
     assert.equal(await verdict(page), 'true', `${shape}: the region's centre is force closure`);
     if (shape === 'triangle') await screenshot(page, 'polygon');
   }
+  // From the keyboard: a focused finger steps 1/64 along its edge, into the next edge
+  // past its end.
+  await page.evaluate(() => window.forceclosurePage.setFingers([{ edge: 0, s: 0.5 }, { edge: 1, s: 0.5 }, { edge: 2, s: 62 / 64 }]));
+  await page.locator('#primal .contact-handle[data-index="0"]').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.locator('#primal .contact-handle[data-index="2"]').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  const stepped = await page.evaluate(() => window.forceclosurePage.state.fingers);
+  assert.deepEqual(stepped[0], { edge: 0, s: 0.5 + 1 / 64 });
+  assert.deepEqual(stepped[2], { edge: 3, s: 1 / 64 }, 'past the end of edge 2, onto edge 3');
   // A finger dragged off its region, along the boundary, to another edge.
   await page.locator('#polygon-select').selectOption('square');
   await page.evaluate(() => window.forceclosurePage.setFingers([{ edge: 0, s: 0.5 }, { edge: 2, s: 0.5 }, { edge: 1, s: 0.5 }]));
