@@ -439,7 +439,7 @@ fn one_grasp(
 /// Prints the gait's JSON, or the JSON of why there is none (`"found": false`); bad input
 /// is an error.
 fn gait_command(a: GaitArgs) -> Result<()> {
-    use forceclosure::synthesis::{plan_gait, GaitOptions};
+    use forceclosure::synthesis::{plan_gait_reporting, GaitOptions};
     use forceclosure_report::gait::{gait_json, parse_grasp, reason_name};
     let text = std::fs::read_to_string(&a.polygon)
         .with_context(|| format!("cannot read {}", a.polygon))?;
@@ -454,7 +454,21 @@ fn gait_command(a: GaitArgs) -> Result<()> {
         ..GaitOptions::new(a.hold, a.bits)
     };
     let started = std::time::Instant::now();
-    let gait = plan_gait(&polygon, friction, options, &from, &to);
+    // A spinner with the count on a terminal: a fine grid can take a while.
+    let spinner = std::io::IsTerminal::is_terminal(&io::stderr()).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_message("searching for a gait");
+        bar
+    });
+    let gait = plan_gait_reporting(&polygon, friction, options, &from, &to, |n| {
+        if let Some(bar) = &spinner {
+            bar.set_message(format!("searching for a gait: {n} grasps explored"));
+            bar.tick();
+        }
+    });
+    if let Some(bar) = spinner {
+        bar.finish_and_clear();
+    }
     if let Err(e) = &gait {
         if reason_name(e).is_none() {
             bail!("{e}");

@@ -507,6 +507,38 @@ pub fn plan_gait(
     start: &[FingerAt],
     goal: &[FingerAt],
 ) -> Result<Gait, GaitError> {
+    plan_gait_reporting(polygon, friction, options, start, goal, |_| {})
+}
+
+/// How many grasps the search explores between two calls of a progress report.
+pub const GAIT_PROGRESS_EVERY: usize = 4096;
+
+/// [`plan_gait`], calling `progress` with the number of grasps explored so far every
+/// [`GAIT_PROGRESS_EVERY`] of them (a search at a fine grid can take seconds).
+///
+/// ```
+/// use forceclosure::synthesis::{plan_gait_reporting, FingerAt, GaitOptions, Polygon};
+/// use forceclosure::Friction;
+/// let l = Polygon::new(&[[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [1.0, 1.0], [1.0, 4.0], [0.0, 4.0]])?;
+/// let at = |edge| FingerAt { edge, s: 0.5 };
+/// let mut reports = Vec::new();
+/// let gait = plan_gait_reporting(&l, Friction::new(0.5)?, GaitOptions::new(3, 6),
+///     &[at(0), at(2), at(4)], &[at(1), at(3), at(5)], |n| reports.push(n))?;
+/// assert_eq!(reports.len(), gait.explored / 4096);
+/// assert!(reports.windows(2).all(|w| w[0] < w[1]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+/// As [`plan_gait`].
+pub fn plan_gait_reporting(
+    polygon: &Polygon,
+    friction: Friction,
+    options: GaitOptions,
+    start: &[FingerAt],
+    goal: &[FingerAt],
+    mut progress: impl FnMut(usize),
+) -> Result<Gait, GaitError> {
     let GaitOptions {
         hold,
         bits,
@@ -587,6 +619,9 @@ pub fn plan_gait(
             break;
         }
         explored += 1;
+        if explored % GAIT_PROGRESS_EVERY == 0 {
+            progress(explored);
+        }
         if explored > max_explored {
             return Err(GaitError::SearchLimit {
                 explored: explored - 1,

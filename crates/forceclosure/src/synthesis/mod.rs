@@ -44,7 +44,10 @@ mod region;
 mod search;
 mod tuple;
 
-pub use gait::{plan_gait, FingerAt, Gait, GaitError, GaitOptions, GaitStep, MAX_GAIT_FINGERS};
+pub use gait::{
+    plan_gait, plan_gait_reporting, FingerAt, Gait, GaitError, GaitOptions, GaitStep,
+    GAIT_PROGRESS_EVERY, MAX_GAIT_FINGERS,
+};
 pub use plan::{edge_tuples, plan_polygon, plan_tuple, PlanError, TuplePlan};
 pub use polygon::{Polygon, PolygonError};
 pub use region::{
