@@ -281,13 +281,18 @@ test('contacts can be added and removed, and any number of them is decided', asy
   assert.equal(await verdict(page), commandVerdict(line));
 });
 
-// `forceclosure plan` on the page's polygon, as JSON objects.
-function commandPlan(vertices, args) {
+// The page's polygon as a file for the command.
+function polygonFile(vertices) {
   const dir = join(tmpdir(), `fc-web-${process.pid}`);
   mkdirSync(dir, { recursive: true });
   const file = join(dir, 'polygon.json');
   writeFileSync(file, JSON.stringify({ vertices }));
-  return runCommand(['plan', file, ...args]).trim().split('\n').map((l) => JSON.parse(l));
+  return file;
+}
+
+// `forceclosure plan` on the page's polygon, as JSON objects.
+function commandPlan(vertices, args) {
+  return runCommand(['plan', polygonFile(vertices), ...args]).trim().split('\n').map((l) => JSON.parse(l));
 }
 
 test("polygon mode shows the planner's regions, equal to `forceclosure plan`'s", async () => {
@@ -364,11 +369,7 @@ test("polygon mode finds finger gaits equal to `forceclosure gait`'s, and steps 
     return { vertices: st.vertices, gait: st.gait, start: st.gaitStart, goal: st.gaitGoal };
   });
   assert.deepEqual(s.start, [{ edge: 0, s: 0.5 }, { edge: 2, s: 0.5 }]);
-  const dir = join(tmpdir(), `fc-web-gait-${process.pid}`);
-  mkdirSync(dir, { recursive: true });
-  const file = join(dir, 'square.json');
-  writeFileSync(file, JSON.stringify({ vertices: s.vertices }));
-  const expected = JSON.parse(runCommand(['gait', file, '--mu', '1.2', '--hold', '2', '--bits', '3', '--from', '0:0.5,2:0.5', '--to', '1:0.5,3:0.5']));
+  const expected = JSON.parse(runCommand(['gait', polygonFile(s.vertices), '--mu', '1.2', '--hold', '2', '--bits', '3', '--from', '0:0.5,2:0.5', '--to', '1:0.5,3:0.5']));
   assert.equal(expected.found, true);
   assert.deepEqual(s.gait, expected);
   // The page's own gait line is that command.

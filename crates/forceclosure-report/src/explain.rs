@@ -258,6 +258,23 @@ pub fn text(cones: &[FrictionCone], a: &Analysis) -> String {
     s
 }
 
+/// Minimal friction as the explanation's `min_mu` object: `{"lower", "upper", "note",
+/// "question"}` (`shared_mu`, or `scale_of_each_contacts_mu` when the coefficients differ).
+pub fn min_mu_json(cones: &[FrictionCone]) -> Value {
+    let (m, scale) = crate::friction::minimal_friction(cones);
+    let (lo, hi, note) = crate::friction::min_mu_columns(&m);
+    let num = |s: &str| s.parse::<f64>().ok();
+    json!({"lower": num(&lo), "upper": num(&hi), "note": note,
+           "question": if scale { "scale_of_each_contacts_mu" } else { "shared_mu" }})
+}
+
+/// The Ferrari-Canny measures as the explanation's `quality` object (reference point the
+/// contacts' centroid, length the farthest contact).
+pub fn quality_json(cones: &[FrictionCone]) -> Value {
+    let q = quality(cones, QualityFrame::default());
+    json!({"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume})
+}
+
 /// The explanation as one JSON object.
 pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
     let p = |p: Point| json!([p.x, p.y]);
@@ -302,15 +319,10 @@ pub fn json(id: Option<&str>, cones: &[FrictionCone], a: &Analysis) -> Value {
             "exact": u.exact().iter().map(|w| w.to_string()).collect::<Vec<_>>()}),
         _ => json!({"kind": "other"}),
     };
-    let (m, scale) = crate::friction::minimal_friction(cones);
-    let (lo, hi, note) = crate::friction::min_mu_columns(&m);
-    let q = quality(cones, QualityFrame::default());
-    let num = |s: &str| s.parse::<f64>().ok();
     json!({
         "id": id,
-        "min_mu": {"lower": num(&lo), "upper": num(&hi), "note": note,
-                   "question": if scale { "scale_of_each_contacts_mu" } else { "shared_mu" }},
-        "quality": {"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume},
+        "min_mu": min_mu_json(cones),
+        "quality": quality_json(cones),
         "force_closure": a.force_closure,
         "contacts": cones.iter().map(|k| json!({"p": p(k.contact().point()), "n": p(k.contact().normal()), "mu": k.mu()})).collect::<Vec<_>>(),
         "section_v": section_v,

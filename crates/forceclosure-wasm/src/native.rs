@@ -66,26 +66,13 @@ pub fn is_force_closure(contacts: &[f64], mu: &[f64]) -> Result<bool, String> {
 /// # Ok::<(), String>(())
 /// ```
 pub fn min_friction(contacts: &[f64], mu: &[f64]) -> Result<String, String> {
-    let cones = cones(contacts, mu)?;
-    let (m, scale) = forceclosure_report::friction::minimal_friction(&cones);
-    let (lower, upper, note) = forceclosure_report::friction::min_mu_columns(&m);
-    let num = |s: &str| s.parse::<f64>().ok();
-    let question = if scale {
-        "scale_of_each_contacts_mu"
-    } else {
-        "shared_mu"
-    };
-    Ok(
-        json!({"lower": num(&lower), "upper": num(&upper), "note": note, "question": question})
-            .to_string(),
-    )
+    Ok(forceclosure_report::explain::min_mu_json(&cones(contacts, mu)?).to_string())
 }
 
 /// The Ferrari-Canny measures, as `explain --json`'s `quality` object (reference point the
 /// contacts' centroid, length the farthest contact).
 pub fn quality(contacts: &[f64], mu: &[f64]) -> Result<String, String> {
-    let q = forceclosure::quality::quality(&cones(contacts, mu)?, Default::default());
-    Ok(json!({"epsilon_l1": q.epsilon_l1, "epsilon_linf": q.epsilon_linf, "l1_volume": q.l1_volume}).to_string())
+    Ok(forceclosure_report::explain::quality_json(&cones(contacts, mu)?).to_string())
 }
 
 /// `x` with Rust's shortest round-trip formatting, as the command prints numbers.
