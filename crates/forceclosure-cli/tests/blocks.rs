@@ -39,10 +39,13 @@ fn file(rows: usize, quote_at: Option<usize>, seed: u64) -> Vec<u8> {
     s.into_bytes()
 }
 
-fn key(r: &Record) -> (String, Result<usize, String>) {
+fn key(r: &Record) -> (String, Result<String, String>) {
     (
         r.id.to_string(),
-        r.cones.as_ref().map(|c| c.len()).map_err(Clone::clone),
+        r.cones
+            .as_ref()
+            .map(|c| format!("{c:?}"))
+            .map_err(Clone::clone),
     )
 }
 
@@ -69,6 +72,48 @@ fn many_blocks_and_pieces_match_one_pass() {
     let data = file(60_000, None, 1);
     assert!(data.len() > 4 << 20, "spans several 2 MiB blocks");
     assert!(compare(&data) >= 60_000 - 1);
+}
+
+/// Columns in another order, with text columns among them and a friction coefficient per
+/// contact, and numbers in every spelling a file may hold: the one-pass reading of plain
+/// lines gives exactly what the fields split and read one at a time give.
+#[test]
+fn any_column_order_and_any_spelling_match_one_pass() {
+    let header = "class,mu2,p2x,p2y,n2x,n2y,id,p1x,p1y,n1x,n1y,mu1,note,p3x,p3y,n3x,n3y,mu3,expected\n";
+    let spellings = [
+        "1e-3", "+2", " 3", "4 ", "-0", "inf", "-inf", "nan", "007", ".5", "5.", "1E5", "0x1",
+        "1,5", "", "1e400", "1e-400", "4.9e-324", "\u{a0}1", "1_0", "--1", "+", "e3",
+    ];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+    for round in 0..4 {
+        let mut s = String::from(header);
+        for i in 0..20_000 {
+            let mut cells: Vec<String> = header
+                .trim_end()
+                .split(',')
+                .map(|name| match name {
+                    "id" => format!("g{i}"),
+                    "class" => "random".into(),
+                    "note" => String::new(),
+                    "expected" => "true".into(),
+                    _ if rng.random_range(0..200) == 0 => {
+                        spellings[rng.random_range(0..spellings.len())].into()
+                    }
+                    n if n.starts_with("mu") => format!("{}", rng.random_range(0.0..1.5f64)),
+                    _ => format!("{}", rng.random_range(-3.0..3.0f64)),
+                })
+                .collect();
+            if round == 1 && i % 97 == 0 {
+                cells.pop(); // a field short
+            }
+            if round == 2 && i % 89 == 0 {
+                cells.push("extra".into());
+            }
+            s.push_str(&cells.join(","));
+            s.push(if round == 3 && i % 5 == 0 { '\r' } else { '\n' });
+        }
+        assert!(compare(s.as_bytes()) >= 20_000);
+    }
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! `parse_number` takes a fast path (fast-float2 on the bytes) before std's parser; it must
 //! give exactly what std gives, bit for bit and error for error, on any text.
 
-use forceclosure_cli::input::{parse_number, NumberError};
+use forceclosure_cli::input::{parse_number, parse_number_prefix, NumberError};
 use proptest::prelude::*;
 
 /// std alone: UTF-8, Unicode trim, `str::parse`, and a finite spelling that overflows is
@@ -36,29 +36,66 @@ fn same(text: &[u8]) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The one-pass reader's prefix: where it answers, it spans a field that `parse_number`
+/// reads as the same value, whatever follows it.
+fn prefix_agrees(text: &[u8]) -> Result<(), TestCaseError> {
+    if let Some((v, n)) = parse_number_prefix(text) {
+        prop_assert!(n > 0 && n <= text.len());
+        let whole = parse_number(&text[..n]);
+        prop_assert_eq!(
+            whole.map(f64::to_bits),
+            Ok(v.to_bits()),
+            "{:?}",
+            String::from_utf8_lossy(text)
+        );
+        prop_assert!(v.is_finite());
+    }
+    // And a finite number alone in its field, in ASCII without white space, is always
+    // found, so the one-pass reader misses nothing common.
+    if let Ok(v) = parse_number(text) {
+        let plain = text.iter().all(|b| b.is_ascii_graphic());
+        if plain && v.is_finite() {
+            let mut field = text.to_vec();
+            field.push(b',');
+            prop_assert_eq!(
+                parse_number_prefix(&field).map(|(x, n)| (x.to_bits(), n)),
+                Some((v.to_bits(), text.len())),
+                "{:?}",
+                String::from_utf8_lossy(text)
+            );
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(20_000))]
 
     #[test]
     fn number_shaped_text(text in "[ \t]{0,2}[+-]{0,2}[0-9]{0,30}(\\.[0-9]{0,30})?([eE][+-]{0,2}[0-9]{0,5})?[ \t\r]{0,2}") {
         same(text.as_bytes())?;
+        prefix_agrees(text.as_bytes())?;
     }
 
     #[test]
     fn text_near_numbers(text in "[0-9a-zA-Z.+\\-_, \u{a0}\u{2003}]{0,24}") {
         same(text.as_bytes())?;
+        prefix_agrees(text.as_bytes())?;
     }
 
     #[test]
     fn any_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..24)) {
         same(&bytes)?;
+        prefix_agrees(&bytes)?;
     }
 
     #[test]
     fn every_f64_printed_both_ways(bits in any::<u64>()) {
         let x = f64::from_bits(bits);
-        same(format!("{x:?}").as_bytes())?;
-        same(format!("{x:e}").as_bytes())?;
+        for text in [format!("{x:?}"), format!("{x:e}")] {
+            same(text.as_bytes())?;
+            prefix_agrees(text.as_bytes())?;
+        }
     }
 }
 

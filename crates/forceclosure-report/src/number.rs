@@ -40,6 +40,31 @@ pub fn parse_number(text: &[u8]) -> Result<f64, NumberError> {
     Ok(v)
 }
 
+/// The finite number at the start of `text` and how many bytes it spans, when `text`
+/// starts with one in [`parse_number`]'s grammar without white space; `None` otherwise
+/// (a space, a sign alone, `inf`, `nan`, an overflow, invalid text: [`parse_number`] on
+/// the field then says what it is).
+///
+/// For a reader that splits fields at what follows a number: whenever this answers
+/// `Some((v, n))`, `parse_number(&text[..n])` is `Ok(v)` (the same parser on the same
+/// bytes; a test holds the two to it), so a field that ends where the number does needs
+/// no second look.
+///
+/// ```
+/// use forceclosure_report::number::{parse_number, parse_number_prefix};
+/// assert_eq!(parse_number_prefix(b"0.25,1e3"), Some((0.25, 4)));
+/// assert_eq!(parse_number(b"0.25"), Ok(0.25));
+/// assert_eq!(parse_number_prefix(b" 0.25,"), None);
+/// assert_eq!(parse_number_prefix(b"inf,"), None);
+/// ```
+#[inline]
+pub fn parse_number_prefix(text: &[u8]) -> Option<(f64, usize)> {
+    match fast_float2::parse_partial::<f64, _>(text) {
+        Ok((v, n)) if v.is_finite() => Some((v, n)),
+        _ => None,
+    }
+}
+
 /// A field's text for a message: lossy UTF-8, cut to a readable length.
 pub fn quote_field(text: &[u8]) -> String {
     const MAX: usize = 40;

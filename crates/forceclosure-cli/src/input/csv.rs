@@ -4,7 +4,7 @@
 use super::blocks::{
     fill, in_tasks, parse_in_pieces, take_block, RecordBlocks, BLOCK, CHUNK_RECORDS, LONGEST_LINE,
 };
-use super::{number_message, parse_number};
+use super::{number_message, parse_number, parse_number_prefix};
 use super::{validate, Format, Id, Record, Records};
 use anyhow::{bail, Result};
 use forceclosure::Field;
@@ -24,6 +24,8 @@ pub(super) struct CsvLayout {
     /// Per contact: p x, p y, n x, n y, and an optional own mu.
     contacts: Vec<([usize; 4], Option<usize>)>,
     width: usize,
+    /// Per column, where its number goes in [`Scratch::slots`] (`None`: not a number).
+    slots: Vec<Option<usize>>,
 }
 
 impl CsvLayout {
@@ -87,12 +89,120 @@ impl CsvLayout {
                 bail!("the header has no mu column and no mu{} column", i + 1);
             }
         }
+        // The numbers' slots: contact i's four values at 4 i.., its own mu at 4 d + i,
+        // the shared mu at 5 d.
+        let d = contacts.len();
+        let mut slots = vec![None; header.len()];
+        for (i, (cols, own)) in contacts.iter().enumerate() {
+            for (k, &c) in cols.iter().enumerate() {
+                slots[c] = Some(4 * i + k);
+            }
+            if let Some(m) = own {
+                slots[*m] = Some(4 * d + i);
+            }
+        }
+        if let Some(m) = mu {
+            slots[m] = Some(5 * d);
+        }
         Ok(CsvLayout {
             id: find("id")?,
             mu,
             contacts,
             width: header.len(),
+            slots,
         })
+    }
+
+    /// The record of one line of a file without quotes, read in one pass when every
+    /// number in it is plain (no spaces, finite: [`parse_number_prefix`]) and it has the
+    /// header's number of fields, the common case: each number is parsed where it starts
+    /// and must end at a comma or the line's end, so the line is never split first.
+    /// Anything else goes to [`CsvLayout::record`] on the split fields, which decides it
+    /// as before: on the lines both read, the same parser on the same bytes gives the same
+    /// numbers, and validation is the same call, so the two agree (a test holds them to
+    /// it on every line of the fixtures and of generated files).
+    fn plain_record<'a>(
+        &self,
+        text: &'a [u8],
+        fields: &mut Vec<&'a [u8]>,
+        header: &csv::StringRecord,
+        line: u64,
+        scratch: &mut Scratch,
+    ) -> Record {
+        if let Some(record) = self.one_pass(text, line, scratch) {
+            return record;
+        }
+        fields.clear();
+        let mut from = 0;
+        for comma in memchr::memchr_iter(b',', text) {
+            fields.push(&text[from..comma]);
+            from = comma + 1;
+        }
+        fields.push(&text[from..]);
+        self.record(fields, header, line, scratch)
+    }
+
+    /// [`CsvLayout::plain_record`]'s single pass, or `None` when the line needs the
+    /// general reader.
+    fn one_pass(&self, text: &[u8], line: u64, scratch: &mut Scratch) -> Option<Record> {
+        let d = self.contacts.len();
+        scratch.slots.resize(5 * d + 1, 0.0);
+        let mut id: &[u8] = b"";
+        let mut at = 0usize;
+        for (column, slot) in self.slots.iter().enumerate() {
+            if column > 0 {
+                if text.get(at) != Some(&b',') {
+                    return None;
+                }
+                at += 1;
+            }
+            let rest = &text[at..];
+            match slot {
+                Some(s) => {
+                    let (v, n) = parse_number_prefix(rest)?;
+                    scratch.slots[*s] = v;
+                    at += n;
+                }
+                None => {
+                    let n = rest.iter().position(|&b| b == b',').unwrap_or(rest.len());
+                    if Some(column) == self.id {
+                        id = &rest[..n];
+                    }
+                    at += n;
+                }
+            }
+        }
+        if at != text.len() {
+            return None;
+        }
+        let Scratch {
+            contacts,
+            mus,
+            slots,
+        } = scratch;
+        contacts.clear();
+        mus.clear();
+        for (i, (_, own)) in self.contacts.iter().enumerate() {
+            contacts.push([
+                slots[4 * i],
+                slots[4 * i + 1],
+                slots[4 * i + 2],
+                slots[4 * i + 3],
+            ]);
+            if own.is_some() {
+                mus.push(slots[4 * d + i]);
+            }
+        }
+        if mus.len() != contacts.len() {
+            mus.clear();
+            mus.push(slots[5 * d]);
+        }
+        let id = match self.id {
+            Some(_) => Id::new(String::from_utf8_lossy(id)),
+            None => smol_str::format_smolstr!("line-{line}"),
+        };
+        let cones = validate(contacts, mus).map_err(|e| format!("line {line}: {e}"));
+        Some(Record { id, cones })
     }
 
     pub(super) fn record(
@@ -121,7 +231,7 @@ impl CsvLayout {
                     number_message(line, names.get(col).unwrap_or("?").trim(), text, e)
                 })
             };
-            let Scratch { contacts, mus } = scratch;
+            let Scratch { contacts, mus, .. } = scratch;
             contacts.clear();
             mus.clear();
             for (cols, own_mu) in &self.contacts {
@@ -147,6 +257,8 @@ impl CsvLayout {
 pub(super) struct Scratch {
     contacts: Vec<[f64; 4]>,
     mus: Vec<f64>,
+    /// The numbers of a line read in one pass, by [`CsvLayout::slots`].
+    slots: Vec<f64>,
 }
 
 /// The fields of one CSV record, however it was split.
@@ -452,14 +564,7 @@ fn parse_piece(
         let end = memchr::memchr2(b'\n', b'\r', &piece[at..]).map_or(piece.len(), |i| at + i);
         if end > at {
             let text = &piece[at..end];
-            fields.clear();
-            let mut from = 0;
-            for comma in memchr::memchr_iter(b',', text) {
-                fields.push(&text[from..comma]);
-                from = comma + 1;
-            }
-            fields.push(&text[from..]);
-            out.push(layout.record(&fields, header, line, &mut scratch));
+            out.push(layout.plain_record(text, &mut fields, header, line, &mut scratch));
         }
         at = end + 1;
         if piece.get(end) == Some(&b'\r') && piece.get(at) == Some(&b'\n') {

@@ -26,7 +26,9 @@ pub use self::csv::CsvBlocks;
 pub(crate) use self::csv::CONTACT_FIELDS;
 pub use blocks::RecordBlocks;
 pub use flags::{parse_contact_flag, parse_grasp};
-pub use forceclosure_report::number::{number_message, parse_number, quote_field, NumberError};
+pub use forceclosure_report::number::{
+    number_message, parse_number, parse_number_prefix, quote_field, NumberError,
+};
 pub use jsonl::JsonlBlocks;
 pub use polygon::read_polygon;
 pub use sequential::Records;
