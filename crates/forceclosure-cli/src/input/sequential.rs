@@ -16,7 +16,7 @@ pub struct Records<R: Read> {
 enum Source<R: Read> {
     Csv {
         reader: csv::Reader<LineCounter<R>>,
-        layout: CsvLayout,
+        layout: Box<CsvLayout>,
         header: csv::StringRecord,
         record: csv::ByteRecord,
         lines: Lines,
@@ -41,7 +41,7 @@ impl<R: Read> Records<R> {
                 Ok(Records {
                     source: Source::Csv {
                         reader,
-                        layout,
+                        layout: Box::new(layout),
                         header,
                         record: csv::ByteRecord::new(),
                         lines,
@@ -73,7 +73,7 @@ impl<R: Read> Records<R> {
                     .flexible(true)
                     .has_headers(false)
                     .from_reader(input),
-                layout,
+                layout: Box::new(layout),
                 header,
                 record: csv::ByteRecord::new(),
                 lines,
