@@ -127,6 +127,46 @@ impl FallbackTimes {
     }
 }
 
+/// `check` on a whole file against the library's batch on its valid grasps, both on one
+/// thread in the same run: what reading, validating and writing cost beside the verdicts.
+struct CheckTimes {
+    rows: u64,
+    /// `check` on one thread, file to a sink, ns a row (median of three).
+    check_ns: f64,
+    /// `batch::is_force_closure_all` on the valid grasps, ns a grasp (median of three).
+    batch_ns: f64,
+}
+
+impl CheckTimes {
+    fn measure(path: &str, items: &[NamedCones]) -> Result<CheckTimes> {
+        use anyhow::Context as _;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .context("cannot start a thread")?;
+        let format = crate::input::Format::from_path(path).unwrap_or(crate::input::Format::Csv);
+        let (mut check, mut rows) = (Vec::new(), 0);
+        for _ in 0..3 {
+            let file = std::fs::File::open(path).with_context(|| format!("cannot open {path}"))?;
+            let t = Instant::now();
+            let s = pool.install(|| {
+                crate::check::run(file, None, format, std::io::sink(), format, Default::default())
+            })?;
+            check.push(t.elapsed().as_secs_f64());
+            rows = s.force_closure + s.not_force_closure + s.errors;
+        }
+        let cones: Vec<&crate::input::Cones> = items.iter().map(|(_, c)| c).collect();
+        let (batch_ns, _) = median_ns(3, cones.len().max(1), || {
+            checksum(batch::is_force_closure_all(black_box(&cones)).into_iter())
+        });
+        Ok(CheckTimes {
+            rows,
+            check_ns: median(check) * 1e9 / rows.max(1) as f64,
+            batch_ns,
+        })
+    }
+}
+
 /// A grasp read from a file, with its id.
 type NamedCones = (crate::input::Id, crate::input::Cones);
 
@@ -232,7 +272,8 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         .map(|path| {
             let (items, skipped) = read_cones(path)?;
             let times = FallbackTimes::measure(items.iter().map(|(_, c)| c.as_slice()));
-            anyhow::Ok((path, items, skipped, times))
+            let check = CheckTimes::measure(path, &items)?;
+            anyhow::Ok((path, items, skipped, times, check))
         })
         .transpose()?;
     // The minimal friction coefficient and the quality measures, on a few grasps.
@@ -264,6 +305,8 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "fallback_rate": fallback_rate,
                 "agree": agree,
                 "grasps": n,
+                "data_check_ns": data.as_ref().map(|d| d.4.check_ns),
+                "data_batch_ns": data.as_ref().map(|d| d.4.batch_ns),
             })
         )?;
     } else {
@@ -306,12 +349,21 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             hard.grasps,
             hard.summary(|i| format!("hard case {i}"))
         )?;
-        if let Some((path, items, skipped, times)) = &data {
+        if let Some((path, items, skipped, times, check)) = &data {
             writeln!(
                 out,
                 "  {path}: {} grasps ({skipped} rows skipped as invalid); {}",
                 times.grasps,
                 times.summary(|i| items[i].0.to_string())
+            )?;
+            writeln!(
+                out,
+                "  check           {:>10.1}   ns a row, one thread ({:.2} million rows a second; {} rows, to a sink); the batch on its valid grasps {:.1} ns a grasp; check / batch {:.1}",
+                check.check_ns,
+                1e3 / check.check_ns,
+                check.rows,
+                check.batch_ns,
+                check.check_ns / check.batch_ns
             )?;
         }
         writeln!(
