@@ -150,7 +150,14 @@ impl CheckTimes {
             let file = std::fs::File::open(path).with_context(|| format!("cannot open {path}"))?;
             let t = Instant::now();
             let s = pool.install(|| {
-                crate::check::run(file, None, format, std::io::sink(), format, Default::default())
+                crate::check::run(
+                    file,
+                    None,
+                    format,
+                    std::io::sink(),
+                    format,
+                    Default::default(),
+                )
             })?;
             check.push(t.elapsed().as_secs_f64());
             rows = s.force_closure + s.not_force_closure + s.errors;

@@ -79,7 +79,8 @@ fn many_blocks_and_pieces_match_one_pass() {
 /// lines gives exactly what the fields split and read one at a time give.
 #[test]
 fn any_column_order_and_any_spelling_match_one_pass() {
-    let header = "class,mu2,p2x,p2y,n2x,n2y,id,p1x,p1y,n1x,n1y,mu1,note,p3x,p3y,n3x,n3y,mu3,expected\n";
+    let header =
+        "class,mu2,p2x,p2y,n2x,n2y,id,p1x,p1y,n1x,n1y,mu1,note,p3x,p3y,n3x,n3y,mu3,expected\n";
     let spellings = [
         "1e-3", "+2", " 3", "4 ", "-0", "inf", "-inf", "nan", "007", ".5", "5.", "1E5", "0x1",
         "1,5", "", "1e400", "1e-400", "4.9e-324", "\u{a0}1", "1_0", "--1", "+", "e3",

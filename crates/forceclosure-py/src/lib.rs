@@ -5,14 +5,13 @@
 //! layer (`python/forceclosure/__init__.py`) checks shapes and dtypes and broadcasts
 //! `mu`.
 
+use forceclosure::batch::{FrictionLayout, InvalidGrasp, ValueBatch};
 use forceclosure::friction::{
     min_friction, minimal_friction, FrictionQuestion, MinFriction, NoFrictionSuffices,
 };
 use forceclosure::quality::{quality, QualityFrame};
 use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
-use forceclosure::{
-    analyze_cones, batch, cones_from_values, Contact, Friction, FrictionCone, InputError,
-};
+use forceclosure::{analyze_cones, cones_from_values, Friction, FrictionCone, InputError};
 use numpy::{
     IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3,
     PyUntypedArrayMethods,
@@ -43,70 +42,13 @@ const SLOW_CHUNK: usize = 1 << 10;
 /// Grasps a thread takes at a time.
 const SLICE: usize = 1024;
 
-/// A batch of `n` grasps of `d` contacts, `x, y, nx, ny` each, with friction `mu` of
-/// `mu_rows` rows (1 or `n`) of `mu_cols` values (1 or `d`).
-struct Batch<'a> {
-    contacts: &'a [f64],
-    d: usize,
-    n: usize,
-    mu: &'a [f64],
-    mu_rows: usize,
-    mu_cols: usize,
-}
-
-/// Where a batch failed: the grasp and the library's error.
-type Failure = (usize, InputError);
-
-impl Batch<'_> {
-    fn values(&self, i: usize) -> impl Iterator<Item = [f64; 4]> + '_ {
-        self.contacts[i * self.d * 4..(i + 1) * self.d * 4]
-            .chunks_exact(4)
-            .map(|c| [c[0], c[1], c[2], c[3]])
-    }
-
-    fn mu(&self, i: usize) -> &[f64] {
-        let row = if self.mu_rows == 1 { 0 } else { i };
-        &self.mu[row * self.mu_cols..(row + 1) * self.mu_cols]
-    }
-
-    fn cones<C: FromIterator<FrictionCone>>(&self, i: usize) -> Result<C, Failure> {
-        let values: Vec<[f64; 4]> = self.values(i).collect();
-        cones_from_values(&values, self.mu(i)).map_err(|e| (i, e))
-    }
-
-    /// The three cones of grasp `i`: built directly when every value is valid (the common
-    /// case, without the error machinery), else the library's own error for it.
-    fn three_cones(&self, i: usize) -> Result<[FrictionCone; 3], Failure> {
-        let v = &self.contacts[i * 12..i * 12 + 12];
-        let mu = self.mu(i);
-        let cone = |k: usize| -> Option<FrictionCone> {
-            let c = Contact::new([v[4 * k], v[4 * k + 1]], [v[4 * k + 2], v[4 * k + 3]]).ok()?;
-            let f = Friction::new(if mu.len() == 1 { mu[0] } else { mu[k] }).ok()?;
-            Some(FrictionCone::new(c, f))
-        };
-        match (cone(0), cone(1), cone(2)) {
-            (Some(a), Some(b), Some(c)) => Ok([a, b, c]),
-            _ => match self.cones::<Vec<FrictionCone>>(i) {
-                Err(failure) => Err(failure),
-                Ok(_) => unreachable!("a value refused above is refused by the library"),
-            },
-        }
-    }
-
-    fn contacts_only(&self, i: usize) -> Result<Vec<Contact>, Failure> {
-        self.values(i)
-            .enumerate()
-            .map(|(k, [x, y, nx, ny])| {
-                Contact::new([x, y], [nx, ny]).map_err(|e| (i, e.for_contact(k + 1)))
-            })
-            .collect()
-    }
-}
-
+/// The batch of `contacts` (shape `(n, d, 4)`) with `mu` of shape `(1 or n, 1 or d)`,
+/// in the library's layout of raw values; without `mu`, a batch whose coefficients are
+/// never read (one shared zero), for functions that take the contacts only.
 fn batch<'a>(
     contacts: &'a PyReadonlyArray3<'_, f64>,
     mu: Option<&'a PyReadonlyArray2<'_, f64>>,
-) -> PyResult<Batch<'a>> {
+) -> PyResult<ValueBatch<'a>> {
     let shape = contacts.shape();
     if shape[2] != 4 {
         return Err(PyValueError::new_err(
@@ -117,8 +59,12 @@ fn batch<'a>(
         .as_slice()
         .map_err(|_| PyValueError::new_err("contacts: a C-contiguous float64 array is required"))?;
     let (n, d) = (shape[0], shape[1]);
-    let (mu, mu_rows, mu_cols) = match mu {
-        None => (&[][..], 1, 1),
+    let shared = FrictionLayout {
+        per_grasp: false,
+        per_contact: false,
+    };
+    let (mu, layout) = match mu {
+        None => (&[0.0][..], shared),
         Some(mu) => {
             let s = mu.shape();
             let ok = (s[0] == 1 || s[0] == n) && (s[1] == 1 || s[1] == d);
@@ -130,22 +76,19 @@ fn batch<'a>(
                     "mu: shape {s:?} does not fit {n} grasps of {d} contacts"
                 )));
             }
-            (m, s[0], s[1])
+            let layout = FrictionLayout {
+                per_grasp: s[0] == n && n != 1,
+                per_contact: s[1] == d && d != 1,
+            };
+            (m, layout)
         }
     };
-    Ok(Batch {
-        contacts: slice,
-        d,
-        n,
-        mu,
-        mu_rows,
-        mu_cols,
-    })
+    ValueBatch::new(slice, d, mu, layout).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
 /// The Python error for a failure: the message, the flat index, the 0-based contact and
 /// the field (`px`, `py`, `nx`, `ny`, `mu`, or `normal` for a zero normal).
-fn invalid((index, e): Failure) -> PyErr {
+fn invalid(InvalidGrasp { index, error: e }: InvalidGrasp) -> PyErr {
     let contact = e.contact().map(|c| c - 1);
     let field = match (&e, e.location()) {
         (_, Some(at)) => Some(at.field.name()),
@@ -168,7 +111,7 @@ fn run_batch<T, F>(
 ) -> PyResult<Vec<T>>
 where
     T: Send + Clone + Default,
-    F: Fn(usize, &mut [T]) -> Result<(), Failure> + Sync,
+    F: Fn(usize, &mut [T]) -> Result<(), InvalidGrasp> + Sync,
 {
     let pool = match threads {
         Some(0) => return Err(PyValueError::new_err("threads: must be at least 1")),
@@ -185,11 +128,11 @@ where
     for (k, part) in out.chunks_mut(chunk).enumerate() {
         let start = k * chunk;
         let result = py.detach(|| {
-            let run = |chunk: &mut [T]| -> Result<(), Failure> {
+            let run = |chunk: &mut [T]| -> Result<(), InvalidGrasp> {
                 if one_thread {
                     return fill(start, chunk);
                 }
-                let results: Vec<Result<(), Failure>> = chunk
+                let results: Vec<Result<(), InvalidGrasp>> = chunk
                     .par_chunks_mut(SLICE)
                     .enumerate()
                     .map(|(j, slice)| fill(start + j * SLICE, slice))
@@ -218,28 +161,8 @@ fn is_force_closure<'py>(
     threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
     let b = batch(&contacts, Some(&mu))?;
-    let out = run_batch(py, b.n, threads, CHUNK, |start, out: &mut [bool]| {
-        // Slices of SLICE grasps through one buffer: no large allocation per chunk.
-        if b.d == 3 {
-            let mut grasps: Vec<[FrictionCone; 3]> = Vec::with_capacity(SLICE);
-            for (k, part) in out.chunks_mut(SLICE).enumerate() {
-                let first = start + k * SLICE;
-                grasps.clear();
-                for i in first..first + part.len() {
-                    grasps.push(b.three_cones(i)?);
-                }
-                part.copy_from_slice(&batch::is_force_closure_all(&grasps));
-            }
-        } else {
-            for (k, part) in out.chunks_mut(SLICE).enumerate() {
-                let first = start + k * SLICE;
-                let grasps: Vec<Vec<FrictionCone>> = (first..first + part.len())
-                    .map(|i| b.cones(i))
-                    .collect::<Result<_, _>>()?;
-                part.copy_from_slice(&batch::is_force_closure_all(&grasps));
-            }
-        }
-        Ok(())
+    let out = run_batch(py, b.len(), threads, CHUNK, |start, out: &mut [bool]| {
+        b.is_force_closure_into(start, out)
     })?;
     Ok(out.into_pyarray(py))
 }
@@ -270,7 +193,7 @@ fn min_friction_batch<'py>(
     let given = mu.is_some();
     let out = run_batch(
         py,
-        b.n,
+        b.len(),
         threads,
         SLOW_CHUNK,
         |start, out: &mut [(f64, f64, u8, bool)]| {
@@ -280,10 +203,7 @@ fn min_friction_batch<'py>(
                     let cones: Vec<FrictionCone> = b.cones(i)?;
                     minimal_friction(&cones)
                 } else {
-                    (
-                        FrictionQuestion::SharedMu,
-                        min_friction(&b.contacts_only(i)?),
-                    )
+                    (FrictionQuestion::SharedMu, min_friction(&b.contacts(i)?))
                 };
                 let scale = question == FrictionQuestion::ScaleOfEachContactsMu;
                 let (lower, upper, code) = match m {
@@ -329,7 +249,7 @@ fn quality_batch<'py>(
     let b = batch(&contacts, Some(&mu))?;
     let out = run_batch(
         py,
-        b.n,
+        b.len(),
         threads,
         SLOW_CHUNK,
         |start, out: &mut [(f64, f64, f64)]| {
@@ -363,7 +283,8 @@ fn analyze(
         .map(|r| [r[0], r[1], r[2], r[3]])
         .collect();
     let mu: Vec<f64> = mu.as_array().iter().copied().collect();
-    let cones: Vec<FrictionCone> = cones_from_values(&values, &mu).map_err(|e| invalid((0, e)))?;
+    let cones: Vec<FrictionCone> = cones_from_values(&values, &mu)
+        .map_err(|e| invalid(InvalidGrasp { index: 0, error: e }))?;
     let a = analyze_cones(&cones);
     let json = forceclosure_report::explain::json(None, &cones, &a).to_string();
     let svg = forceclosure_report::plot::figure(&cones, &a).to_string();

@@ -253,6 +253,21 @@ pub fn cones_from_values<C: FromIterator<FrictionCone>>(
         .collect()
 }
 
+/// The cone of `[x, y, nx, ny]` under `mu`, for values the caller has checked as
+/// [`Contact::new`] and [`Friction::new`] check them (a batch that validates many grasps in
+/// one pass, and asks [`cones_from_values`] which value is wrong only when one is).
+#[inline]
+pub(crate) fn cone_from_valid([x, y, nx, ny]: [f64; 4], mu: f64) -> FrictionCone {
+    FrictionCone {
+        contact: Contact {
+            point: Point { x, y },
+            normal: Point { x: nx, y: ny },
+        },
+        // As `Friction::new`: -0.0 becomes +0.0.
+        mu: mu + 0.0,
+    }
+}
+
 /// The largest absolute coordinate of the contact points (0 for none): the grasp's size
 /// for choosing scales.
 pub(crate) fn extent(cones: &[FrictionCone]) -> f64 {
