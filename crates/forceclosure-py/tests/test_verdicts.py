@@ -38,6 +38,10 @@ def _verdicts_match(cli: str, path: Path) -> int:
             fc.is_force_closure(cs, ms)
         assert e.value.index == (1,), (r["id"], e.value)
         assert isinstance(e.value, ValueError)
+        # The same words as the command's, which names the line where Python names the
+        # grasp.
+        words = expected[r["id"]]["message"].split(": ", 1)[1]
+        assert str(e.value) == f"grasp (1,): {words}", (r["id"], e.value)
     return len(valid)
 
 
