@@ -2,10 +2,12 @@
 """The Python package against the Rust batch API and scipy's qhull, in the same run.
 
 1,000,000 random three-finger grasps (the public data set's `random` distribution) in one
-NumPy array, decided by ``forceclosure.is_force_closure`` on one thread and on all cores;
-``forceclosure bench --json`` on 1,000,000 grasps of the same distribution gives the Rust
-batch API's figures (one thread and all cores) in the same run; scipy's ConvexHull test
-runs on the first 5,000. Per grasp, medians of five rounds.
+NumPy array, decided by ``forceclosure.is_force_closure`` on one thread and on all cores,
+in rounds alternating with the Rust batch API on the same grasps built beforehand (timed
+inside the extension, as ``forceclosure bench`` times it), so that a busy spell of the
+machine weighs on both; the ratios are the medians of the rounds' own ratios.
+``forceclosure bench --json`` (its own grasps of the same distribution, another process)
+is printed beside them as a check. scipy's ConvexHull test runs on the first 5,000.
 
 Run by hand (not by CI), with the package and scipy installed:
     pip install ./crates/forceclosure-py scipy
@@ -50,8 +52,19 @@ def main() -> None:
     a = ap.parse_args()
     mu, p, n = random_grasps(a.grasps, 1)
     c = np.concatenate([p, n], axis=-1)
-    one = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu, threads=1))
-    every = median_ns(5, a.grasps, lambda: fc.is_force_closure(c, mu))
+    from forceclosure import _native
+
+    mu2 = np.ascontiguousarray(np.asarray(mu, dtype=np.float64).reshape(-1, 1))
+    rounds = {1: ([], [], []), None: ([], [], [])}
+    for _ in range(7):
+        for threads, (ours, rusts, ratios) in rounds.items():
+            o = median_ns(1, a.grasps, lambda: fc.is_force_closure(c, mu, threads=threads))
+            r = _native._rust_batch_ns(c, mu2, threads)
+            ours.append(o)
+            rusts.append(r)
+            ratios.append(o / r)
+    one, in_one, ratio_one = (statistics.median(x) for x in rounds[1])
+    every, in_every, ratio_every = (statistics.median(x) for x in rounds[None])
     rust = json.loads(subprocess.run([a.bin, "bench", "--grasps", str(a.grasps), "--json"],
                                      capture_output=True, text=True, check=True).stdout)
     sub = 5000
@@ -61,9 +74,9 @@ def main() -> None:
     qhull_ns = (time.perf_counter() - t) / sub * 1e9
     agree = int(sum(h == v for h, v in zip(hull, np.asarray(verdicts).tolist())))
     batch_ns, par_ns = rust["batch_ns"], rust["batch_parallel_ns"]
-    print(f"{a.grasps} random three-finger grasps from one NumPy array, ns per grasp (median of 5)")
-    print(f"  forceclosure.is_force_closure, threads=1   {one:8.1f}   Rust batch API, one thread {batch_ns:8.1f}   ratio {one / batch_ns:5.2f}x")
-    print(f"  forceclosure.is_force_closure, all cores   {every:8.1f}   Rust batch API, all cores  {par_ns:8.1f}   ratio {every / par_ns:5.2f}x")
+    print(f"{a.grasps} random three-finger grasps from one NumPy array, ns per grasp (medians of 7 alternating rounds)")
+    print(f"  forceclosure.is_force_closure, threads=1   {one:8.1f}   Rust batch API, one thread {in_one:8.1f}   ratio {ratio_one:5.2f}x   (forceclosure bench: {batch_ns:.1f})")
+    print(f"  forceclosure.is_force_closure, all cores   {every:8.1f}   Rust batch API, all cores  {in_every:8.1f}   ratio {ratio_every:5.2f}x   (forceclosure bench: {par_ns:.1f})")
     print(f"  scipy ConvexHull (qhull), first {sub}      {qhull_ns:8.0f}   qhull / package (all cores) {qhull_ns / every:7.0f}x, one thread {qhull_ns / one:7.0f}x; agree on {agree} of {sub}")
 
 

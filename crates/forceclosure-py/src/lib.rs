@@ -167,6 +167,43 @@ fn is_force_closure<'py>(
     Ok(out.into_pyarray(py))
 }
 
+/// For `bench/python/bench.py`: the Rust batch API's time a grasp, in ns, on the batch's
+/// grasps built beforehand (as `forceclosure bench` times it: `batch::is_force_closure_all`
+/// on one thread, `batch::par_is_force_closure_all` on all cores), so that the package
+/// and its baseline run in alternating rounds of one process. Not part of the API.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, threads=None))]
+fn _rust_batch_ns(
+    py: Python<'_>,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: PyReadonlyArray2<'_, f64>,
+    threads: Option<usize>,
+) -> PyResult<f64> {
+    let b = batch(&contacts, Some(&mu))?;
+    let grasps: Vec<Vec<FrictionCone>> = (0..b.len())
+        .map(|i| b.cones(i))
+        .collect::<Result<_, _>>()
+        .map_err(invalid)?;
+    let grasps: Vec<[FrictionCone; 3]> = grasps
+        .into_iter()
+        .map(|g| {
+            <[FrictionCone; 3]>::try_from(g)
+                .map_err(|_| PyValueError::new_err("three contacts a grasp"))
+        })
+        .collect::<PyResult<_>>()?;
+    let ns = py.detach(|| {
+        let t = std::time::Instant::now();
+        let v = if threads == Some(1) {
+            forceclosure::batch::is_force_closure_all(std::hint::black_box(&grasps))
+        } else {
+            forceclosure::batch::par_is_force_closure_all(std::hint::black_box(&grasps))
+        };
+        std::hint::black_box(v);
+        t.elapsed().as_secs_f64() * 1e9 / grasps.len().max(1) as f64
+    });
+    Ok(ns)
+}
+
 /// The certified minimal friction of each grasp: `(lower, upper, outcome, scale)`,
 /// outcome 0 a bracket `(lower, upper]`, 1 frictionless (`upper = 0`), 2 no finite value
 /// (it, or the largest coefficient's product `lambda mu_i`, would exceed the largest
@@ -398,6 +435,7 @@ fn gait(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(is_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(_rust_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;

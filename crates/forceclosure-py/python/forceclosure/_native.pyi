@@ -27,6 +27,9 @@ class NativeInvalidPolygon(ValueError): ...
 def is_force_closure(
     contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
 ) -> NDArray[np.bool_]: ...
+def _rust_batch_ns(
+    contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
+) -> float: ...
 def min_friction_batch(
     contacts: NDArray[np.float64],
     mu: Optional[NDArray[np.float64]] = None,
