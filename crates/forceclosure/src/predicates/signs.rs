@@ -16,6 +16,8 @@ thread_local! {
     pub(super) static FILTER_MISSES: Cell<u64> = const { Cell::new(0) };
     /// Which wide filter to try first (see `exact_sign!`).
     pub(super) static UNROUNDED_FIRST: Cell<bool> = const { Cell::new(false) };
+    /// Which stage for inputs in range to try first (see `exact_sign!`).
+    pub(super) static DOUBLE_FIRST: Cell<bool> = const { Cell::new(false) };
 }
 
 /// How many predicate evaluations on this thread the error-bounded `f64` filter could not
@@ -86,9 +88,26 @@ macro_rules! exact_sign {
                         })
                     }
                 } else {
-                    $poly::<$crate::predicates::filter::Unrounded>($($arg),*)
-                        .exact_sign()
-                        .or_else(|| $poly::<$crate::predicates::double::DoubleDouble>($($arg),*).certified_sign())
+                    // The same idea for the two stages of inputs in range: the check that
+                    // nothing rounded decides the zeros of integer contacts, the
+                    // double-double stage the near-zero signs of float ones (a grasp near
+                    // a change of verdict, as minimal friction asks about); whichever
+                    // decided last goes first, and either order is exact.
+                    let unrounded = || $poly::<$crate::predicates::filter::Unrounded>($($arg),*).exact_sign();
+                    let double = || $poly::<$crate::predicates::double::DoubleDouble>($($arg),*).certified_sign();
+                    if $crate::predicates::signs::DOUBLE_FIRST.with(::std::cell::Cell::get) {
+                        double().or_else(|| {
+                            let s = unrounded();
+                            $crate::predicates::signs::DOUBLE_FIRST.with(|c| c.set(s.is_none()));
+                            s
+                        })
+                    } else {
+                        unrounded().or_else(|| {
+                            let s = double();
+                            $crate::predicates::signs::DOUBLE_FIRST.with(|c| c.set(s.is_some()));
+                            s
+                        })
+                    }
                 };
                 decided.unwrap_or_else(|| {
                     $crate::predicates::signs::EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
