@@ -17,7 +17,11 @@
 //! so the floating-point filter decides them), and finishes with an exact search in the
 //! bits of `f64` around it: a few exact tests near the boundary instead of the 64 of a
 //! bisection ([`min_friction_by_bisection`], kept as the reference). An estimate that is
-//! off only costs more steps of that search, never a wrong answer.
+//! off only costs more steps of that search, never a wrong answer. With three contacts
+//! the verdict is a function of the twenty determinants' signs alone (the sign-split
+//! test), so the place is found in floating point without solving a cubic: a bisection
+//! on the verdict of the rounded signs until one determinant alone changes sign, then on
+//! that one; the exact tests then certify the bracket as before.
 //!
 //! **Friction per contact.** [`min_friction_scale`] answers the question for contacts with
 //! their own coefficients `mu_i`: the smallest scale `lambda*` with force closure at the
@@ -26,6 +30,7 @@
 
 use crate::analysis::is_force_closure_cones;
 use crate::contact::{Contact, Friction, FrictionCone, Point};
+use crate::three_fingers::SignMask;
 
 /// Why no finite friction coefficient makes a grasp force closure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -257,20 +262,68 @@ impl Scaled<'_> {
         Some((roots[lo], holding))
     }
 
+    /// For three contacts of positive weight, where the verdict changes, in floating
+    /// point: a scale at or just above the change and one above it where the grasp
+    /// probably holds (`None` when none does up to `2^60`, or the signs do not say).
+    ///
+    /// The verdict is the sign-split test read off the twenty determinants' signs
+    /// ([`SignMask`]), and each determinant is a polynomial in `lambda` of degree at most 3
+    /// (module docs): their coefficients once, then a bisection in the bits of `f64` on
+    /// the verdict of the rounded signs until one determinant alone changes sign between
+    /// the ends, then on that determinant alone (a few multiplications a step). Nothing
+    /// here is certified: [`Scaled::bracket`] certifies what it finds, and a wrong guess
+    /// costs only more exact tests.
+    fn locate_three(&self) -> Option<(f64, f64)> {
+        let polys = ThreeFingerSigns::new(self.contacts, self.weights)?;
+        let verdict = |mask: u32| SignMask::from_positive_bits(mask).is_force_closure();
+        let (mut lo, mut hi) = (0u64, 2f64.powi(60).min(self.top).to_bits());
+        let (mut at_lo, at_hi) = (polys.mask(0.0), polys.mask(f64::from_bits(hi)));
+        if !verdict(at_hi) || verdict(at_lo) {
+            return None;
+        }
+        let mut at_hi = at_hi;
+        while hi - lo > 1 && (at_lo ^ at_hi).count_ones() > 1 {
+            let mid = lo + (hi - lo) / 2;
+            let m = polys.mask(f64::from_bits(mid));
+            if verdict(m) {
+                (hi, at_hi) = (mid, m);
+            } else {
+                (lo, at_lo) = (mid, m);
+            }
+        }
+        let holds = f64::from_bits(hi);
+        if (at_lo ^ at_hi).count_ones() == 1 {
+            let bit = (at_lo ^ at_hi).trailing_zeros() as usize;
+            let positive_at_hi = at_hi & (1 << bit) != 0;
+            while hi - lo > 1 {
+                let mid = lo + (hi - lo) / 2;
+                if (polys.value(bit, f64::from_bits(mid)) > 0.0) == positive_at_hi {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+        }
+        Some((f64::from_bits(hi), holds))
+    }
+
     /// The certified bracket, given no force closure at 0 and force closure at `holds`:
     /// an exact search in the bits of `f64`, galloping out from `start` and then halving.
+    /// The gallop's steps are 1, 1, 2, 4, ... ulps: an estimate is most often within two
+    /// ulps of the answer, where a second step of one saves a test.
     fn bracket(&self, start: Option<f64>, holds: f64) -> MinFriction {
+        let step = |k: u32| 1u64 << k.saturating_sub(1).min(62);
         let (mut lo, mut hi) = (0u64, holds.to_bits());
         if let Some(start) = start.filter(|&s| s > 0.0 && s < holds) {
             let s = start.to_bits().clamp(lo + 1, hi - 1);
             if self.holds(f64::from_bits(s)) {
                 hi = s;
-                let mut step = 1u64;
+                let mut k = 0;
                 while hi - lo > 1 {
-                    let probe = hi.saturating_sub(step).max(lo + 1);
+                    let probe = hi.saturating_sub(step(k)).max(lo + 1);
                     if self.holds(f64::from_bits(probe)) {
                         hi = probe;
-                        step = step.saturating_mul(2);
+                        k += 1;
                     } else {
                         lo = probe;
                         break;
@@ -278,19 +331,120 @@ impl Scaled<'_> {
                 }
             } else {
                 lo = s;
-                let mut step = 1u64;
+                let mut k = 0;
                 while hi - lo > 1 {
-                    let probe = lo.saturating_add(step).min(hi - 1);
+                    let probe = lo.saturating_add(step(k)).min(hi - 1);
                     if self.holds(f64::from_bits(probe)) {
                         hi = probe;
                         break;
                     }
                     lo = probe;
-                    step = step.saturating_mul(2);
+                    k += 1;
                 }
             }
         }
         halve(lo, hi, |x| self.holds(x))
+    }
+}
+
+/// The twenty wrench determinants of three contacts as polynomials in the scale `lambda`
+/// (coefficients of `1, lambda, lambda^2, lambda^3`, rounded), in [`SignMask`]'s bit
+/// order: the eight of three contacts are cubics, the twelve of a contact's two edges and
+/// a third edge are `-2 lambda w_c |n_c|^2` times the third edge's moment about the
+/// contact, whose sign (for `lambda w_c > 0`) is that of the affine `-moment`.
+struct ThreeFingerSigns {
+    /// `coefficients[k][b]`: of `lambda^k` in determinant `b` (by power, so that the
+    /// twenty evaluate side by side in vector lanes).
+    coefficients: [[f64; 20]; 4],
+}
+
+impl ThreeFingerSigns {
+    fn new(contacts: &[Contact], weights: &[f64]) -> Option<ThreeFingerSigns> {
+        if contacts.len() != 3 || weights.iter().any(|&w| w <= 0.0) {
+            return None;
+        }
+        // Edge e = 2c (+) or 2c + 1 (-): direction n + s lambda w perp(n), as base + lambda
+        // slope, with its moment about the origin as a third coordinate.
+        let mut base = [[0.0; 3]; 6];
+        let mut slope = [[0.0; 3]; 6];
+        for (e, (b, d)) in base.iter_mut().zip(slope.iter_mut()).enumerate() {
+            let (c, w) = (&contacts[e / 2], weights[e / 2]);
+            let (p, n) = (c.point(), c.normal());
+            let s = if e % 2 == 0 { w } else { -w };
+            let t = [-s * n.y, s * n.x];
+            *b = [n.x, n.y, p.x * n.y - p.y * n.x];
+            *d = [t[0], t[1], p.x * t[1] - p.y * t[0]];
+        }
+        let det = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]| {
+            a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                + a[2] * (b[0] * c[1] - b[1] * c[0])
+        };
+        let mut by_determinant = [[0.0; 4]; 20];
+        for i in 0..6 {
+            for j in i + 1..6 {
+                for k in j + 1..6 {
+                    let bit = SignMask::bit(i, j, k) as usize;
+                    let q = &mut by_determinant[bit];
+                    if i / 2 != j / 2 && j / 2 != k / 2 {
+                        let (a, b, c) = (
+                            (&base[i], &slope[i]),
+                            (&base[j], &slope[j]),
+                            (&base[k], &slope[k]),
+                        );
+                        *q = [
+                            det(a.0, b.0, c.0),
+                            det(a.1, b.0, c.0) + det(a.0, b.1, c.0) + det(a.0, b.0, c.1),
+                            det(a.1, b.1, c.0) + det(a.1, b.0, c.1) + det(a.0, b.1, c.1),
+                            det(a.1, b.1, c.1),
+                        ];
+                    } else {
+                        // The pair's contact, and the third edge.
+                        let (c, e) = if i / 2 == j / 2 {
+                            (i / 2, k)
+                        } else {
+                            (j / 2, i)
+                        };
+                        let o = contacts[c].point();
+                        let q_at = contacts[e / 2].point();
+                        let (rx, ry) = (q_at.x - o.x, q_at.y - o.y);
+                        let moment = |v: &[f64; 3]| rx * v[1] - ry * v[0];
+                        *q = [-moment(&base[e]), -moment(&slope[e]), 0.0, 0.0];
+                    }
+                }
+            }
+        }
+        let mut coefficients = [[0.0; 20]; 4];
+        for (b, q) in by_determinant.iter().enumerate() {
+            for (k, &c) in q.iter().enumerate() {
+                coefficients[k][b] = c;
+            }
+        }
+        coefficients
+            .iter()
+            .flatten()
+            .all(|x| x.is_finite())
+            .then_some(ThreeFingerSigns { coefficients })
+    }
+
+    /// Determinant `bit` at `lambda`, rounded.
+    #[inline]
+    fn value(&self, bit: usize, lambda: f64) -> f64 {
+        let q = &self.coefficients;
+        ((q[3][bit] * lambda + q[2][bit]) * lambda + q[1][bit]) * lambda + q[0][bit]
+    }
+
+    /// The rounded signs at `lambda`: bit `b` set where determinant `b` is positive.
+    #[inline]
+    fn mask(&self, lambda: f64) -> u32 {
+        let [q0, q1, q2, q3] = &self.coefficients;
+        let mut value = [0.0; 20];
+        for b in 0..20 {
+            value[b] = ((q3[b] * lambda + q2[b]) * lambda + q1[b]) * lambda + q0[b];
+        }
+        value
+            .iter()
+            .enumerate()
+            .fold(0, |m, (b, &v)| m | (u32::from(v > 0.0) << b))
     }
 }
 
@@ -393,6 +547,13 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
     };
     if scaled.holds(0.0) {
         return MinFriction::Frictionless;
+    }
+    // Three contacts: where the rounded signs say the verdict changes, certified by the
+    // exact tests of the bracket's search (and the search below when they do not hold).
+    if let Some((start, holds)) = scaled.locate_three() {
+        if scaled.holds(holds) {
+            return scaled.bracket(Some(start), holds);
+        }
     }
     // A large scale still in the fast filter's range: grasps that do not hold there (most
     // of those no friction saves) skip the estimate, whose tests would all fail.
