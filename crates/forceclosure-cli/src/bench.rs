@@ -312,8 +312,6 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "fallback_rate": fallback_rate,
                 "agree": agree,
                 "grasps": n,
-                "data_check_ns": data.as_ref().map(|d| d.4.check_ns),
-                "data_batch_ns": data.as_ref().map(|d| d.4.batch_ns),
             })
         )?;
     } else {

@@ -589,6 +589,13 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
         "{line}"
     );
     assert!(line.contains("miss the f64 filter"), "{line}");
+    // `check` on the file, all its 13 rows, against the batch on its valid grasps.
+    let check = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("check "))
+        .expect("a line for check on the file");
+    assert!(check.contains("13 rows, to a sink"), "{check}");
+    assert!(check.contains("check / batch"), "{check}");
     assert!(text.contains("verdicts agree        true"), "{text}");
     // --data reports in text only: the JSON keys are fixed.
     bin()
