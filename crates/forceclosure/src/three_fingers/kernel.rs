@@ -171,6 +171,35 @@ fn signs_of_rescaled(cones: &[FrictionCone; 3]) -> Option<SignMask> {
 /// The kernel of [`three_finger_det_signs`] on inputs in the filter's range.
 #[inline(always)]
 fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<SignMask> {
+    let (mask, certain) = kernel_signs::<false>(scaled);
+    (certain == ALL_TWENTY).then_some(mask)
+}
+
+/// Every bit of a [`SignMask`].
+const ALL_TWENTY: u32 = (1 << 20) - 1;
+
+/// The kernel's twenty signs with the bits of those it certified, for inputs in the
+/// filter's range (`None` otherwise, or with a frictionless contact): what
+/// [`three_finger_det_signs`] declines as a whole when one determinant is small (a grasp
+/// at a change of verdict, as minimal friction asks about), sign by sign. A sign whose bit
+/// is not certified is meaningless.
+pub(crate) fn three_finger_det_signs_each(cones: &[FrictionCone; 3]) -> Option<(SignMask, u32)> {
+    let raw = kernel_inputs(cones);
+    if all_nonzero_in_range(&raw) || usable_as_given(&raw) {
+        Some(kernel_signs::<true>(&raw))
+    } else {
+        if raw.iter().any(|c| c[4] == 0.0) {
+            return None;
+        }
+        Some(kernel_signs::<true>(&rescaled_inputs(cones, raw)?))
+    }
+}
+
+/// The kernel proper: the twenty signs and, with `EACH`, the bit of every certified one;
+/// without it, all twenty bits when every sign is certified and none otherwise (one
+/// vector comparison a determinant, the hot path's cost).
+#[inline(always)]
+fn kernel_signs<const EACH: bool>(scaled: &[[f64; 5]; 3]) -> (SignMask, u32) {
     // Each contact's two edges side by side in the lanes of a vector: the operations
     // below are those of the expression trees above, so they round the same way. (Lane
     // 0 is the edge `n + mu n'`, lane 1 `n - mu n'`, with `n' = (-ny, nx)`; `x ^ -0.0`
@@ -206,9 +235,14 @@ fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<SignMask> {
     // certified value is nonzero, so its sign bit is clear exactly when it is positive.
     // `certain` is a comparison mask (all bits set in a lane: true).
     let (mut sign_bits, mut certain) = (0u32, f64x2::splat(f64::from_bits(u64::MAX)));
+    let mut certain_bits = 0u32;
     let mut record = |v: f64x2, bit: usize, bound: f64x2| {
         sign_bits |= v.to_bitmask() << bit;
-        certain &= v.abs().simd_gt(bound);
+        if EACH {
+            certain_bits |= v.abs().simd_gt(bound).to_bitmask() << bit;
+        } else {
+            certain &= v.abs().simd_gt(bound);
+        }
     };
 
     // The eight mixed determinants a . (b x c): lanes are the two edges c of the third
@@ -240,9 +274,14 @@ fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<SignMask> {
         negated_bits |= 0b11 << (8 + 4 * e + 2);
         record(u, 8 + 4 * e + 2, paired_bound);
     }
-    (certain.to_bitmask() == 0b11).then_some(SignMask::from_positive_bits(
-        sign_bits ^ ((1 << 20) - 1) ^ negated_bits,
-    ))
+    let mask = SignMask::from_positive_bits(sign_bits ^ ALL_TWENTY ^ negated_bits);
+    if EACH {
+        (mask, certain_bits)
+    } else if certain.to_bitmask() == 0b11 {
+        (mask, ALL_TWENTY)
+    } else {
+        (mask, 0)
+    }
 }
 
 #[cfg(test)]
@@ -265,6 +304,53 @@ mod tests {
             assert_signs_are_exact(&cones, mask);
         }
         assert!(certified > 1800, "{certified}");
+    }
+
+    /// Sign by sign: every sign the kernel certifies is exact, on grasps at their
+    /// minimal friction's bracket (where one determinant is tiny and the whole-grasp
+    /// kernel declines), and all twenty are certified wherever the whole-grasp kernel
+    /// certifies them.
+    #[test]
+    fn each_certified_sign_is_exact_at_a_change_of_verdict() {
+        use crate::friction::{min_friction, MinFriction};
+        use crate::predicates::{wrench_orientation, EdgeId, Sign};
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+        let (mut uncertain, mut grasps) = (0, 0);
+        for _ in 0..300 {
+            let mut r = || rng.random_range(-3.0..3.0);
+            let base = [(); 3].map(|_| cone(r(), r(), r(), r(), 0.0));
+            let contacts = base.map(|k| *k.contact());
+            let MinFriction::Bracket { lower, upper } = min_friction(&contacts) else {
+                continue;
+            };
+            for mu in [lower, upper, upper * 2.0] {
+                let cones =
+                    contacts.map(|c| FrictionCone::new(c, crate::Friction::new(mu).unwrap()));
+                let Some((mask, certain)) = three_finger_det_signs_each(&cones) else {
+                    continue;
+                };
+                grasps += 1;
+                if let Some(whole) = three_finger_det_signs(&cones) {
+                    assert_eq!((whole, certain), (mask, ALL_TWENTY));
+                }
+                uncertain += (!certain & ALL_TWENTY).count_ones();
+                let e = |x: usize| EdgeId::from_index(x).of(&cones);
+                for bit in 0..20 {
+                    if certain & (1 << bit) == 0 {
+                        continue;
+                    }
+                    let [i, j, k] = SignMask::TRIPLES[bit];
+                    let sign = if mask.positive_bits() & (1 << bit) != 0 {
+                        Sign::Positive
+                    } else {
+                        Sign::Negative
+                    };
+                    assert_eq!(wrench_orientation(e(i), e(j), e(k)), sign, "{cones:?}");
+                }
+            }
+        }
+        assert!(grasps > 500 && uncertain > 200, "{grasps} {uncertain}");
     }
 
     /// The kernel's quick range test is [`usable_as_given`] without zeros, on values at

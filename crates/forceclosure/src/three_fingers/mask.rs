@@ -33,6 +33,31 @@ impl SignMask {
         (8 + 4 * d + 2 * (c == (d + 2) % 3) as usize + e % 2) as u32
     }
 
+    /// The positive triples' bits.
+    #[inline(always)]
+    pub(crate) const fn positive_bits(self) -> u32 {
+        self.0
+    }
+
+    /// The triple `i < j < k` of each bit: [`SignMask::bit`] inverted.
+    pub(crate) const TRIPLES: [[usize; 3]; 20] = {
+        let mut triples = [[0; 3]; 20];
+        let mut i = 0;
+        while i < 6 {
+            let mut j = i + 1;
+            while j < 6 {
+                let mut k = j + 1;
+                while k < 6 {
+                    triples[SignMask::bit(i, j, k) as usize] = [i, j, k];
+                    k += 1;
+                }
+                j += 1;
+            }
+            i += 1;
+        }
+        triples
+    };
+
     /// Whether `det[w_i; w_j; w_k]` is positive, for `i < j < k`.
     #[cfg(test)]
     pub(crate) fn is_positive(self, i: usize, j: usize, k: usize) -> bool {

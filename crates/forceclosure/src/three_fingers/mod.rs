@@ -14,6 +14,7 @@ use crate::contact::Side;
 use crate::predicates::{wrench_orientation, ConeEdge, Sign};
 use filtered::{proposition_3_filtered, segment_signs, FilteredWrenches};
 pub(crate) use kernel::three_finger_det_signs;
+use kernel::three_finger_det_signs_each;
 pub(crate) use mask::SignMask;
 use pair::three_finger_det_signs_pair;
 
@@ -36,6 +37,33 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
         return Some(mask.is_force_closure());
     }
     three_fingers_beyond_the_kernel(cones)
+}
+
+/// The verdict of a grasp at a change of verdict (as minimal friction asks about), where
+/// one or two of the twenty determinants are small: the kernel's certified signs in its one
+/// pass, and each sign it could not certify exactly ([`wrench_orientation`], its filter
+/// first), then the sign-split test, whose verdict is exact once every sign is. `None`
+/// when the kernel cannot run (inputs out of its range, a frictionless contact) or a
+/// determinant is zero.
+pub(crate) fn three_fingers_near_a_change(cones: &[FrictionCone; 3]) -> Option<bool> {
+    let (mask, certain) = three_finger_det_signs_each(cones)?;
+    let mut positive = mask.positive_bits();
+    let mut uncertain = !certain & ((1 << 20) - 1);
+    while uncertain != 0 {
+        let bit = uncertain.trailing_zeros();
+        uncertain &= uncertain - 1;
+        let edge = |e: usize| ConeEdge {
+            cone: &cones[e / 2],
+            side: Side::BOTH[e % 2],
+        };
+        let [i, j, k] = SignMask::TRIPLES[bit as usize];
+        match wrench_orientation(edge(i), edge(j), edge(k)) {
+            Sign::Positive => positive |= 1 << bit,
+            Sign::Negative => positive &= !(1 << bit),
+            Sign::Zero => return None,
+        }
+    }
+    Some(SignMask::from_positive_bits(positive).is_force_closure())
 }
 
 /// [`three_fingers_filtered`] of two grasps at once, for the batch API: the same verdicts,
