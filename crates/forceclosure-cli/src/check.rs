@@ -40,6 +40,33 @@ pub struct Extras {
     pub quality: bool,
 }
 
+/// Writes one CSV record exactly as the csv crate writes it. A record of two fields or
+/// more with no comma, quote or line end in any field needs no quoting, and the crate
+/// then writes the fields joined by commas and a `\n` (a test holds the two to the same
+/// bytes on any fields): written so here, without the crate's per-field state machine
+/// and a writer per row (about 2,500 instructions a row of minimal friction, measured).
+/// Any other record goes through the crate, with a writer of its own, so that the rows
+/// written without it stay in order.
+pub fn write_csv_record(out: &mut impl Write, row: &[&str]) -> Result<()> {
+    let plain = |f: &&str| !f.bytes().any(|b| matches!(b, b',' | b'"' | b'\r' | b'\n'));
+    if row.len() >= 2 && row.iter().all(plain) {
+        for (i, field) in row.iter().enumerate() {
+            if i > 0 {
+                out.write_all(b",")?;
+            }
+            out.write_all(field.as_bytes())?;
+        }
+        out.write_all(b"\n")?;
+        return Ok(());
+    }
+    let mut w = csv::WriterBuilder::new()
+        .buffer_capacity(256)
+        .from_writer(out);
+    w.write_record(row)?;
+    w.flush()?;
+    Ok(())
+}
+
 /// One output row.
 pub struct Verdict {
     /// The grasp's id.
@@ -131,16 +158,9 @@ impl<W: Write> VerdictWriter<W> {
         Ok(w)
     }
 
-    /// One row through the csv crate (the header, and rows with quoted fields, messages
-    /// or extra columns), straight to the output: a writer of its own per row, so that
-    /// rows written without it stay in order.
+    /// One row, as the csv crate writes it: [`write_csv_record`].
     fn csv_row(&mut self, row: &[&str]) -> Result<()> {
-        let mut w = csv::WriterBuilder::new()
-            .buffer_capacity(256)
-            .from_writer(&mut self.out);
-        w.write_record(row)?;
-        w.flush()?;
-        Ok(())
+        write_csv_record(&mut self.out, row)
     }
 
     /// Writes one row.

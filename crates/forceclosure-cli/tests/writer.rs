@@ -1,7 +1,7 @@
 //! `check`'s CSV rows are byte for byte what the csv crate writes for the same fields,
 //! whichever path formats them (rows that need no quoting skip the crate).
 
-use forceclosure_cli::check::{Verdict, VerdictWriter};
+use forceclosure_cli::check::{write_csv_record, Verdict, VerdictWriter};
 use forceclosure_cli::input::Format;
 use proptest::prelude::*;
 
@@ -59,5 +59,43 @@ proptest! {
         let expected = expected.into_inner().unwrap();
         let got = ours.into_inner().unwrap();
         prop_assert_eq!(String::from_utf8_lossy(&got), String::from_utf8_lossy(&expected));
+    }
+
+    /// Any record of any width: the short path and the crate give the same bytes.
+    #[test]
+    fn any_record_is_what_the_csv_crate_writes(
+        rows in proptest::collection::vec(proptest::collection::vec(text(), 0..11), 0..12),
+    ) {
+        let mut expected = csv::WriterBuilder::new().flexible(true).from_writer(Vec::new());
+        let mut ours = Vec::new();
+        for row in &rows {
+            let fields: Vec<&str> = row.iter().map(String::as_str).collect();
+            if fields.is_empty() {
+                continue; // the crate refuses nothing, but `check` never writes an empty row
+            }
+            expected.write_record(&fields).unwrap();
+            write_csv_record(&mut ours, &fields).unwrap();
+        }
+        let expected = expected.into_inner().unwrap();
+        prop_assert_eq!(String::from_utf8_lossy(&ours), String::from_utf8_lossy(&expected));
+    }
+}
+
+#[test]
+fn empty_and_spaced_fields_are_written_as_the_crate_writes_them() {
+    for fields in [
+        &["", ""][..],
+        &["a", ""],
+        &["", "", ""],
+        &[" ", "#"],
+        &["", "x", "", "", ""],
+        &[""],
+        &["a"],
+    ] {
+        let mut expected = csv::Writer::from_writer(Vec::new());
+        expected.write_record(fields).unwrap();
+        let mut ours = Vec::new();
+        write_csv_record(&mut ours, fields).unwrap();
+        assert_eq!(ours, expected.into_inner().unwrap(), "{fields:?}");
     }
 }

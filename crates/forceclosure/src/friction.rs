@@ -142,6 +142,15 @@ struct Scaled<'a> {
 
 impl Scaled<'_> {
     fn holds(&self, lambda: f64) -> bool {
+        if let ([a, b, c], [wa, wb, wc], true) = (self.contacts, self.weights, lambda > 0.0) {
+            // Three contacts: near the change of verdict one determinant is small, and
+            // only it needs the exact stages.
+            let cone =
+                |k: &Contact, w: f64| FrictionCone::new(*k, Friction::from_valid(lambda * w));
+            let cones = [cone(a, *wa), cone(b, *wb), cone(c, *wc)];
+            return crate::three_fingers::three_fingers_near_a_change(&cones)
+                .unwrap_or_else(|| is_force_closure_cones(&cones));
+        }
         let cones: Vec<FrictionCone> = self
             .contacts
             .iter()
@@ -276,12 +285,44 @@ impl Scaled<'_> {
     fn locate_three(&self) -> Option<(f64, f64)> {
         let polys = ThreeFingerSigns::new(self.contacts, self.weights)?;
         let verdict = |mask: u32| SignMask::from_positive_bits(mask).is_force_closure();
-        let (mut lo, mut hi) = (0u64, 2f64.powi(60).min(self.top).to_bits());
-        let (mut at_lo, at_hi) = (polys.mask(0.0), polys.mask(f64::from_bits(hi)));
+        let top = 2f64.powi(60).min(self.top);
+        // Most grasps need a scale near 1: the bisection starts from the powers of two
+        // around it rather than from the whole range.
+        let holds_at = |x: f64| verdict(polys.mask(x));
+        let (mut lo_at, mut hi_at) = (0.0, top);
+        let one = 1.0f64.min(top);
+        if holds_at(one) {
+            hi_at = one;
+            for _ in 0..8 {
+                let p = hi_at * 0.25;
+                if !holds_at(p) {
+                    lo_at = p;
+                    break;
+                }
+                hi_at = p;
+            }
+        } else {
+            lo_at = one;
+            for _ in 0..8 {
+                let p = (lo_at * 4.0).min(top);
+                if p >= top {
+                    break;
+                }
+                if holds_at(p) {
+                    hi_at = p;
+                    break;
+                }
+                lo_at = p;
+            }
+        }
+        let (mut lo, mut hi) = (f64::to_bits(lo_at), f64::to_bits(hi_at));
+        let (mut at_lo, mut at_hi) = (
+            polys.mask(f64::from_bits(lo)),
+            polys.mask(f64::from_bits(hi)),
+        );
         if !verdict(at_hi) || verdict(at_lo) {
             return None;
         }
-        let mut at_hi = at_hi;
         while hi - lo > 1 && (at_lo ^ at_hi).count_ones() > 1 {
             let mid = lo + (hi - lo) / 2;
             let m = polys.mask(f64::from_bits(mid));
@@ -295,9 +336,30 @@ impl Scaled<'_> {
         if (at_lo ^ at_hi).count_ones() == 1 {
             let bit = (at_lo ^ at_hi).trailing_zeros() as usize;
             let positive_at_hi = at_hi & (1 << bit) != 0;
+            // Newton's method from the end nearer the root, kept inside the bracket, then
+            // bisection for the last steps (or all of them, when it strays).
+            let (a, b) = (f64::from_bits(lo), f64::from_bits(hi));
+            let mut x = a + (b - a) / 2.0;
+            for _ in 0..6 {
+                let (v, slope) = polys.value_and_slope(bit, x);
+                let next = x - v / slope;
+                if !(next > a && next < b) {
+                    break;
+                }
+                x = next;
+            }
+            let side = |x: f64| (polys.value(bit, x) > 0.0) == positive_at_hi;
+            // Two ulps either side of Newton's estimate, when they bracket the change.
+            let (near_lo, near_hi) = (
+                x.to_bits().saturating_sub(2).max(lo),
+                (x.to_bits() + 2).min(hi),
+            );
+            if !side(f64::from_bits(near_lo)) && side(f64::from_bits(near_hi)) {
+                (lo, hi) = (near_lo, near_hi);
+            }
             while hi - lo > 1 {
                 let mid = lo + (hi - lo) / 2;
-                if (polys.value(bit, f64::from_bits(mid)) > 0.0) == positive_at_hi {
+                if side(f64::from_bits(mid)) {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -431,6 +493,15 @@ impl ThreeFingerSigns {
     fn value(&self, bit: usize, lambda: f64) -> f64 {
         let q = &self.coefficients;
         ((q[3][bit] * lambda + q[2][bit]) * lambda + q[1][bit]) * lambda + q[0][bit]
+    }
+
+    /// Determinant `bit` and its derivative at `lambda`, rounded.
+    #[inline]
+    fn value_and_slope(&self, bit: usize, lambda: f64) -> (f64, f64) {
+        let q = &self.coefficients;
+        let value = self.value(bit, lambda);
+        let slope = (3.0 * q[3][bit] * lambda + 2.0 * q[2][bit]) * lambda + q[1][bit];
+        (value, slope)
     }
 
     /// The rounded signs at `lambda`: bit `b` set where determinant `b` is positive.
