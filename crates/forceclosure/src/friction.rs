@@ -437,10 +437,14 @@ impl ThreeFingerSigns {
             *b = [n.x, n.y, p.x * n.y - p.y * n.x];
             *d = [t[0], t[1], p.x * t[1] - p.y * t[0]];
         }
-        let det = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]| {
-            a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0])
+        let cross = |b: &[f64; 3], c: &[f64; 3]| {
+            [
+                b[1] * c[2] - b[2] * c[1],
+                b[2] * c[0] - b[0] * c[2],
+                b[0] * c[1] - b[1] * c[0],
+            ]
         };
+        let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
         let mut by_determinant = [[0.0; 4]; 20];
         for i in 0..6 {
             for j in i + 1..6 {
@@ -453,11 +457,20 @@ impl ThreeFingerSigns {
                             (&base[j], &slope[j]),
                             (&base[k], &slope[k]),
                         );
+                        // det(a, b, c) = a . (b x c), each factor affine in lambda: the
+                        // four cross products once, then dot products.
+                        let (b0c0, b0c1, b1c0, b1c1) = (
+                            cross(b.0, c.0),
+                            cross(b.0, c.1),
+                            cross(b.1, c.0),
+                            cross(b.1, c.1),
+                        );
+                        let mixed = [b0c1[0] + b1c0[0], b0c1[1] + b1c0[1], b0c1[2] + b1c0[2]];
                         *q = [
-                            det(a.0, b.0, c.0),
-                            det(a.1, b.0, c.0) + det(a.0, b.1, c.0) + det(a.0, b.0, c.1),
-                            det(a.1, b.1, c.0) + det(a.1, b.0, c.1) + det(a.0, b.1, c.1),
-                            det(a.1, b.1, c.1),
+                            dot(a.0, &b0c0),
+                            dot(a.1, &b0c0) + dot(a.0, &mixed),
+                            dot(a.1, &mixed) + dot(a.0, &b1c1),
+                            dot(a.1, &b1c1),
                         ];
                     } else {
                         // The pair's contact, and the third edge.

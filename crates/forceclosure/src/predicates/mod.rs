@@ -62,6 +62,7 @@ mod vocabulary;
 pub use dyadic::Dyadic;
 pub(crate) use dyadic::{cross3, det3, wrench};
 pub(crate) use edge_signs::EdgeSigns;
+pub(crate) use signs::wrench_orientation_of_a_small_determinant;
 pub use signs::{
     approximate_moment, direction_side, dual_coordinate_order, dual_turn, edge_cross_sign,
     exact_evaluations, filter_misses, moment_sign, wrench_orientation,

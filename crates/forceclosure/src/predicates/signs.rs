@@ -177,6 +177,26 @@ pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> 
     }
 }
 
+/// [`wrench_orientation`] for a determinant the caller expects to be tiny (one the
+/// kernel's filter could not certify, at a change of verdict): the double-double stage
+/// first, which decides such signs of float contacts where the `f64` filter cannot, then
+/// the stages in their usual order. The double-double stage is sound on any finite
+/// inputs (it declines out of its range), so the order changes the cost, never the sign.
+pub(crate) fn wrench_orientation_of_a_small_determinant(
+    a: ConeEdge<'_>,
+    b: ConeEdge<'_>,
+    c: ConeEdge<'_>,
+) -> Sign {
+    let paired = a.cone == b.cone || b.cone == c.cone || a.cone == c.cone;
+    if !paired {
+        let double = wrench_det_about_first::<super::double::DoubleDouble>(a, b, c);
+        if let Some(sign) = double.certified_sign() {
+            return sign;
+        }
+    }
+    wrench_orientation(a, b, c)
+}
+
 /// `sign det[w_p; w_q; w_r]` for two edges `p`, `q` of one cone, by the factorisation above.
 fn paired_orientation(p: ConeEdge<'_>, q: ConeEdge<'_>, r: ConeEdge<'_>) -> Sign {
     if p.side == q.side || p.cone.mu() == 0.0 {

@@ -11,6 +11,7 @@ mod pair;
 
 use crate::contact::FrictionCone;
 use crate::contact::Side;
+use crate::predicates::wrench_orientation_of_a_small_determinant;
 use crate::predicates::{wrench_orientation, ConeEdge, Sign};
 use filtered::{proposition_3_filtered, segment_signs, FilteredWrenches};
 pub(crate) use kernel::three_finger_det_signs;
@@ -57,7 +58,7 @@ pub(crate) fn three_fingers_near_a_change(cones: &[FrictionCone; 3]) -> Option<b
             side: Side::BOTH[e % 2],
         };
         let [i, j, k] = SignMask::TRIPLES[bit as usize];
-        match wrench_orientation(edge(i), edge(j), edge(k)) {
+        match wrench_orientation_of_a_small_determinant(edge(i), edge(j), edge(k)) {
             Sign::Positive => positive |= 1 << bit,
             Sign::Negative => positive &= !(1 << bit),
             Sign::Zero => return None,
