@@ -18,6 +18,8 @@
 //! every such pair, `c = w_i x w_j` has dot products `c . w_k` of both signs. This costs
 //! `O(m^3)` for `m` wrenches: a reference, not the product.
 
+pub mod spatial;
+
 use forceclosure::analysis::{Analysis, Witness};
 use forceclosure::predicates::Dyadic;
 use forceclosure::FrictionCone;
