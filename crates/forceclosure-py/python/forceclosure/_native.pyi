@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 __all__ = [
     "NativeInvalidGrasp",
     "NativeInvalidPolygon",
+    "_rust_batch_ns",
     "analyze",
     "check_polygon",
     "gait",
