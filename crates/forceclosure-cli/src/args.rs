@@ -42,8 +42,14 @@ pub enum Command {
 /// `forceclosure gait`.
 #[derive(Args)]
 pub struct GaitArgs {
-    /// The polygon: JSON {"vertices": [[x, y], ...]}, either orientation, simple.
+    /// The polygon: JSON {"vertices": [[x, y], ...]}, a GeoJSON Polygon (or a Feature
+    /// holding one) or WKT POLYGON, by extension (.json, .geojson, .wkt) or
+    /// --polygon-format; either orientation, simple. A closing vertex, repeated vertices
+    /// and straight runs are removed, and said so on stderr.
     pub polygon: String,
+    /// The polygon file's format, instead of its extension.
+    #[arg(long, value_enum)]
+    pub polygon_format: Option<crate::input::PolygonFormat>,
     /// Friction coefficient of every finger.
     #[arg(long, allow_hyphen_values = true, value_parser = mu_value)]
     pub mu: f64,
@@ -80,8 +86,14 @@ pub struct GaitArgs {
 /// `forceclosure plan`.
 #[derive(Args)]
 pub struct PlanArgs {
-    /// The polygon: JSON {"vertices": [[x, y], ...]}, either orientation, simple.
+    /// The polygon: JSON {"vertices": [[x, y], ...]}, a GeoJSON Polygon (or a Feature
+    /// holding one) or WKT POLYGON, by extension (.json, .geojson, .wkt) or
+    /// --polygon-format; either orientation, simple. A closing vertex, repeated vertices
+    /// and straight runs are removed, and said so on stderr.
     pub polygon: String,
+    /// The polygon file's format, instead of its extension.
+    #[arg(long, value_enum)]
+    pub polygon_format: Option<crate::input::PolygonFormat>,
     /// Friction coefficient of every finger, or one per finger, comma-separated.
     #[arg(long, value_name = "MU[,MU..]", allow_hyphen_values = true)]
     pub mu: String,

@@ -13,7 +13,7 @@
 //! * `blocks`: what both block readers share (reading whole lines, pieces on threads);
 //! * `sequential`: [`Records`], one record at a time from either format;
 //! * `flags`: a contact given as `x,y,nx,ny`, a finger as `EDGE:S`, on the command line;
-//! * `polygon`: the polygon file of `plan` and `gait`.
+//! * `polygon`: the polygon file of `plan` and `gait` (JSON, GeoJSON, WKT).
 
 mod blocks;
 mod csv;
@@ -30,7 +30,7 @@ pub use forceclosure_report::number::{
     number_message, parse_number, parse_number_prefix, quote_field, NumberError,
 };
 pub use jsonl::JsonlBlocks;
-pub use polygon::read_polygon;
+pub use polygon::{outline_for_planning, read_outline, read_polygon, PolygonFormat};
 pub use sequential::Records;
 
 use forceclosure::{Contact, FrictionCone, InputError};

@@ -38,6 +38,7 @@
 //! tests show such a box).
 
 mod gait;
+mod outline;
 mod plan;
 mod polygon;
 mod region;
@@ -48,6 +49,7 @@ pub use gait::{
     plan_gait, plan_gait_reporting, FingerAt, Gait, GaitError, GaitOptions, GaitStep,
     GAIT_PROGRESS_EVERY, MAX_GAIT_FINGERS,
 };
+pub use outline::{Outline, OutlineChange};
 pub use plan::{
     edge_tuples, finger_friction, friction_count, pave_edges, plan_polygon, plan_tuple, PlanError,
     TuplePlan,
