@@ -94,6 +94,11 @@ impl FrictionQuestion {
 /// ```
 pub fn minimal_friction(cones: &[FrictionCone]) -> (FrictionQuestion, MinFriction) {
     if cones.windows(2).all(|w| w[0].mu() == w[1].mu()) {
+        if let [a, b, c] = cones {
+            // The common case without an allocation.
+            let contacts = [*a.contact(), *b.contact(), *c.contact()];
+            return (FrictionQuestion::SharedMu, min_friction(&contacts));
+        }
         let contacts: Vec<Contact> = cones.iter().map(|k| *k.contact()).collect();
         (FrictionQuestion::SharedMu, min_friction(&contacts))
     } else {
@@ -369,43 +374,81 @@ impl Scaled<'_> {
         Some((f64::from_bits(hi), holds))
     }
 
+    /// [`Scaled::bracket`] from an estimate alone, given no force closure at 0: the first
+    /// test that holds certifies the upper end, so no test is spent beforehand on a scale
+    /// known to hold; the gallop upwards stops at `hint` (where the grasp probably holds),
+    /// and `None` says it does not hold there either.
+    fn bracket_from(&self, start: f64, hint: f64) -> Option<MinFriction> {
+        if !(start > 0.0 && start <= hint) {
+            return None;
+        }
+        let (lo, hi) = if self.holds(start) {
+            self.gallop_down(0, start.to_bits())
+        } else {
+            self.gallop_up(start.to_bits(), hint.to_bits(), false)?
+        };
+        Some(halve(lo, hi, |x| self.holds(x)))
+    }
+
     /// The certified bracket, given no force closure at 0 and force closure at `holds`:
     /// an exact search in the bits of `f64`, galloping out from `start` and then halving.
-    /// The gallop's steps are 1, 1, 2, 4, ... ulps: an estimate is most often within two
-    /// ulps of the answer, where a second step of one saves a test.
     fn bracket(&self, start: Option<f64>, holds: f64) -> MinFriction {
-        let step = |k: u32| 1u64 << k.saturating_sub(1).min(62);
         let (mut lo, mut hi) = (0u64, holds.to_bits());
         if let Some(start) = start.filter(|&s| s > 0.0 && s < holds) {
             let s = start.to_bits().clamp(lo + 1, hi - 1);
-            if self.holds(f64::from_bits(s)) {
-                hi = s;
-                let mut k = 0;
-                while hi - lo > 1 {
-                    let probe = hi.saturating_sub(step(k)).max(lo + 1);
-                    if self.holds(f64::from_bits(probe)) {
-                        hi = probe;
-                        k += 1;
-                    } else {
-                        lo = probe;
-                        break;
-                    }
-                }
+            (lo, hi) = if self.holds(f64::from_bits(s)) {
+                self.gallop_down(lo, s)
             } else {
-                lo = s;
-                let mut k = 0;
-                while hi - lo > 1 {
-                    let probe = lo.saturating_add(step(k)).min(hi - 1);
-                    if self.holds(f64::from_bits(probe)) {
-                        hi = probe;
-                        break;
-                    }
-                    lo = probe;
-                    k += 1;
-                }
-            }
+                // `hi` holds: the gallop ends there at the latest.
+                self.gallop_up(s, hi, true).unwrap_or((s, hi))
+            };
         }
         halve(lo, hi, |x| self.holds(x))
+    }
+
+    /// Steps of 1, 1, 2, 4, ... ulps: an estimate is most often within two ulps of the
+    /// answer, where a second step of one saves a test.
+    fn step(k: u32) -> u64 {
+        1u64 << k.saturating_sub(1).min(62)
+    }
+
+    /// From `hi`, which holds, down towards `lo`, which does not: the first probe that
+    /// does not hold, and the last that did.
+    fn gallop_down(&self, mut lo: u64, mut hi: u64) -> (u64, u64) {
+        let mut k = 0;
+        while hi - lo > 1 {
+            let probe = hi.saturating_sub(Self::step(k)).max(lo + 1);
+            if self.holds(f64::from_bits(probe)) {
+                hi = probe;
+                k += 1;
+            } else {
+                lo = probe;
+                break;
+            }
+        }
+        (lo, hi)
+    }
+
+    /// From `lo`, which does not hold, up towards `cap`: the last probe that did not hold
+    /// and the first that did. `cap` is tested only when it is not known to hold
+    /// (`cap_holds`); `None` when it was and did not.
+    fn gallop_up(&self, mut lo: u64, cap: u64, cap_holds: bool) -> Option<(u64, u64)> {
+        let mut k = 0;
+        while cap - lo > 1 || !cap_holds {
+            let probe = lo.saturating_add(Self::step(k)).min(cap);
+            if probe == cap && cap_holds {
+                return Some((lo, cap));
+            }
+            if self.holds(f64::from_bits(probe)) {
+                return Some((lo, probe));
+            }
+            if probe == cap {
+                return None;
+            }
+            lo = probe;
+            k += 1;
+        }
+        Some((lo, cap))
     }
 }
 
@@ -574,6 +617,10 @@ fn closure_with_half_planes(contacts: &[Contact], weights: &[f64]) -> bool {
 /// # Ok::<(), forceclosure::InputError>(())
 /// ```
 pub fn min_friction(contacts: &[Contact]) -> MinFriction {
+    const ONES: [f64; 8] = [1.0; 8];
+    if let Some(weights) = ONES.get(..contacts.len()) {
+        return search(contacts, weights);
+    }
     let weights = vec![1.0; contacts.len()];
     search(contacts, &weights)
 }
@@ -634,9 +681,9 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
     }
     // Three contacts: where the rounded signs say the verdict changes, certified by the
     // exact tests of the bracket's search (and the search below when they do not hold).
-    if let Some((start, holds)) = scaled.locate_three() {
-        if scaled.holds(holds) {
-            return scaled.bracket(Some(start), holds);
+    if let Some((start, hint)) = scaled.locate_three() {
+        if let Some(answer) = scaled.bracket_from(start, hint) {
+            return answer;
         }
     }
     // A large scale still in the fast filter's range: grasps that do not hold there (most
