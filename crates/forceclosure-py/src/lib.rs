@@ -344,6 +344,25 @@ fn check_polygon(vertices: Vec<[f64; 2]>) -> PyResult<bool> {
     Ok(polygon_of(&vertices)?.is_counter_clockwise())
 }
 
+/// An outline made into the planner's polygon (`forceclosure::synthesis::Outline`): its
+/// vertices, the outline's number of each, what was removed (in words), and the
+/// orientation (`true`: counter-clockwise).
+#[pyfunction]
+#[allow(clippy::type_complexity)]
+fn outline(vertices: Vec<[f64; 2]>) -> PyResult<(Vec<[f64; 2]>, Vec<usize>, Vec<String>, bool)> {
+    let outline = forceclosure::synthesis::Outline::new(&vertices)
+        .map_err(|e| NativeInvalidPolygon::new_err((e.to_string(),)))?;
+    let polygon = outline.polygon();
+    let kept = polygon.vertices().iter().map(|p| [p.x, p.y]).collect();
+    let changes = outline.changes().iter().map(ToString::to_string).collect();
+    Ok((
+        kept,
+        outline.source_vertices().to_vec(),
+        changes,
+        polygon.is_counter_clockwise(),
+    ))
+}
+
 /// One tuple's plan, as the JSON object of `forceclosure plan`.
 #[pyfunction]
 fn plan_edges(
@@ -440,6 +459,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(check_polygon, m)?)?;
+    m.add_function(wrap_pyfunction!(outline, m)?)?;
     m.add_function(wrap_pyfunction!(plan_edges, m)?)?;
     m.add_function(wrap_pyfunction!(plan_all, m)?)?;
     m.add_function(wrap_pyfunction!(gait, m)?)?;

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any, Dict, List, Tuple
 
 import numpy as np
+import pytest
 from conftest import ROOT, run
 
 import forceclosure as fc
@@ -59,3 +61,64 @@ def test_plan_equals_the_command(cli: str) -> None:
     clockwise = fc.Polygon(np.array(vertices)[::-1])
     assert not clockwise.counter_clockwise
     assert fc.plan(clockwise, [4, 2, 0], 0.3, bits=8)["width"] == fc.plan(shape, [0, 2, 4], 0.3, bits=8)["width"]
+
+
+L_VERTICES = [[0, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4]]
+
+
+def _plans(p: fc.Polygon) -> List[Dict[str, Any]]:
+    return [fc.plan(p, edges, 0.5, bits=6) for edges in ([0, 2, 4], [1, 3, 5], [0, 0, 3])]
+
+
+def test_outlines_as_opencv_and_closed_rings_give_the_plan_of_the_polygon() -> None:
+    expected = _plans(fc.Polygon(L_VERTICES))
+    # findContours' layout: int32, shape (n, 1, 2).
+    contour = np.array(L_VERTICES, dtype=np.int32).reshape(-1, 1, 2)
+    assert _plans(fc.Polygon(contour)) == expected
+    # A closed ring with a straight run along the bottom edge, as GIS tools write it.
+    ring = [[0, 0], [2, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4], [0, 0]]
+    p = fc.Polygon(ring)
+    assert _plans(p) == expected
+    assert p.source_vertices == [0, 2, 3, 4, 5, 6]
+    assert p.changes == [
+        "vertex 7 closes the ring (it repeats vertex 0): dropped",
+        "vertex 1 lies on the straight edge between its neighbours: merged",
+    ]
+    assert fc.Polygon(L_VERTICES).changes == []
+
+
+class _Ring:
+    def __init__(self, coords: List[Tuple[float, float]]) -> None:
+        self.coords = coords
+
+
+class _ShapelyLike:
+    """What the package reads of a shapely Polygon: ``exterior.coords`` and
+    ``interiors`` (shapely itself in the test when it is installed)."""
+
+    def __init__(
+        self, exterior: List[Tuple[float, float]], interiors: List[List[Tuple[float, float]]]
+    ) -> None:
+        self.exterior = _Ring(exterior)
+        self.interiors = [_Ring(r) for r in interiors]
+
+
+def test_a_shapely_polygon_is_read_by_its_exterior_and_holes_are_refused() -> None:
+    expected = _plans(fc.Polygon(L_VERTICES))
+    closed = [(float(x), float(y)) for x, y in L_VERTICES + L_VERTICES[:1]]
+    try:
+        import shapely.geometry  # type: ignore[import-untyped]
+
+        shape: object = shapely.geometry.Polygon(L_VERTICES)
+        holed: object = shapely.geometry.Polygon(
+            [[0, 0], [4, 0], [4, 4], [0, 4]], [[[1, 1], [2, 1], [2, 2]]]
+        )
+    except ImportError:
+        shape = _ShapelyLike(closed, [])
+        holed = _ShapelyLike(closed, [[(1.0, 1.0), (2.0, 1.0), (2.0, 2.0), (1.0, 1.0)]])
+    assert _plans(fc.Polygon(shape)) == expected
+    with pytest.raises(fc.InvalidPolygonError, match="1 hole"):
+        fc.Polygon(holed)
+    # Errors name the given vertex numbers, after a dropped repeat.
+    with pytest.raises(fc.InvalidPolygonError, match="edges 0 and 3 intersect"):
+        fc.Polygon([[0, 0], [0, 0], [1, 1], [1, 0], [0, 1], [0, 0]])

@@ -315,20 +315,52 @@ def analyze(contacts: ArrayLike, mu: ArrayLike) -> Analysis:
 
 class Polygon:
     """A simple polygon (either orientation, convex or not), checked exactly; edge ``i``
-    runs from vertex ``i`` to vertex ``i + 1``."""
+    runs from vertex ``i`` to vertex ``i + 1``.
 
-    def __init__(self, vertices: ArrayLike) -> None:
+    ``vertices``: an ``(n, 2)`` array of numbers, an OpenCV contour as ``findContours``
+    gives it (``(n, 1, 2)``), or a shapely ``Polygon`` (its exterior; holes are refused).
+    Numbers convert exactly to float64. As drawing and GIS tools write outlines, a ring's
+    closing vertex, repeated vertices and straight runs are removed: ``vertices`` holds
+    the polygon planned on, ``source_vertices`` the given number of each of its vertices,
+    and ``changes`` says what was removed.
+
+    >>> import forceclosure as fc
+    >>> ring = [[0, 0], [2, 0], [4, 0], [4, 1], [0, 1], [0, 0]]
+    >>> p = fc.Polygon(ring)
+    >>> len(p), p.source_vertices
+    (4, [0, 2, 3, 4])
+    >>> p.changes[0]
+    'vertex 5 closes the ring (it repeats vertex 0): dropped'
+    """
+
+    def __init__(self, vertices: Any) -> None:
+        exterior = getattr(vertices, "exterior", None)
+        if exterior is not None:
+            holes = list(getattr(vertices, "interiors", []))
+            if holes:
+                raise InvalidPolygonError(
+                    f"vertices: the polygon has {len(holes)} hole(s); holes are not supported:"
+                    " give the outer ring alone"
+                )
+            vertices = np.asarray(exterior.coords)[:, :2]
         v = np.asarray(vertices)
+        if v.ndim == 3 and v.shape[1:] == (1, 2):
+            v = v.reshape(-1, 2)  # OpenCV's contours
         if v.dtype.kind not in "fiu" or v.ndim != 2 or v.shape[1] != 2:
             raise InvalidPolygonError(
-                f"vertices: expected an (n, 2) array of numbers, got shape {v.shape} of {v.dtype}"
+                "vertices: expected an (n, 2) or (n, 1, 2) array of numbers or a shapely"
+                f" Polygon, got shape {v.shape} of {v.dtype}"
             )
-        self.vertices: NDArray[np.float64] = _float64(v, "vertices")
-        self._list: List[List[float]] = self.vertices.tolist()
+        given = _float64(v, "vertices")
         try:
-            self.counter_clockwise: bool = _native.check_polygon(self._list)
+            kept, source, changes, ccw = _native.outline(given.tolist())
         except _native.NativeInvalidPolygon as e:
             raise InvalidPolygonError(e.args[0]) from None
+        self.vertices: NDArray[np.float64] = np.array(kept, dtype=np.float64).reshape(-1, 2)
+        self._list: List[List[float]] = self.vertices.tolist()
+        self.source_vertices: List[int] = list(source)
+        self.changes: List[str] = list(changes)
+        self.counter_clockwise: bool = ccw
 
     def __len__(self) -> int:
         return len(self._list)

@@ -15,6 +15,7 @@ __all__ = [
     "gait",
     "is_force_closure",
     "min_friction_batch",
+    "outline",
     "plan_all",
     "plan_edges",
     "quality_batch",
@@ -41,6 +42,9 @@ def quality_batch(
 ) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 def analyze(contacts: NDArray[np.float64], mu: NDArray[np.float64]) -> Tuple[str, str]: ...
 def check_polygon(vertices: List[List[float]]) -> bool: ...
+def outline(
+    vertices: List[List[float]],
+) -> Tuple[List[List[float]], List[int], List[str], bool]: ...
 def plan_edges(
     vertices: List[List[float]], edges: List[int], mu: List[float], bits: int
 ) -> str: ...
