@@ -46,7 +46,7 @@ def test_a_long_call_answers_ctrl_c() -> None:
 
     script = (
         "import time, numpy as np, forceclosure as fc\n"
-        "c = np.random.default_rng(2).uniform(-1, 1, (400_000, 3, 4))\n"
+        "c = np.random.default_rng(2).uniform(-1, 1, (200_000, 6, 4))\n"
         "print('ready', flush=True)\n"
         "t = time.perf_counter()\n"
         "try:\n"
@@ -65,6 +65,7 @@ def test_a_long_call_answers_ctrl_c() -> None:
     p.wait(timeout=60)
     answered = time.perf_counter() - sent
     assert out.startswith("interrupted"), out
-    # 400,000 minimal frictions take many seconds; the signal is answered within one
-    # chunk of 1,024 of them.
+    # 200,000 minimal frictions of six contacts take many seconds (about 14 here; three
+    # contacts became too fast to be interrupted: 0.7 s for 400,000); the signal is
+    # answered within one chunk of 1,024 of them.
     assert answered < 2.0, answered
