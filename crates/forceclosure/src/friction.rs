@@ -169,22 +169,12 @@ impl Scaled<'_> {
     /// as cubics in `lambda` (wrench `(e, c x e)` with `e = n +- lambda w perp(n)`),
     /// sorted; floating point, as an estimate.
     fn breakpoints(&self) -> Vec<f64> {
-        let mut base: Vec<[f64; 3]> = Vec::with_capacity(2 * self.contacts.len());
-        let mut slope: Vec<[f64; 3]> = Vec::with_capacity(2 * self.contacts.len());
-        for (c, &w) in self.contacts.iter().zip(self.weights) {
-            let (p, n) = (c.point(), c.normal());
-            let t = [-n.y, n.x];
-            let moment = |v: [f64; 2]| p.x * v[1] - p.y * v[0];
-            for side in [1.0, -1.0] {
-                base.push([n.x, n.y, moment([n.x, n.y])]);
-                let d = [side * w * t[0], side * w * t[1]];
-                slope.push([d[0], d[1], moment(d)]);
-            }
-        }
-        let det = |a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]| {
-            a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0])
-        };
+        let (base, slope): (Vec<[f64; 3]>, Vec<[f64; 3]>) = self
+            .contacts
+            .iter()
+            .zip(self.weights)
+            .flat_map(|(c, &w)| edge_lines(c, w))
+            .unzip();
         let n = base.len();
         let mut roots = Vec::new();
         let mut keep = |r: f64| {
@@ -215,10 +205,7 @@ impl Scaled<'_> {
                         (&base[j], &slope[j]),
                         (&base[k], &slope[k]),
                     );
-                    let q0 = det(a.0, b.0, c.0);
-                    let q1 = det(a.1, b.0, c.0) + det(a.0, b.1, c.0) + det(a.0, b.0, c.1);
-                    let q2 = det(a.1, b.1, c.0) + det(a.1, b.0, c.1) + det(a.0, b.1, c.1);
-                    let q3 = det(a.1, b.1, c.1);
+                    let [q0, q1, q2, q3] = cubic(a, b, c);
                     let scale = q0.abs().max(q1.abs()).max(q2.abs()).max(q3.abs());
                     if !(scale.is_finite() && scale > 0.0) {
                         continue;
@@ -291,7 +278,7 @@ impl Scaled<'_> {
         let polys = ThreeFingerSigns::new(self.contacts, self.weights)?;
         let verdict = |mask: u32| SignMask::from_positive_bits(mask).is_force_closure();
         let top = 2f64.powi(60).min(self.top);
-        // Most grasps need a scale near 1: the bisection starts from the powers of two
+        // Most grasps need a scale near 1: the bisection starts from the powers of four
         // around it rather than from the whole range.
         let holds_at = |x: f64| verdict(polys.mask(x));
         let (mut lo_at, mut hi_at) = (0.0, top);
@@ -362,14 +349,7 @@ impl Scaled<'_> {
             if !side(f64::from_bits(near_lo)) && side(f64::from_bits(near_hi)) {
                 (lo, hi) = (near_lo, near_hi);
             }
-            while hi - lo > 1 {
-                let mid = lo + (hi - lo) / 2;
-                if side(f64::from_bits(mid)) {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
+            hi = bisect(lo, hi, side).1;
         }
         Some((f64::from_bits(hi), holds))
     }
@@ -468,26 +448,13 @@ impl ThreeFingerSigns {
         if contacts.len() != 3 || weights.iter().any(|&w| w <= 0.0) {
             return None;
         }
-        // Edge e = 2c (+) or 2c + 1 (-): direction n + s lambda w perp(n), as base + lambda
-        // slope, with its moment about the origin as a third coordinate.
         let mut base = [[0.0; 3]; 6];
         let mut slope = [[0.0; 3]; 6];
-        for (e, (b, d)) in base.iter_mut().zip(slope.iter_mut()).enumerate() {
-            let (c, w) = (&contacts[e / 2], weights[e / 2]);
-            let (p, n) = (c.point(), c.normal());
-            let s = if e % 2 == 0 { w } else { -w };
-            let t = [-s * n.y, s * n.x];
-            *b = [n.x, n.y, p.x * n.y - p.y * n.x];
-            *d = [t[0], t[1], p.x * t[1] - p.y * t[0]];
+        for (c, (contact, &w)) in contacts.iter().zip(weights).enumerate() {
+            for (side, (b, d)) in edge_lines(contact, w).into_iter().enumerate() {
+                (base[2 * c + side], slope[2 * c + side]) = (b, d);
+            }
         }
-        let cross = |b: &[f64; 3], c: &[f64; 3]| {
-            [
-                b[1] * c[2] - b[2] * c[1],
-                b[2] * c[0] - b[0] * c[2],
-                b[0] * c[1] - b[1] * c[0],
-            ]
-        };
-        let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
         let mut by_determinant = [[0.0; 4]; 20];
         for i in 0..6 {
             for j in i + 1..6 {
@@ -500,21 +467,7 @@ impl ThreeFingerSigns {
                             (&base[j], &slope[j]),
                             (&base[k], &slope[k]),
                         );
-                        // det(a, b, c) = a . (b x c), each factor affine in lambda: the
-                        // four cross products once, then dot products.
-                        let (b0c0, b0c1, b1c0, b1c1) = (
-                            cross(b.0, c.0),
-                            cross(b.0, c.1),
-                            cross(b.1, c.0),
-                            cross(b.1, c.1),
-                        );
-                        let mixed = [b0c1[0] + b1c0[0], b0c1[1] + b1c0[1], b0c1[2] + b1c0[2]];
-                        *q = [
-                            dot(a.0, &b0c0),
-                            dot(a.1, &b0c0) + dot(a.0, &mixed),
-                            dot(a.1, &mixed) + dot(a.0, &b1c1),
-                            dot(a.1, &b1c1),
-                        ];
+                        *q = cubic(a, b, c);
                     } else {
                         // The pair's contact, and the third edge.
                         let (c, e) = if i / 2 == j / 2 {
@@ -563,10 +516,9 @@ impl ThreeFingerSigns {
     /// The rounded signs at `lambda`: bit `b` set where determinant `b` is positive.
     #[inline]
     fn mask(&self, lambda: f64) -> u32 {
-        let [q0, q1, q2, q3] = &self.coefficients;
         let mut value = [0.0; 20];
-        for b in 0..20 {
-            value[b] = ((q3[b] * lambda + q2[b]) * lambda + q1[b]) * lambda + q0[b];
+        for (b, v) in value.iter_mut().enumerate() {
+            *v = self.value(b, lambda);
         }
         value
             .iter()
@@ -732,9 +684,9 @@ pub fn min_friction_by_bisection(contacts: &[Contact]) -> MinFriction {
     halve(0, f64::MAX.to_bits(), |mu| closure_at(contacts, mu))
 }
 
-/// Bisection on the bits of non-negative `f64` values (ordered as their bit patterns)
-/// between `lo`, known not to hold, and `hi`, known to hold, down to adjacent values.
-fn halve(mut lo: u64, mut hi: u64, holds: impl Fn(f64) -> bool) -> MinFriction {
+/// Bisection on the bits of non-negative `f64` values between `lo`, where `holds` is
+/// false, and `hi`, where it is true, down to adjacent values.
+fn bisect(mut lo: u64, mut hi: u64, holds: impl Fn(f64) -> bool) -> (u64, u64) {
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
         if holds(f64::from_bits(mid)) {
@@ -743,6 +695,57 @@ fn halve(mut lo: u64, mut hi: u64, holds: impl Fn(f64) -> bool) -> MinFriction {
             lo = mid;
         }
     }
+    (lo, hi)
+}
+
+/// The two edges `n + s w perp(n)` (`s = +1`, then `-1`) of a contact with weight `w` as
+/// lines in the scale `lambda`: `base + lambda slope`, each with its moment about the
+/// coordinate origin as a third coordinate (rounded).
+fn edge_lines(c: &Contact, w: f64) -> [([f64; 3], [f64; 3]); 2] {
+    let (p, n) = (c.point(), c.normal());
+    let t = [-n.y, n.x];
+    let moment = |v: [f64; 2]| p.x * v[1] - p.y * v[0];
+    [1.0, -1.0].map(|side| {
+        let d = [side * w * t[0], side * w * t[1]];
+        ([n.x, n.y, moment([n.x, n.y])], [d[0], d[1], moment(d)])
+    })
+}
+
+/// `det(a, b, c)` of three affine rows `base + lambda slope` as a cubic in `lambda`
+/// (coefficients of `1, lambda, lambda^2, lambda^3`, rounded): `a . (b x c)`, with the
+/// four cross products of `b`'s and `c`'s parts once.
+fn cubic(
+    a: (&[f64; 3], &[f64; 3]),
+    b: (&[f64; 3], &[f64; 3]),
+    c: (&[f64; 3], &[f64; 3]),
+) -> [f64; 4] {
+    let cross = |b: &[f64; 3], c: &[f64; 3]| {
+        [
+            b[1] * c[2] - b[2] * c[1],
+            b[2] * c[0] - b[0] * c[2],
+            b[0] * c[1] - b[1] * c[0],
+        ]
+    };
+    let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+    let (b0c0, b0c1, b1c0, b1c1) = (
+        cross(b.0, c.0),
+        cross(b.0, c.1),
+        cross(b.1, c.0),
+        cross(b.1, c.1),
+    );
+    let mixed = [b0c1[0] + b1c0[0], b0c1[1] + b1c0[1], b0c1[2] + b1c0[2]];
+    [
+        dot(a.0, &b0c0),
+        dot(a.1, &b0c0) + dot(a.0, &mixed),
+        dot(a.1, &mixed) + dot(a.0, &b1c1),
+        dot(a.1, &b1c1),
+    ]
+}
+
+/// [`bisect`] on the bits of non-negative `f64` values (ordered as their bit patterns),
+/// the adjacent pair as the bracket.
+fn halve(lo: u64, hi: u64, holds: impl Fn(f64) -> bool) -> MinFriction {
+    let (lo, hi) = bisect(lo, hi, holds);
     MinFriction::Bracket {
         lower: f64::from_bits(lo),
         upper: f64::from_bits(hi),
