@@ -119,11 +119,19 @@ fn all_in_range(values: &[[f64; 5]; 3]) -> bool {
 /// through memory, and the whole call measured slower (`bench/README.md`).
 #[inline(never)]
 pub(crate) fn three_finger_det_signs(cones: &[FrictionCone; 3]) -> Option<SignMask> {
+    let (mask, certain) = signs_in_range::<false>(cones)?;
+    (certain == ALL_TWENTY).then_some(mask)
+}
+
+/// The kernel on a grasp's inputs, rescaled into the filter's range when they are not in
+/// it (`None` when they cannot be, or for a frictionless contact out of range).
+#[inline(always)]
+fn signs_in_range<const EACH: bool>(cones: &[FrictionCone; 3]) -> Option<(SignMask, u32)> {
     let raw = kernel_inputs(cones);
     if all_nonzero_in_range(&raw) || usable_as_given(&raw) {
-        signs_of_scaled(&raw)
+        Some(kernel_signs::<EACH>(&raw))
     } else {
-        signs_of_rescaled(cones)
+        signs_of_rescaled::<EACH>(cones)
     }
 }
 
@@ -158,21 +166,14 @@ fn all_nonzero_in_range(raw: &[[f64; 5]; 3]) -> bool {
 /// frictionless contact: rare, kept out of line.
 #[cold]
 #[inline(never)]
-fn signs_of_rescaled(cones: &[FrictionCone; 3]) -> Option<SignMask> {
+fn signs_of_rescaled<const EACH: bool>(cones: &[FrictionCone; 3]) -> Option<(SignMask, u32)> {
     // The inputs are read again rather than passed: kept alive across the kernel, they
     // would take registers from it.
     let raw = kernel_inputs(cones);
     if raw.iter().any(|c| c[4] == 0.0) {
         return None;
     }
-    signs_of_scaled(&rescaled_inputs(cones, raw)?)
-}
-
-/// The kernel of [`three_finger_det_signs`] on inputs in the filter's range.
-#[inline(always)]
-fn signs_of_scaled(scaled: &[[f64; 5]; 3]) -> Option<SignMask> {
-    let (mask, certain) = kernel_signs::<false>(scaled);
-    (certain == ALL_TWENTY).then_some(mask)
+    Some(kernel_signs::<EACH>(&rescaled_inputs(cones, raw)?))
 }
 
 /// Every bit of a [`SignMask`].
@@ -184,15 +185,7 @@ const ALL_TWENTY: u32 = (1 << 20) - 1;
 /// at a change of verdict, as minimal friction asks about), sign by sign. A sign whose bit
 /// is not certified is meaningless.
 pub(crate) fn three_finger_det_signs_each(cones: &[FrictionCone; 3]) -> Option<(SignMask, u32)> {
-    let raw = kernel_inputs(cones);
-    if all_nonzero_in_range(&raw) || usable_as_given(&raw) {
-        Some(kernel_signs::<true>(&raw))
-    } else {
-        if raw.iter().any(|c| c[4] == 0.0) {
-            return None;
-        }
-        Some(kernel_signs::<true>(&rescaled_inputs(cones, raw)?))
-    }
+    signs_in_range::<true>(cones)
 }
 
 /// The kernel proper: the twenty signs and, with `EACH`, the bit of every certified one;
