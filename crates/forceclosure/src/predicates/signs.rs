@@ -20,6 +20,31 @@ thread_local! {
     pub(super) static DOUBLE_FIRST: Cell<bool> = const { Cell::new(false) };
 }
 
+/// Two exact stages, either of which may decline: `first` unless `second_first` says the
+/// second decided last on this thread, then the other when the one tried declines, the
+/// flag remembering which decided. Either order is exact; the order saves the stage that
+/// would decline (see `exact_sign!`).
+#[inline(always)]
+pub(super) fn in_the_order_that_decided_last(
+    second_first: &'static std::thread::LocalKey<Cell<bool>>,
+    first: impl FnOnce() -> Option<Sign>,
+    second: impl FnOnce() -> Option<Sign>,
+) -> Option<Sign> {
+    if second_first.with(Cell::get) {
+        second().or_else(|| {
+            let s = first();
+            second_first.with(|c| c.set(s.is_none()));
+            s
+        })
+    } else {
+        first().or_else(|| {
+            let s = second();
+            second_first.with(|c| c.set(s.is_some()));
+            s
+        })
+    }
+}
+
 /// How many predicate evaluations on this thread the error-bounded `f64` filter could not
 /// decide, since the thread started: each went on to the exact stages (the check that `f64`
 /// did not round, the filter by powers of `2^128` for inputs far out of range, big
@@ -74,19 +99,11 @@ macro_rules! exact_sign {
                     // contacts, all plain signs on others), and either order is exact.
                     let bounded = || $poly::<$crate::predicates::by_powers::ByPowers<$crate::predicates::filter::Bounded>>($($arg),*).sign();
                     let unrounded = || $poly::<$crate::predicates::by_powers::ByPowers<$crate::predicates::filter::Unrounded>>($($arg),*).sign();
-                    if $crate::predicates::signs::UNROUNDED_FIRST.with(::std::cell::Cell::get) {
-                        unrounded().or_else(|| {
-                            let s = bounded();
-                            $crate::predicates::signs::UNROUNDED_FIRST.with(|c| c.set(s.is_none()));
-                            s
-                        })
-                    } else {
-                        bounded().or_else(|| {
-                            let s = unrounded();
-                            $crate::predicates::signs::UNROUNDED_FIRST.with(|c| c.set(s.is_some()));
-                            s
-                        })
-                    }
+                    $crate::predicates::signs::in_the_order_that_decided_last(
+                        &$crate::predicates::signs::UNROUNDED_FIRST,
+                        bounded,
+                        unrounded,
+                    )
                 } else {
                     // The same idea for the two stages of inputs in range: the check that
                     // nothing rounded decides the zeros of integer contacts, the
@@ -95,19 +112,11 @@ macro_rules! exact_sign {
                     // decided last goes first, and either order is exact.
                     let unrounded = || $poly::<$crate::predicates::filter::Unrounded>($($arg),*).exact_sign();
                     let double = || $poly::<$crate::predicates::double::DoubleDouble>($($arg),*).certified_sign();
-                    if $crate::predicates::signs::DOUBLE_FIRST.with(::std::cell::Cell::get) {
-                        double().or_else(|| {
-                            let s = unrounded();
-                            $crate::predicates::signs::DOUBLE_FIRST.with(|c| c.set(s.is_none()));
-                            s
-                        })
-                    } else {
-                        unrounded().or_else(|| {
-                            let s = double();
-                            $crate::predicates::signs::DOUBLE_FIRST.with(|c| c.set(s.is_some()));
-                            s
-                        })
-                    }
+                    $crate::predicates::signs::in_the_order_that_decided_last(
+                        &$crate::predicates::signs::DOUBLE_FIRST,
+                        unrounded,
+                        double,
+                    )
                 };
                 decided.unwrap_or_else(|| {
                     $crate::predicates::signs::EXACT_EVALUATIONS.with(|c| c.set(c.get() + 1));
