@@ -4,7 +4,7 @@
 //! removed here, exactly, and every removal is reported with the vertex's number in the
 //! outline as given.
 
-use super::polygon::{Polygon, PolygonError};
+use super::polygon::{check_finite, Polygon, PolygonError};
 use crate::contact::Point;
 use crate::predicates::plane::orientation;
 use crate::predicates::Sign;
@@ -83,17 +83,7 @@ impl Outline {
     /// The first [`PolygonError`], its vertices and edges numbered as in `vertices` (edge
     /// `i` starts at vertex `i` of the outline as given).
     pub fn new(vertices: &[[f64; 2]]) -> Result<Outline, PolygonError> {
-        for (vertex, v) in vertices.iter().enumerate() {
-            for (coordinate, &value) in ["x", "y"].into_iter().zip(v) {
-                if !value.is_finite() {
-                    return Err(PolygonError::NonFinite {
-                        vertex,
-                        coordinate,
-                        value,
-                    });
-                }
-            }
-        }
+        check_finite(vertices)?;
         let mut changes = Vec::new();
         let mut kept: Vec<(usize, Point)> = Vec::with_capacity(vertices.len());
         let last = vertices.len().saturating_sub(1);

@@ -49,6 +49,22 @@ pub enum PolygonError {
     },
 }
 
+/// The first coordinate that is NaN or infinite, as [`PolygonError::NonFinite`].
+pub(super) fn check_finite(vertices: &[[f64; 2]]) -> Result<(), PolygonError> {
+    for (vertex, v) in vertices.iter().enumerate() {
+        for (coordinate, &value) in ["x", "y"].into_iter().zip(v) {
+            if !value.is_finite() {
+                return Err(PolygonError::NonFinite {
+                    vertex,
+                    coordinate,
+                    value,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 /// A simple polygon, its edges numbered as given: edge `i` runs from vertex `i` to vertex
 /// `i + 1`. Either orientation is accepted; the exact sign of the area says which, and
 /// the inward normal of each edge follows from it.
@@ -80,17 +96,7 @@ impl Polygon {
         if n < 3 {
             return Err(PolygonError::TooFewVertices { count: n });
         }
-        for (vertex, v) in vertices.iter().enumerate() {
-            for (coordinate, &value) in ["x", "y"].into_iter().zip(v) {
-                if !value.is_finite() {
-                    return Err(PolygonError::NonFinite {
-                        vertex,
-                        coordinate,
-                        value,
-                    });
-                }
-            }
-        }
+        check_finite(vertices)?;
         let points: Vec<Point> = vertices.iter().map(|&v| Point::from(v)).collect();
         for i in 0..n {
             let next = (i + 1) % n;
