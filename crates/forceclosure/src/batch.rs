@@ -242,9 +242,7 @@ impl<'a> ValueBatch<'a> {
 
     /// The friction coefficients of grasp `i`: one for all its contacts, or one each.
     pub fn mu(&self, i: usize) -> &'a [f64] {
-        let cols = if self.layout.per_contact { self.d } else { 1 };
-        let row = if self.layout.per_grasp { i } else { 0 };
-        &self.mu[row * cols..(row + 1) * cols]
+        self.mu_rows(i, 1)
     }
 
     /// The coefficients of the `len` grasps from `start`: their rows, or the one row.
@@ -298,10 +296,8 @@ impl<'a> ValueBatch<'a> {
     ) -> Result<(), InvalidGrasp> {
         assert!(first + out.len() <= self.n, "grasps past the batch's end");
         if self.d != 3 {
-            let mut cones: Vec<FrictionCone> = Vec::with_capacity(self.d);
             for (k, slot) in out.iter_mut().enumerate() {
-                cones.clear();
-                cones.extend(self.cones::<Vec<FrictionCone>>(first + k)?);
+                let cones: Vec<FrictionCone> = self.cones(first + k)?;
                 *slot = is_force_closure_cones(&cones);
             }
             return Ok(());
