@@ -5,7 +5,7 @@ use super::blocks::{
     fill, in_tasks, parse_in_pieces, take_block, RecordBlocks, BLOCK, CHUNK_RECORDS, LONGEST_LINE,
 };
 use super::{number_message, parse_number, parse_number_prefix};
-use super::{validate, Format, Id, Record, Records};
+use super::{validate, Cones, Format, Id, Record, Records};
 use anyhow::{bail, Result};
 use forceclosure::Field;
 use std::io::Read;
@@ -113,6 +113,46 @@ impl CsvLayout {
         })
     }
 
+    /// A record's id: the id column's bytes, or `line-N` without one.
+    #[inline]
+    fn id_of(&self, bytes: Option<&[u8]>, line: u64) -> Id {
+        bytes
+            .map(|b| Id::new(String::from_utf8_lossy(b)))
+            .unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"))
+    }
+
+    /// The cones of the numbers in `scratch.slots` (by [`CsvLayout::slots`]): each
+    /// contact's own mu, or the shared one for all when some contact has none. Inlined into
+    /// both readers: called, the cones it returns were copied once more on the way into
+    /// the record (about 80 instructions a row, measured).
+    #[inline(always)]
+    fn validated(&self, scratch: &mut Scratch, line: u64) -> Result<Cones, String> {
+        let d = self.contacts.len();
+        let Scratch {
+            contacts,
+            mus,
+            slots,
+        } = scratch;
+        contacts.clear();
+        mus.clear();
+        for (i, (_, own)) in self.contacts.iter().enumerate() {
+            contacts.push([
+                slots[4 * i],
+                slots[4 * i + 1],
+                slots[4 * i + 2],
+                slots[4 * i + 3],
+            ]);
+            if own.is_some() {
+                mus.push(slots[4 * d + i]);
+            }
+        }
+        if mus.len() != contacts.len() {
+            mus.clear();
+            mus.push(slots[5 * d]);
+        }
+        validate(contacts, mus).map_err(|e| format!("line {line}: {e}"))
+    }
+
     /// The record of one line of a file without quotes, read in one pass when every
     /// number in it is plain (no spaces, finite: [`parse_number_prefix`]) and it has the
     /// header's number of fields, the common case: each number is parsed where it starts
@@ -175,33 +215,8 @@ impl CsvLayout {
         if at != text.len() {
             return None;
         }
-        let Scratch {
-            contacts,
-            mus,
-            slots,
-        } = scratch;
-        contacts.clear();
-        mus.clear();
-        for (i, (_, own)) in self.contacts.iter().enumerate() {
-            contacts.push([
-                slots[4 * i],
-                slots[4 * i + 1],
-                slots[4 * i + 2],
-                slots[4 * i + 3],
-            ]);
-            if own.is_some() {
-                mus.push(slots[4 * d + i]);
-            }
-        }
-        if mus.len() != contacts.len() {
-            mus.clear();
-            mus.push(slots[5 * d]);
-        }
-        let id = match self.id {
-            Some(_) => Id::new(String::from_utf8_lossy(id)),
-            None => smol_str::format_smolstr!("line-{line}"),
-        };
-        let cones = validate(contacts, mus).map_err(|e| format!("line {line}: {e}"));
+        let id = self.id_of(self.id.map(|_| id), line);
+        let cones = self.validated(scratch, line);
         Some(Record { id, cones })
     }
 
@@ -212,11 +227,7 @@ impl CsvLayout {
         line: u64,
         scratch: &mut Scratch,
     ) -> Record {
-        let id = self
-            .id
-            .and_then(|i| rec.get(i))
-            .map(|b| Id::new(String::from_utf8_lossy(b)))
-            .unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"));
+        let id = self.id_of(self.id.and_then(|i| rec.get(i)), line);
         let cones = (|| {
             if rec.len() != self.width {
                 return Err(format!(
@@ -231,22 +242,24 @@ impl CsvLayout {
                     number_message(line, names.get(col).unwrap_or("?").trim(), text, e)
                 })
             };
-            let Scratch { contacts, mus, .. } = scratch;
-            contacts.clear();
-            mus.clear();
-            for (cols, own_mu) in &self.contacts {
-                contacts.push([num(cols[0])?, num(cols[1])?, num(cols[2])?, num(cols[3])?]);
+            // The numbers in the order their errors are reported: each contact's point and
+            // normal, then its own mu; the shared mu last, when some contact has none.
+            let d = self.contacts.len();
+            scratch.slots.resize(5 * d + 1, 0.0);
+            let mut own = 0;
+            for (i, (cols, own_mu)) in self.contacts.iter().enumerate() {
+                for (k, &col) in cols.iter().enumerate() {
+                    scratch.slots[4 * i + k] = num(col)?;
+                }
                 if let Some(m) = own_mu {
-                    mus.push(num(*m)?);
+                    scratch.slots[4 * d + i] = num(*m)?;
+                    own += 1;
                 }
             }
-            if mus.len() != contacts.len() {
-                // Some contacts lack their own mu: the shared one applies to all.
-                let shared = num(self.mu.unwrap_or(0))?;
-                mus.clear();
-                mus.push(shared);
+            if own != d {
+                scratch.slots[5 * d] = num(self.mu.unwrap_or(0))?;
             }
-            validate(contacts, mus).map_err(|e| format!("line {line}: {e}"))
+            self.validated(scratch, line)
         })();
         Record { id, cones }
     }
