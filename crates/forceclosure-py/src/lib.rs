@@ -180,14 +180,10 @@ fn _rust_batch_ns(
     threads: Option<usize>,
 ) -> PyResult<f64> {
     let b = batch(&contacts, Some(&mu))?;
-    let grasps: Vec<Vec<FrictionCone>> = (0..b.len())
-        .map(|i| b.cones(i))
-        .collect::<Result<_, _>>()
-        .map_err(invalid)?;
-    let grasps: Vec<[FrictionCone; 3]> = grasps
-        .into_iter()
-        .map(|g| {
-            <[FrictionCone; 3]>::try_from(g)
+    let grasps: Vec<[FrictionCone; 3]> = (0..b.len())
+        .map(|i| {
+            let cones: Vec<FrictionCone> = b.cones(i).map_err(invalid)?;
+            <[FrictionCone; 3]>::try_from(cones)
                 .map_err(|_| PyValueError::new_err("three contacts a grasp"))
         })
         .collect::<PyResult<_>>()?;
@@ -338,12 +334,6 @@ fn frictions(mu: &[f64]) -> PyResult<Vec<Friction>> {
         .collect()
 }
 
-/// Checks a polygon; its orientation (`true`: counter-clockwise).
-#[pyfunction]
-fn check_polygon(vertices: Vec<[f64; 2]>) -> PyResult<bool> {
-    Ok(polygon_of(&vertices)?.is_counter_clockwise())
-}
-
 /// An outline made into the planner's polygon (`forceclosure::synthesis::Outline`): its
 /// vertices, the outline's number of each, what was removed (in words), and the
 /// orientation (`true`: counter-clockwise).
@@ -458,7 +448,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
-    m.add_function(wrap_pyfunction!(check_polygon, m)?)?;
     m.add_function(wrap_pyfunction!(outline, m)?)?;
     m.add_function(wrap_pyfunction!(plan_edges, m)?)?;
     m.add_function(wrap_pyfunction!(plan_all, m)?)?;

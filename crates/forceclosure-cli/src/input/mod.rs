@@ -30,7 +30,7 @@ pub use forceclosure_report::number::{
     number_message, parse_number, parse_number_prefix, quote_field, NumberError,
 };
 pub use jsonl::JsonlBlocks;
-pub use polygon::{outline_for_planning, read_outline, read_polygon, PolygonFormat};
+pub use polygon::{outline_for_planning, read_outline, PolygonFormat};
 pub use sequential::Records;
 
 use forceclosure::{Contact, FrictionCone, InputError};

@@ -84,11 +84,6 @@ pub fn outline_for_planning(
     Ok(outline.into_polygon())
 }
 
-/// [`read_outline`]'s polygon, in the project's JSON or by extension.
-pub fn read_polygon(text: &str, path: &str) -> Result<Polygon> {
-    Ok(read_outline(text, path, None)?.into_polygon())
-}
-
 fn json_vertices(text: &str, path: &str) -> Result<Vec<[f64; 2]>> {
     let value: Value =
         serde_json::from_str(text).with_context(|| format!("{path}: not valid JSON"))?;

@@ -11,7 +11,6 @@ __all__ = [
     "NativeInvalidPolygon",
     "_rust_batch_ns",
     "analyze",
-    "check_polygon",
     "gait",
     "is_force_closure",
     "min_friction_batch",
@@ -41,7 +40,6 @@ def quality_batch(
     contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
 ) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 def analyze(contacts: NDArray[np.float64], mu: NDArray[np.float64]) -> Tuple[str, str]: ...
-def check_polygon(vertices: List[List[float]]) -> bool: ...
 def outline(
     vertices: List[List[float]],
 ) -> Tuple[List[List[float]], List[int], List[str], bool]: ...
