@@ -6,6 +6,7 @@ use forceclosure::friction::MinFriction;
 pub use forceclosure::friction::{minimal_friction, FrictionQuestion};
 use forceclosure::quality::{Quality, QualityFrame};
 pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
+use forceclosure_report::number::FloatText;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;
 
@@ -168,7 +169,7 @@ impl<W: Write> VerdictWriter<W> {
         if self.format == Format::Jsonl {
             return self.write_json(v);
         }
-        let (fc, mut msg) = match &v.outcome {
+        let (fc, msg) = match &v.outcome {
             Ok(true) => ("true", ""),
             Ok(false) => ("false", ""),
             Err(m) => ("error", m.as_str()),
@@ -185,40 +186,37 @@ impl<W: Write> VerdictWriter<W> {
             }
             return Ok(());
         }
-        let mut extra: Vec<String> = Vec::new();
-        let note_text: String;
+        // At most ten columns, every number on the stack.
+        let mut row = [""; 10];
+        row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
+        let mut n = 3;
+        let (mut lo, mut hi) = (FloatText::default(), FloatText::default());
+        let note: String;
         if self.extras.min_mu {
-            let (lo, hi, note) = v
-                .min_mu
-                .as_ref()
-                .map(|(_, m)| min_mu_columns(m))
-                .unwrap_or_default();
-            if msg.is_empty() {
-                note_text = note;
-                msg = note_text.as_str();
+            if let Some((_, m)) = &v.min_mu {
+                (lo, hi, note) = min_mu_columns(m);
+                if msg.is_empty() {
+                    row[2] = note.as_str();
+                }
             }
             // mu* for a shared coefficient, lambda* for coefficients per contact.
-            if v.min_mu
-                .is_some_and(|(q, _)| q == FrictionQuestion::ScaleOfEachContactsMu)
-            {
-                extra.extend([String::new(), String::new(), lo, hi]);
-            } else {
-                extra.extend([lo, hi, String::new(), String::new()]);
-            }
+            let per_contact = v
+                .min_mu
+                .is_some_and(|(q, _)| q == FrictionQuestion::ScaleOfEachContactsMu);
+            let at = if per_contact { n + 2 } else { n };
+            row[at] = lo.as_str();
+            row[at + 1] = hi.as_str();
+            n += 4;
         }
+        let quality = v
+            .quality
+            .map(|q| [q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(FloatText::new))
+            .unwrap_or_default();
         if self.extras.quality {
-            match &v.quality {
-                Some(q) => extra
-                    .extend([q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(|x| format!("{x:?}"))),
-                None => extra.extend([String::new(), String::new(), String::new()]),
+            for (cell, text) in row[n..n + 3].iter_mut().zip(&quality) {
+                *cell = text.as_str();
             }
-        }
-        // At most ten columns: on the stack.
-        let mut row = [""; 10];
-        let n = 3 + extra.len();
-        row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
-        for (cell, x) in row[3..n].iter_mut().zip(&extra) {
-            *cell = x;
+            n += 3;
         }
         self.csv_row(&row[..n])
     }

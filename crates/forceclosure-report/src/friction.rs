@@ -1,6 +1,7 @@
 //! How a minimal-friction answer is written: its two numbers and its note. Which question
 //! a grasp asks is the library's rule ([`forceclosure::friction::minimal_friction`]).
 
+use crate::number::FloatText;
 use forceclosure::friction::{MinFriction, NoFrictionSuffices};
 
 /// The bracket's two adjacent `f64` values (`None` where the answer has none) and the
@@ -41,7 +42,8 @@ fn never_note(why: &NoFrictionSuffices) -> String {
 }
 
 /// `(lower, upper, note)` columns for a minimal friction coefficient: the two adjacent
-/// `f64` values of the bracket as Rust prints them (shortest round trip), or a note.
+/// `f64` values of the bracket as Rust's `{:?}` prints them (shortest round trip,
+/// [`FloatText`]; empty where there is none), or a note.
 ///
 /// ```
 /// use forceclosure::friction::MinFriction;
@@ -50,8 +52,8 @@ fn never_note(why: &NoFrictionSuffices) -> String {
 /// );
 /// assert_eq!((lower.as_str(), upper.as_str(), note.as_str()), ("", "0.0", "force closure without friction"));
 /// ```
-pub fn min_mu_columns(m: &MinFriction) -> (String, String, String) {
+pub fn min_mu_columns(m: &MinFriction) -> (FloatText, FloatText, String) {
     let (lower, upper, note) = min_mu_parts(m);
-    let column = |x: Option<f64>| x.map(|x| format!("{x:?}")).unwrap_or_default();
+    let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
     (column(lower), column(upper), note)
 }

@@ -1,7 +1,8 @@
 //! Every number a front reads from text, one way: exactly as Rust's correctly rounded
 //! parser reads it, with the same three errors (empty, not a number, out of the range of
 //! `f64`) and the same words, whether it came from a grasp file, a flag, a finger's
-//! `EDGE:S` or a field of the page.
+//! `EDGE:S` or a field of the page. And every number the command writes into a row, one
+//! way: as Rust's `{:?}` writes it ([`FloatText`]).
 
 /// Why a field is not a number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -111,4 +112,86 @@ pub fn describe(text: &[u8], e: NumberError) -> String {
 /// The message for a field of a file that is not a number.
 pub fn number_message(line: u64, field: &str, text: &[u8], e: NumberError) -> String {
     value_message(&format!("line {line}, field {field}"), text, e)
+}
+
+/// An `f64` as Rust's `{:?}` writes it (the shortest text that reads back to the same
+/// value; exponent notation below `1e-4` and from `1e16`), on the stack: the command's
+/// rows write their numbers this way, byte for byte what `format!("{x:?}")` gives, at a
+/// fraction of its cost (ryu's shortest digits, no allocation).
+///
+/// ryu and std choose the same shortest digits but for two differences, both handled
+/// here: ryu writes `[1e-5, 1e-4)` as `0.0000...` where std uses an exponent, and when two
+/// candidates of seventeen digits are equally near (the value is exactly halfway, its
+/// exact decimal has eighteen digits ending in 5) ryu takes the even one and std the upper.
+/// A value of `f64` with eighteen significant decimal digits is `m 2^-f` with `m 5^f <
+/// 10^18`, so `f <= 25`, or an integer of at least `1e17`: such values (`x 2^25` an
+/// integer) go to std itself, as do values from `2^53` on (a test holds the two to the
+/// same bytes on random bit patterns and on those halfway values).
+///
+/// ```
+/// use forceclosure_report::number::FloatText;
+/// for x in [0.1, 1.0, 1.5e-5, 1e16, 1.0 + 2f64.powi(-17), f64::MIN_POSITIVE, -0.0, f64::NAN] {
+///     assert_eq!(FloatText::new(x).as_str(), format!("{x:?}"));
+/// }
+/// assert_eq!(FloatText::default().as_str(), "");
+/// ```
+#[derive(Clone, Copy, Default)]
+pub struct FloatText {
+    bytes: [u8; 32],
+    len: u8,
+}
+
+impl FloatText {
+    /// The text of `x`.
+    pub fn new(x: f64) -> FloatText {
+        let mut text = FloatText::default();
+        let a = x.abs();
+        if (a * 33_554_432.0).fract() == 0.0 || a >= 9_007_199_254_740_992.0 {
+            // Possibly halfway between two shortest candidates (or zero): std decides.
+            use std::io::Write;
+            let mut out = &mut text.bytes[..];
+            // At most 24 bytes (`-2.2250738585072014e-308`): it fits.
+            let _ = write!(out, "{x:?}");
+            let left = out.len();
+            text.len = (32 - left) as u8;
+            return text;
+        }
+        let mut buffer = ryu::Buffer::new();
+        let s = buffer.format(x).as_bytes();
+        if (1e-5..1e-4).contains(&a) {
+            // ryu's `[-]0.0000ddd` as std's `[-]d[.dd]e-5`.
+            let negative = s[0] == b'-';
+            let digits = &s[usize::from(negative) + 6..];
+            if negative {
+                text.push(b"-");
+            }
+            text.push(&digits[..1]);
+            if digits.len() > 1 {
+                text.push(b".");
+                text.push(&digits[1..]);
+            }
+            text.push(b"e-5");
+        } else {
+            text.push(s);
+        }
+        text
+    }
+
+    fn push(&mut self, part: &[u8]) {
+        let at = usize::from(self.len);
+        self.bytes[at..at + part.len()].copy_from_slice(part);
+        self.len += part.len() as u8;
+    }
+
+    /// The text.
+    pub fn as_str(&self) -> &str {
+        // Only ASCII is ever written.
+        std::str::from_utf8(&self.bytes[..usize::from(self.len)]).unwrap_or_default()
+    }
+}
+
+impl std::fmt::Debug for FloatText {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }

@@ -628,7 +628,9 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
         weights,
         top,
     };
-    if scaled.holds(0.0) {
+    // Without friction each contact gives one wrench, and fewer than four vectors never
+    // positively span R^3: the test is needed from four contacts on.
+    if contacts.len() >= 4 && scaled.holds(0.0) {
         return MinFriction::Frictionless;
     }
     // Three contacts: where the rounded signs say the verdict changes, certified by the
