@@ -147,14 +147,23 @@ struct Scaled<'a> {
 
 impl Scaled<'_> {
     fn holds(&self, lambda: f64) -> bool {
+        self.holds_near(lambda).0
+    }
+
+    /// [`Scaled::holds`], and with three contacts near the change of verdict the one small
+    /// determinant's bit and estimated value when the test computed them
+    /// ([`crate::three_fingers::NearAChange`]).
+    fn holds_near(&self, lambda: f64) -> (bool, Option<(usize, f64)>) {
         if let ([a, b, c], [wa, wb, wc], true) = (self.contacts, self.weights, lambda > 0.0) {
             // Three contacts: near the change of verdict one determinant is small, and
             // only it needs the exact stages.
             let cone =
                 |k: &Contact, w: f64| FrictionCone::new(*k, Friction::from_valid(lambda * w));
             let cones = [cone(a, *wa), cone(b, *wb), cone(c, *wc)];
-            return crate::three_fingers::three_fingers_near_a_change(&cones)
-                .unwrap_or_else(|| is_force_closure_cones(&cones));
+            return match crate::three_fingers::three_fingers_near_a_change(&cones) {
+                Some(near) => (near.force_closure, near.small),
+                None => (is_force_closure_cones(&cones), None),
+            };
         }
         let cones: Vec<FrictionCone> = self
             .contacts
@@ -162,7 +171,7 @@ impl Scaled<'_> {
             .zip(self.weights)
             .map(|(&c, &w)| FrictionCone::new(c, Friction::from_valid(lambda * w)))
             .collect();
-        is_force_closure_cones(&cones)
+        (is_force_closure_cones(&cones), None)
     }
 
     /// The real positive roots, below `top`, of the determinants of every three wrenches
@@ -274,8 +283,7 @@ impl Scaled<'_> {
     /// the ends, then on that determinant alone (a few multiplications a step). Nothing
     /// here is certified: [`Scaled::bracket`] certifies what it finds, and a wrong guess
     /// costs only more exact tests.
-    fn locate_three(&self) -> Option<(f64, f64)> {
-        let polys = ThreeFingerSigns::new(self.contacts, self.weights)?;
+    fn locate_three(&self, polys: &ThreeFingerSigns) -> Option<(f64, f64)> {
         let verdict = |mask: u32| SignMask::from_positive_bits(mask).is_force_closure();
         let top = 2f64.powi(60).min(self.top);
         // Most grasps need a scale near 1: the bisection starts from the powers of four
@@ -358,14 +366,36 @@ impl Scaled<'_> {
     /// test that holds certifies the upper end, so no test is spent beforehand on a scale
     /// known to hold; the gallop upwards stops at `hint` (where the grasp probably holds),
     /// and `None` says it does not hold there either.
-    fn bracket_from(&self, start: f64, hint: f64) -> Option<MinFriction> {
+    ///
+    /// The first exact test, at `start`, usually computes the one small determinant in
+    /// double-double (about 106 bits), where the floating-point estimate had the rounded
+    /// cubic's few ulps of error: one Newton step from that value says which two adjacent
+    /// values the answer is ([`ThreeFingerSigns::upper_after`]), and they are tested
+    /// next. Only the exact tests decide; a wrong prediction costs the gallop's tests.
+    fn bracket_from(&self, start: f64, hint: f64, polys: &ThreeFingerSigns) -> Option<MinFriction> {
         if !(start > 0.0 && start <= hint) {
             return None;
         }
-        let (lo, hi) = if self.holds(start) {
-            self.gallop_down(0, start.to_bits())
-        } else {
-            self.gallop_up(start.to_bits(), hint.to_bits(), false)?
+        let s = start.to_bits();
+        let (holds, small) = self.holds_near(start);
+        // What is known: a scale that does not hold (0 does not) and one that does.
+        let (mut lo, mut hi) = if holds { (0, Some(s)) } else { (s, None) };
+        if let Some(p) = small.and_then(|(bit, value)| polys.upper_after(bit, value, start)) {
+            for probe in [p - 1, p] {
+                let inside = probe > lo && hi.is_none_or(|h| probe < h);
+                if inside {
+                    if self.holds(f64::from_bits(probe)) {
+                        hi = Some(probe);
+                    } else {
+                        lo = probe;
+                    }
+                }
+            }
+        }
+        let (lo, hi) = match hi {
+            Some(h) if h - lo == 1 => (lo, h),
+            Some(h) => self.gallop_down(lo, h),
+            None => self.gallop_up(lo, hint.to_bits(), false)?,
         };
         Some(halve(lo, hi, |x| self.holds(x)))
     }
@@ -445,49 +475,72 @@ struct ThreeFingerSigns {
 
 impl ThreeFingerSigns {
     fn new(contacts: &[Contact], weights: &[f64]) -> Option<ThreeFingerSigns> {
-        if contacts.len() != 3 || weights.iter().any(|&w| w <= 0.0) {
+        let ([ka, kb, kc], [wa, wb, wc]) = (contacts, weights) else {
+            return None;
+        };
+        if [wa, wb, wc].iter().any(|&&w| w <= 0.0) {
             return None;
         }
-        let mut base = [[0.0; 3]; 6];
-        let mut slope = [[0.0; 3]; 6];
-        for (c, (contact, &w)) in contacts.iter().zip(weights).enumerate() {
-            for (side, (b, d)) in edge_lines(contact, w).into_iter().enumerate() {
-                (base[2 * c + side], slope[2 * c + side]) = (b, d);
-            }
-        }
-        let mut by_determinant = [[0.0; 4]; 20];
-        for i in 0..6 {
-            for j in i + 1..6 {
-                for k in j + 1..6 {
-                    let bit = SignMask::bit(i, j, k) as usize;
-                    let q = &mut by_determinant[bit];
-                    if i / 2 != j / 2 && j / 2 != k / 2 {
-                        let (a, b, c) = (
-                            (&base[i], &slope[i]),
-                            (&base[j], &slope[j]),
-                            (&base[k], &slope[k]),
-                        );
-                        *q = cubic(a, b, c);
-                    } else {
-                        // The pair's contact, and the third edge.
-                        let (c, e) = if i / 2 == j / 2 {
-                            (i / 2, k)
-                        } else {
-                            (j / 2, i)
-                        };
-                        let o = contacts[c].point();
-                        let q_at = contacts[e / 2].point();
-                        let (rx, ry) = (q_at.x - o.x, q_at.y - o.y);
-                        let moment = |v: &[f64; 3]| rx * v[1] - ry * v[0];
-                        *q = [-moment(&base[e]), -moment(&slope[e]), 0.0, 0.0];
-                    }
-                }
-            }
-        }
+        // Contact `X`'s edges are the rows `N_X + s lambda T_X` (`s = +1, -1`): the normal
+        // and `w perp(n)`, each with its moment about the coordinate origin.
+        let row = |v: [f64; 2], p: Point| [v[0], v[1], p.x * v[1] - p.y * v[0]];
+        let rows = |k: &Contact, w: f64| {
+            let (p, n) = (k.point(), k.normal());
+            (row([n.x, n.y], p), row([-w * n.y, w * n.x], p))
+        };
+        let ((na, ta), (nb, tb), (nc, tc)) = (rows(ka, *wa), rows(kb, *wb), rows(kc, *wc));
+        // The eight determinants of one edge of each contact are multilinear in the rows:
+        // `det(N_A + s T_A, N_B + t T_B, N_C + u T_C)` (lambda in the T's) from the eight
+        // determinants of N's and T's, four cross products and eight dot products.
+        let cross = |b: &[f64; 3], c: &[f64; 3]| {
+            [
+                b[1] * c[2] - b[2] * c[1],
+                b[2] * c[0] - b[0] * c[2],
+                b[0] * c[1] - b[1] * c[0],
+            ]
+        };
+        let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+        let (nn, tn, nt, tt) = (
+            cross(&nb, &nc),
+            cross(&tb, &nc),
+            cross(&nb, &tc),
+            cross(&tb, &tc),
+        );
+        let d0 = dot(&na, &nn);
+        let d1 = [dot(&ta, &nn), dot(&na, &tn), dot(&na, &nt)];
+        let d2 = [dot(&ta, &tn), dot(&ta, &nt), dot(&na, &tt)];
+        let d3 = dot(&ta, &tt);
         let mut coefficients = [[0.0; 20]; 4];
-        for (b, q) in by_determinant.iter().enumerate() {
-            for (k, &c) in q.iter().enumerate() {
-                coefficients[k][b] = c;
+        let [q0, q1, q2, q3] = &mut coefficients;
+        let cubics = q0.iter_mut().zip(q1).zip(q2).zip(q3).take(8);
+        for (bit, (((q0, q1), q2), q3)) in cubics.enumerate() {
+            // `SignMask::bit`: 4 s + 2 t + u, with side 0 the `+` edge.
+            let sign = |k: usize| if bit >> k & 1 == 0 { 1.0 } else { -1.0 };
+            let (s, t, u) = (sign(2), sign(1), sign(0));
+            *q0 = d0;
+            *q1 = s * d1[0] + t * d1[1] + u * d1[2];
+            *q2 = s * t * d2[0] + s * u * d2[1] + t * u * d2[2];
+            *q3 = s * t * u * d3;
+        }
+        // A contact `c`'s pair with an edge of contact `d`: `-moment` of that edge about
+        // `c`'s point, affine in lambda; `SignMask::bit` numbers it `8 + 4 d + 2 [c is the
+        // second contact after d] + side`.
+        let points = [ka.point(), kb.point(), kc.point()];
+        let normals = [ka.normal(), kb.normal(), kc.normal()];
+        let w = [*wa, *wb, *wc];
+        for d in 0..3 {
+            let n = normals[d];
+            for second in 0..2 {
+                let c = (d + 1 + second) % 3;
+                let (rx, ry) = (points[d].x - points[c].x, points[d].y - points[c].y);
+                let moment = |v: [f64; 2]| rx * v[1] - ry * v[0];
+                let base = -moment([n.x, n.y]);
+                for (side, sign) in [1.0, -1.0].into_iter().enumerate() {
+                    let bit = 8 + 4 * d + 2 * second + side;
+                    let slope = -moment([sign * w[d] * -n.y, sign * w[d] * n.x]);
+                    coefficients[0][bit] = base;
+                    coefficients[1][bit] = slope;
+                }
             }
         }
         coefficients
@@ -511,6 +564,24 @@ impl ThreeFingerSigns {
         let value = self.value(bit, lambda);
         let slope = (3.0 * q[3][bit] * lambda + 2.0 * q[2][bit]) * lambda + q[1][bit];
         (value, slope)
+    }
+
+    /// Where determinant `bit` changes sign near `x`, from its `value` at `x` (estimated
+    /// in double-double by the exact test) and its rounded slope: one Newton step, as the
+    /// bits of the smallest `f64` above the root (where the grasp holds, if this is the
+    /// determinant whose sign makes the change). `None` when the step is not a few ulps
+    /// (a flat or ill-conditioned determinant: the gallop's tests find the answer).
+    fn upper_after(&self, bit: usize, value: f64, x: f64) -> Option<u64> {
+        let (_, slope) = self.value_and_slope(bit, x);
+        let ulp = x.next_up() - x;
+        // The root is `x - t` ulps; the floats above it are `x - j` ulps for `j < t`.
+        let t = value / slope / ulp;
+        if t.is_nan() || t.abs() >= 1024.0 {
+            return None;
+        }
+        let j = t.ceil() as i64 - 1;
+        let p = x.to_bits().checked_add_signed(-j)?;
+        (p > 1).then_some(p)
     }
 
     /// The rounded signs at `lambda`: bit `b` set where determinant `b` is positive.
@@ -635,9 +706,11 @@ fn search(contacts: &[Contact], weights: &[f64]) -> MinFriction {
     }
     // Three contacts: where the rounded signs say the verdict changes, certified by the
     // exact tests of the bracket's search (and the search below when they do not hold).
-    if let Some((start, hint)) = scaled.locate_three() {
-        if let Some(answer) = scaled.bracket_from(start, hint) {
-            return answer;
+    if let Some(polys) = ThreeFingerSigns::new(contacts, weights) {
+        if let Some((start, hint)) = scaled.locate_three(&polys) {
+            if let Some(answer) = scaled.bracket_from(start, hint, &polys) {
+                return answer;
+            }
         }
     }
     // A large scale still in the fast filter's range: grasps that do not hold there (most

@@ -128,6 +128,15 @@ impl DoubleDouble {
     }
 }
 
+impl DoubleDouble {
+    /// The value's high part: an estimate, certified by nothing (minimal friction's
+    /// search uses it to place its next exact test).
+    #[inline]
+    pub(crate) fn approximation(self) -> f64 {
+        self.hi
+    }
+}
+
 impl Ring for DoubleDouble {
     #[inline]
     fn leaf(x: f64) -> Self {

@@ -191,19 +191,23 @@ pub fn wrench_orientation(a: ConeEdge<'_>, b: ConeEdge<'_>, c: ConeEdge<'_>) -> 
 /// first, which decides such signs of float contacts where the `f64` filter cannot, then
 /// the stages in their usual order. The double-double stage is sound on any finite
 /// inputs (it declines out of its range), so the order changes the cost, never the sign.
+///
+/// With the sign, the double-double value when that stage decided it: an estimate of the
+/// determinant good to about 106 bits of its terms, certified by nothing, for a caller
+/// that wants to know how far from its zero the inputs are (minimal friction's search).
 pub(crate) fn wrench_orientation_of_a_small_determinant(
     a: ConeEdge<'_>,
     b: ConeEdge<'_>,
     c: ConeEdge<'_>,
-) -> Sign {
+) -> (Sign, Option<f64>) {
     let paired = a.cone == b.cone || b.cone == c.cone || a.cone == c.cone;
     if !paired {
         let double = wrench_det_about_first::<super::double::DoubleDouble>(a, b, c);
         if let Some(sign) = double.certified_sign() {
-            return sign;
+            return (sign, Some(double.approximation()));
         }
     }
-    wrench_orientation(a, b, c)
+    (wrench_orientation(a, b, c), None)
 }
 
 /// `sign det[w_p; w_q; w_r]` for two edges `p`, `q` of one cone, by the factorisation above.

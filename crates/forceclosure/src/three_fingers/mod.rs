@@ -46,10 +46,17 @@ pub(crate) fn three_fingers_filtered(cones: &[FrictionCone; 3]) -> Option<bool> 
 /// first), then the sign-split test, whose verdict is exact once every sign is. `None`
 /// when the kernel cannot run (inputs out of its range, a frictionless contact) or a
 /// determinant is zero.
-pub(crate) fn three_fingers_near_a_change(cones: &[FrictionCone; 3]) -> Option<bool> {
+///
+/// When exactly one sign was uncertain and the double-double stage decided it, that
+/// determinant's bit in [`SignMask`] order and its estimated value come with the verdict
+/// ([`NearAChange::small`]): how far the grasp is from the change, for the search's next
+/// step.
+pub(crate) fn three_fingers_near_a_change(cones: &[FrictionCone; 3]) -> Option<NearAChange> {
     let (mask, certain) = three_finger_det_signs_each(cones)?;
     let mut positive = mask.positive_bits();
     let mut uncertain = !certain & ((1 << 20) - 1);
+    let alone = uncertain.count_ones() == 1;
+    let mut small = None;
     while uncertain != 0 {
         let bit = uncertain.trailing_zeros();
         uncertain &= uncertain - 1;
@@ -58,13 +65,30 @@ pub(crate) fn three_fingers_near_a_change(cones: &[FrictionCone; 3]) -> Option<b
             side: Side::BOTH[e % 2],
         };
         let [i, j, k] = SignMask::TRIPLES[bit as usize];
-        match wrench_orientation_of_a_small_determinant(edge(i), edge(j), edge(k)) {
+        let (sign, value) = wrench_orientation_of_a_small_determinant(edge(i), edge(j), edge(k));
+        match sign {
             Sign::Positive => positive |= 1 << bit,
             Sign::Negative => positive &= !(1 << bit),
             Sign::Zero => return None,
         }
+        if alone {
+            small = value.map(|v| (bit as usize, v));
+        }
     }
-    Some(SignMask::from_positive_bits(positive).is_force_closure())
+    Some(NearAChange {
+        force_closure: SignMask::from_positive_bits(positive).is_force_closure(),
+        small,
+    })
+}
+
+/// [`three_fingers_near_a_change`]'s answer.
+pub(crate) struct NearAChange {
+    /// The verdict, exact.
+    pub(crate) force_closure: bool,
+    /// The one determinant the kernel could not certify, by its bit, and its
+    /// double-double estimate (not certified; `None` when another stage decided it or
+    /// more than one was uncertain).
+    pub(crate) small: Option<(usize, f64)>,
 }
 
 /// [`three_fingers_filtered`] of two grasps at once, for the batch API: the same verdicts,
