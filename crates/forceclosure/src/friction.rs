@@ -287,39 +287,40 @@ impl Scaled<'_> {
         let verdict = |mask: u32| SignMask::from_positive_bits(mask).is_force_closure();
         let top = 2f64.powi(60).min(self.top);
         // Most grasps need a scale near 1: the bisection starts from the powers of four
-        // around it rather than from the whole range.
-        let holds_at = |x: f64| verdict(polys.mask(x));
-        let (mut lo_at, mut hi_at) = (0.0, top);
+        // around it rather than from the whole range. Each end keeps its signs once
+        // computed (`None`: not yet).
         let one = 1.0f64.min(top);
-        if holds_at(one) {
-            hi_at = one;
+        let at_one = polys.mask(one);
+        let (mut lo_at, mut hi_at) = ((0.0, None), (top, None));
+        if verdict(at_one) {
+            hi_at = (one, Some(at_one));
             for _ in 0..8 {
-                let p = hi_at * 0.25;
-                if !holds_at(p) {
-                    lo_at = p;
+                let p = hi_at.0 * 0.25;
+                let m = polys.mask(p);
+                if !verdict(m) {
+                    lo_at = (p, Some(m));
                     break;
                 }
-                hi_at = p;
+                hi_at = (p, Some(m));
             }
         } else {
-            lo_at = one;
+            lo_at = (one, Some(at_one));
             for _ in 0..8 {
-                let p = (lo_at * 4.0).min(top);
+                let p = (lo_at.0 * 4.0).min(top);
                 if p >= top {
                     break;
                 }
-                if holds_at(p) {
-                    hi_at = p;
+                let m = polys.mask(p);
+                if verdict(m) {
+                    hi_at = (p, Some(m));
                     break;
                 }
-                lo_at = p;
+                lo_at = (p, Some(m));
             }
         }
-        let (mut lo, mut hi) = (f64::to_bits(lo_at), f64::to_bits(hi_at));
-        let (mut at_lo, mut at_hi) = (
-            polys.mask(f64::from_bits(lo)),
-            polys.mask(f64::from_bits(hi)),
-        );
+        let signs = |(x, m): (f64, Option<u32>)| m.unwrap_or_else(|| polys.mask(x));
+        let (mut lo, mut hi) = (f64::to_bits(lo_at.0), f64::to_bits(hi_at.0));
+        let (mut at_lo, mut at_hi) = (signs(lo_at), signs(hi_at));
         if !verdict(at_hi) || verdict(at_lo) {
             return None;
         }
@@ -473,7 +474,27 @@ struct ThreeFingerSigns {
     coefficients: [[f64; 20]; 4],
 }
 
+/// The edges' sides `(s, t, u)` (`+1` for the `+` edge) of contacts A, B, C in the
+/// determinant of [`SignMask`] bit `4 s' + 2 t' + u'` (`s' = 0` for the `+` edge).
+const SIDES: [[f64; 3]; 8] = {
+    const fn side(b: usize) -> f64 {
+        if b == 0 {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+    let mut sides = [[0.0; 3]; 8];
+    let mut bit = 0;
+    while bit < 8 {
+        sides[bit] = [side(bit >> 2 & 1), side(bit >> 1 & 1), side(bit & 1)];
+        bit += 1;
+    }
+    sides
+};
+
 impl ThreeFingerSigns {
+    #[inline]
     fn new(contacts: &[Contact], weights: &[f64]) -> Option<ThreeFingerSigns> {
         let ([ka, kb, kc], [wa, wb, wc]) = (contacts, weights) else {
             return None;
@@ -511,16 +532,11 @@ impl ThreeFingerSigns {
         let d2 = [dot(&ta, &tn), dot(&ta, &nt), dot(&na, &tt)];
         let d3 = dot(&ta, &tt);
         let mut coefficients = [[0.0; 20]; 4];
-        let [q0, q1, q2, q3] = &mut coefficients;
-        let cubics = q0.iter_mut().zip(q1).zip(q2).zip(q3).take(8);
-        for (bit, (((q0, q1), q2), q3)) in cubics.enumerate() {
-            // `SignMask::bit`: 4 s + 2 t + u, with side 0 the `+` edge.
-            let sign = |k: usize| if bit >> k & 1 == 0 { 1.0 } else { -1.0 };
-            let (s, t, u) = (sign(2), sign(1), sign(0));
-            *q0 = d0;
-            *q1 = s * d1[0] + t * d1[1] + u * d1[2];
-            *q2 = s * t * d2[0] + s * u * d2[1] + t * u * d2[2];
-            *q3 = s * t * u * d3;
+        for (bit, &[s, t, u]) in SIDES.iter().enumerate() {
+            coefficients[0][bit] = d0;
+            coefficients[1][bit] = s * d1[0] + t * d1[1] + u * d1[2];
+            coefficients[2][bit] = s * t * d2[0] + s * u * d2[1] + t * u * d2[2];
+            coefficients[3][bit] = s * t * u * d3;
         }
         // A contact `c`'s pair with an edge of contact `d`: `-moment` of that edge about
         // `c`'s point, affine in lambda; `SignMask::bit` numbers it `8 + 4 d + 2 [c is the
