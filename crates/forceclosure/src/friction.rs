@@ -21,7 +21,10 @@
 //! the verdict is a function of the twenty determinants' signs alone (the sign-split
 //! test), so the place is found in floating point without solving a cubic: a bisection
 //! on the verdict of the rounded signs until one determinant alone changes sign, then on
-//! that one; the exact tests then certify the bracket as before.
+//! that one; the exact tests then certify the bracket as before. The first of them
+//! evaluates that determinant in double-double, and one Newton step from its value says
+//! which two adjacent values to test next (the rounded coefficients put the estimate an
+//! ulp or more off in about six grasps of ten).
 //!
 //! **Friction per contact.** [`min_friction_scale`] answers the question for contacts with
 //! their own coefficients `mu_i`: the smallest scale `lambda*` with force closure at the
