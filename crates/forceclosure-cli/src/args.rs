@@ -43,8 +43,10 @@ pub enum Command {
 #[derive(Args)]
 pub struct GaitArgs {
     /// The polygon: JSON {"vertices": [[x, y], ...]}, a GeoJSON Polygon (or a Feature
-    /// holding one) or WKT POLYGON, by extension (.json, .geojson, .wkt) or
-    /// --polygon-format; either orientation, simple. A closing vertex, repeated vertices
+    /// holding one), WKT POLYGON or an SVG drawing of one straight-sided shape (polygon,
+    /// closed polyline, path of M/L/H/V/Z, rect; transforms applied, in user units), by
+    /// extension (.json, .geojson, .wkt, .svg) or --polygon-format; either orientation,
+    /// simple. A closing vertex, repeated vertices
     /// and straight runs are removed, and said so on stderr.
     pub polygon: String,
     /// The polygon file's format, instead of its extension.
@@ -87,8 +89,10 @@ pub struct GaitArgs {
 #[derive(Args)]
 pub struct PlanArgs {
     /// The polygon: JSON {"vertices": [[x, y], ...]}, a GeoJSON Polygon (or a Feature
-    /// holding one) or WKT POLYGON, by extension (.json, .geojson, .wkt) or
-    /// --polygon-format; either orientation, simple. A closing vertex, repeated vertices
+    /// holding one), WKT POLYGON or an SVG drawing of one straight-sided shape (polygon,
+    /// closed polyline, path of M/L/H/V/Z, rect; transforms applied, in user units), by
+    /// extension (.json, .geojson, .wkt, .svg) or --polygon-format; either orientation,
+    /// simple. A closing vertex, repeated vertices
     /// and straight runs are removed, and said so on stderr.
     pub polygon: String,
     /// The polygon file's format, instead of its extension.

@@ -151,3 +151,127 @@ fn files_that_are_no_polygon_are_refused_with_where_and_why() {
         assert!(err.contains(name), "{name} is not named: {err}");
     }
 }
+
+/// The L shape as a drawing tool writes it: an XML declaration, a namespace, a viewBox, a
+/// group with a transform and a path of relative commands (Inkscape's style).
+const L_SVG: &str = r#"<?xml version="1.0" encoding="UTF-8" standalone="no"?>
+<!-- Created with a drawing tool -->
+<svg xmlns="http://www.w3.org/2000/svg" xmlns:svg="http://www.w3.org/2000/svg"
+     width="40mm" height="40mm" viewBox="-1 -1 6 6" version="1.1">
+  <defs id="defs1" />
+  <g id="layer1" transform="translate(10 20) scale(2)">
+    <path style="fill:none;stroke:#000000;stroke-width:0.1"
+          d="m -5,-10 h 2 v 0.5 h -1.5 v 1.5 h -0.5 z" id="path1" />
+  </g>
+</svg>
+"#;
+
+#[test]
+fn svg_drawings_give_the_plan_of_the_json_polygon() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, expected, _) = plan(L_SHAPE, &[]);
+    let svg = |body: &str| format!(r#"<svg xmlns="http://www.w3.org/2000/svg">{body}</svg>"#);
+    let polygon = svg(r#"<polygon points="0,0 4,0 4,1 1,1 1,4 0,4"/>"#);
+    let closed_polyline = svg(r#"<polyline points="0 0 4 0 4 1 1 1 1 4 0 4 0 0"/>"#);
+    let absolute = svg(r#"<path d="M0 0L4 0L4 1L1 1L1 4L0 4Z"/>"#);
+    // A straight run in the path (the bottom edge drawn in two strokes): merged.
+    let with_run = svg(r#"<path d="M0 0H2H4V1H1V4H0Z"/>"#);
+    for (name, text, flag) in [
+        ("l.svg", L_SVG, None),
+        ("l-polygon.svg", polygon.as_str(), None),
+        ("l-polyline.svg", closed_polyline.as_str(), None),
+        ("l-absolute.svg", absolute.as_str(), None),
+        ("l-run.svg", with_run.as_str(), None),
+        ("l.xml", L_SVG, Some("svg")),
+    ] {
+        let path = write(&dir, name, text);
+        let flags: Vec<&str> = flag
+            .map(|f| vec!["--polygon-format", f])
+            .unwrap_or_default();
+        let (code, got, err) = plan(&path, &flags);
+        assert_eq!(code, Some(0), "{name}: {err}");
+        assert_eq!(got, expected, "{name}");
+    }
+    let (_, _, err) = plan(&write(&dir, "l-run2.svg", &with_run), &[]);
+    assert!(
+        err.contains("vertex 1 lies on the straight edge between its neighbours: merged"),
+        "{err}"
+    );
+    let (_, _, err) = plan(&write(&dir, "l-polyline2.svg", &closed_polyline), &[]);
+    assert!(err.contains("vertex 6 closes the ring"), "{err}");
+    // A square as a rect, and as the polygon of its corners.
+    let rect = svg(r#"<rect x="1" y="2" width="3" height="3"/>"#);
+    let square = r#"{"vertices": [[1, 2], [4, 2], [4, 5], [1, 5]]}"#;
+    let (code, from_rect, err) = plan(&write(&dir, "square.svg", &rect), &[]);
+    assert_eq!(code, Some(0), "{err}");
+    let (_, from_json, _) = plan(&write(&dir, "square.json", square), &[]);
+    assert_eq!(from_rect, from_json);
+}
+
+#[test]
+fn svg_files_that_are_no_polygon_are_refused_with_where_and_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = |body: &str| format!("<svg xmlns=\"http://www.w3.org/2000/svg\">\n{body}\n</svg>");
+    let cases = [
+        ("empty.svg", String::new(), "the file is empty"),
+        (
+            "curve.svg",
+            svg(r#"<path d="M0 0 L4 0 C4 2 2 4 0 4 Z"/>"#),
+            "line 2: <path>: path segment 3 is a cubic curve (C, S)",
+        ),
+        (
+            "arc.svg",
+            svg(r#"<path d="M0 0 h4 a2 2 0 0 1 -4 0 z"/>"#),
+            "path segment 3 is an elliptical arc (A)",
+        ),
+        (
+            "open-polyline.svg",
+            svg(r#"<polyline points="0,0 4,0 4,4 0,4"/>"#),
+            "an open polyline (its last point [0.0, 4.0] is not its first [0.0, 0.0])",
+        ),
+        (
+            "open-path.svg",
+            svg(r#"<path d="M0 0 L4 0 L4 4 L0 4"/>"#),
+            "an open path",
+        ),
+        (
+            "bowtie.svg",
+            svg(r#"<polygon points="0,0 1,1 1,0 0,1"/>"#),
+            "edges 0 and 2 intersect: the polygon is not simple",
+        ),
+        (
+            "two.svg",
+            svg("<polygon points=\"0,0 1,0 0,1\"/>\n<rect width=\"1\" height=\"1\"/>"),
+            "2 shapes (<polygon> at line 2, <rect> at line 3)",
+        ),
+        (
+            "hole.svg",
+            svg(r#"<path d="M0 0 H4 V4 H0 Z M1 1 H2 V2 Z"/>"#),
+            "more than one subpath",
+        ),
+        ("none.svg", svg("<circle r=\"1\"/>"), "no outline"),
+        (
+            "odd.svg",
+            svg(r#"<polygon points="0,0 4,0 4"/>"#),
+            "an odd count of numbers (5)",
+        ),
+        (
+            "defs.svg",
+            svg(r#"<defs><polygon points="0,0 1,0 0,1"/></defs>"#),
+            "inside <defs>",
+        ),
+        ("garbage.svg", "<svg><polygon".to_string(), "not valid SVG"),
+        (
+            "html.svg",
+            "<html><body/></html>".to_string(),
+            "the root element is <html>",
+        ),
+    ];
+    for (name, text, why) in &cases {
+        let path = write(&dir, name, text);
+        let (code, _, err) = plan(&path, &[]);
+        assert_eq!(code, Some(1), "{name}: {err}");
+        assert!(err.contains(why), "{name}: {err}");
+        assert!(err.contains(name), "{name} is not named: {err}");
+    }
+}

@@ -21,6 +21,7 @@ mod flags;
 mod jsonl;
 mod polygon;
 mod sequential;
+mod svg;
 
 pub use self::csv::CsvBlocks;
 pub(crate) use self::csv::CONTACT_FIELDS;

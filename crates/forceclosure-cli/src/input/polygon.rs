@@ -1,7 +1,8 @@
 //! The polygon file of `plan` and `gait`: the project's JSON `{"vertices": [[x, y], ...]}`,
 //! a GeoJSON Polygon (a geometry, or a Feature holding one, as shapely's `to_geojson` and
-//! GIS tools write it) or WKT `POLYGON ((x y, ...))`; by extension (`.geojson`, `.wkt`;
-//! a `.json` file holding a `"type"` is GeoJSON) or by `--polygon-format`. The outer ring
+//! GIS tools write it), WKT `POLYGON ((x y, ...))` or an SVG drawing of one shape
+//! ([`super::svg`]); by extension (`.geojson`, `.wkt`, `.svg`; a `.json` file holding a
+//! `"type"` is GeoJSON) or by `--polygon-format`. The outer ring
 //! becomes the planner's polygon through [`Outline`], which removes a closing vertex,
 //! repeated vertices and straight runs and says so.
 
@@ -18,6 +19,8 @@ pub enum PolygonFormat {
     Geojson,
     /// Well-known text: `POLYGON ((x y, ...))`.
     Wkt,
+    /// An SVG drawing of one polygon, closed polyline, straight-segment path or rect.
+    Svg,
 }
 
 /// The format of a file: the flag, else its extension, else (for JSON) what it holds.
@@ -33,6 +36,8 @@ fn format_of(text: &str, path: &str, flag: Option<PolygonFormat>) -> PolygonForm
     };
     if lower.ends_with(".wkt") {
         PolygonFormat::Wkt
+    } else if lower.ends_with(".svg") {
+        PolygonFormat::Svg
     } else if lower.ends_with(".geojson") || geojson_inside() {
         PolygonFormat::Geojson
     } else {
@@ -50,6 +55,7 @@ pub fn read_outline(text: &str, path: &str, flag: Option<PolygonFormat>) -> Resu
         PolygonFormat::Json => json_vertices(text, path)?,
         PolygonFormat::Geojson => geojson_ring(text, path)?,
         PolygonFormat::Wkt => wkt_ring(text, path)?,
+        PolygonFormat::Svg => super::svg::svg_ring(text, path)?,
     };
     Outline::new(&vertices).map_err(|e| anyhow!("{path}: {e}"))
 }
