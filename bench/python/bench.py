@@ -23,7 +23,7 @@ import statistics
 import subprocess
 import sys
 import time
-from typing import Callable, List
+from typing import Callable, List, Optional
 
 import numpy as np
 
@@ -56,10 +56,27 @@ def main() -> None:
 
     mu2 = np.ascontiguousarray(np.asarray(mu, dtype=np.float64).reshape(-1, 1))
     rounds = {1: ([], [], []), None: ([], [], [])}
-    for _ in range(7):
+    warm = min(a.grasps, 20_000)
+
+    def package(threads: Optional[int]) -> float:
+        fc.is_force_closure(c[:warm], mu[:warm], threads=threads)
+        return median_ns(1, a.grasps, lambda: fc.is_force_closure(c, mu, threads=threads))
+
+    def rust(threads: Optional[int]) -> float:
+        _native._rust_batch_ns(c[:warm], mu2[:warm], threads)
+        return float(_native._rust_batch_ns(c, mu2, threads))
+
+    for k in range(7):
         for threads, (ours, rusts, ratios) in rounds.items():
-            o = median_ns(1, a.grasps, lambda: fc.is_force_closure(c, mu, threads=threads))
-            r = _native._rust_batch_ns(c, mu2, threads)
+            # Each timing after a short call of its own kind, and the two in turn first
+            # (a timing right after a one-thread round finds the other core cold: the
+            # round's first timing would pay for it every time).
+            if k % 2 == 0:
+                o = package(threads)
+                r = rust(threads)
+            else:
+                r = rust(threads)
+                o = package(threads)
             ours.append(o)
             rusts.append(r)
             ratios.append(o / r)
