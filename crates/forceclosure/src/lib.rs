@@ -90,6 +90,7 @@ pub mod predicates;
 pub mod quality;
 #[cfg(feature = "sampling")]
 pub mod sampling;
+pub mod spatial;
 pub mod synthesis;
 #[cfg(test)]
 mod test_support;

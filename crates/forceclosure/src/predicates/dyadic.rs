@@ -65,6 +65,11 @@ impl Dyadic {
         })
     }
 
+    /// `mantissa * 2^exponent`.
+    pub(crate) fn from_parts(mantissa: IBig, exponent: i64) -> Dyadic {
+        Dyadic { mantissa, exponent }
+    }
+
     /// The integer mantissa `m` of `m * 2^e`.
     pub fn mantissa(&self) -> &IBig {
         &self.mantissa

@@ -1,0 +1,180 @@
+//! The exact decision of positive spanning in `R^6`, with its certificate: integer
+//! arithmetic only, fraction-free (every division exact), so that the certificate it
+//! returns is exact and checkable with additions and multiplications.
+//!
+//! The wrenches `w_j` are the columns of `W` (6 x m), scaled by one power of two to
+//! integers. Statement 2 of the spatial notes: force closure iff `W` has rank 6 and some
+//! `lambda` with every entry positive has `W lambda = 0`; scaling, `lambda >= 1`. With
+//! `lambda = 1 + mu`, that is the feasibility of `W mu = -W 1`, `mu >= 0`: phase 1 of the
+//! simplex method (artificial variables, Bland's rule, so it terminates). Feasible: the
+//! weights `1 + mu`. Infeasible: the phase's optimal duals `y` give a twist `c` with
+//! `c . w_j >= 0` for every `j` and `sum_j c . w_j > 0` (Farkas), so `c != 0`. Rank below
+//! 6: a twist orthogonal to every wrench, from the elimination that finds the rank.
+//!
+//! The tableau is kept fraction-free (Edmonds' integer pivoting): every entry is an
+//! integer, the true values being the entries over the last pivot `d > 0`; a pivot on
+//! `(r, s)` replaces `T_ij` by `(T_ij T_rs - T_is T_rj) / d`, an exact division (the
+//! entries are minors of the initial tableau).
+
+use dashu_int::IBig;
+
+/// What the exact decision found, in the scaled integers.
+pub(super) enum Decision {
+    /// Positive integer weights, one per wrench, with `sum weights_j w_j = 0`; the
+    /// wrenches span `R^6`.
+    Weights(Vec<IBig>),
+    /// A twist `c != 0` with `c . w_j >= 0` for every wrench.
+    Twist([IBig; 6]),
+}
+
+/// Whether the columns positively span `R^6`, with the certificate.
+pub(super) fn decide(columns: &[[IBig; 6]]) -> Decision {
+    match phase_one(columns) {
+        PhaseOne::Infeasible(twist) => Decision::Twist(twist),
+        PhaseOne::Feasible(weights) => match left_null_vector(columns) {
+            Some(twist) => Decision::Twist(twist),
+            None => Decision::Weights(weights),
+        },
+    }
+}
+
+enum PhaseOne {
+    Feasible(Vec<IBig>),
+    Infeasible([IBig; 6]),
+}
+
+fn is_negative(x: &IBig) -> bool {
+    *x < IBig::ZERO
+}
+
+fn is_positive(x: &IBig) -> bool {
+    *x > IBig::ZERO
+}
+
+/// Phase 1 for `W mu = -W 1`, `mu >= 0` (module docs).
+fn phase_one(columns: &[[IBig; 6]]) -> PhaseOne {
+    let m = columns.len();
+    // Rows flipped so that the right-hand side is non-negative.
+    let b: Vec<IBig> = (0..6)
+        .map(|i| -columns.iter().map(|w| &w[i]).sum::<IBig>())
+        .collect();
+    let flip: Vec<bool> = b.iter().map(is_negative).collect();
+    let width = m + 6 + 1;
+    let rhs = m + 6;
+    let mut t: Vec<Vec<IBig>> = (0..7).map(|_| vec![IBig::ZERO; width]).collect();
+    for i in 0..6 {
+        let sign = |x: &IBig| if flip[i] { -x } else { x.clone() };
+        for (j, w) in columns.iter().enumerate() {
+            t[i][j] = sign(&w[i]);
+        }
+        t[i][m + i] = IBig::ONE;
+        t[i][rhs] = sign(&b[i]);
+    }
+    // The phase's costs: 1 on each artificial; the reduced costs of the starting basis.
+    for j in (0..m).chain([rhs]) {
+        t[6][j] = -(0..6).map(|i| &t[i][j]).sum::<IBig>();
+    }
+    let mut basis: Vec<usize> = (m..m + 6).collect();
+    let mut d = IBig::ONE;
+    // Bland: the first column of negative reduced cost enters.
+    while let Some(s) = (0..m + 6).find(|&j| is_negative(&t[6][j])) {
+        // The ratio test, ties to the smallest basic variable (Bland).
+        let mut leave: Option<usize> = None;
+        for i in 0..6 {
+            if !is_positive(&t[i][s]) {
+                continue;
+            }
+            leave = match leave {
+                None => Some(i),
+                Some(k) => {
+                    let (ours, theirs) = (&t[i][rhs] * &t[k][s], &t[k][rhs] * &t[i][s]);
+                    if ours < theirs || (ours == theirs && basis[i] < basis[k]) {
+                        Some(i)
+                    } else {
+                        Some(k)
+                    }
+                }
+            };
+        }
+        // Phase 1 is bounded below by 0, so some row limits the entering column.
+        let Some(r) = leave else { break };
+        let pivot_row = t[r].clone();
+        let pivot = pivot_row[s].clone();
+        for (i, row) in t.iter_mut().enumerate() {
+            if i != r {
+                pivot_on(row, &pivot_row, s, &d);
+            }
+        }
+        d = pivot;
+        basis[r] = s;
+    }
+    if is_negative(&t[6][rhs]) {
+        // The optimum `-T[6][rhs] / d` is positive: the duals `y_i = 1 - r_(a_i)`, and the
+        // twist `c_i = -s_i y_i` (`s_i` the row's flip), scaled by `d`.
+        let twist = std::array::from_fn(|i| {
+            let y = &d - &t[6][m + i];
+            if flip[i] {
+                y
+            } else {
+                -y
+            }
+        });
+        return PhaseOne::Infeasible(twist);
+    }
+    // Feasible: `lambda = 1 + mu` times `d`.
+    let mut weights = vec![d.clone(); m];
+    for (i, &v) in basis.iter().enumerate() {
+        if v < m {
+            weights[v] = &d + &t[i][rhs];
+        }
+    }
+    PhaseOne::Feasible(weights)
+}
+
+/// A twist orthogonal to every column when they do not span `R^6` (`None` when they do),
+/// by fraction-free elimination (Bareiss) of the rows of `[W | I]`: a row whose `W` part
+/// vanishes holds, in its `I` part, a nonzero combination of `W`'s rows that is zero.
+fn left_null_vector(columns: &[[IBig; 6]]) -> Option<[IBig; 6]> {
+    let m = columns.len();
+    let mut rows: Vec<Vec<IBig>> = (0..6)
+        .map(|i| {
+            let mut row: Vec<IBig> = columns.iter().map(|w| w[i].clone()).collect();
+            row.extend((0..6).map(|k| if k == i { IBig::ONE } else { IBig::ZERO }));
+            row
+        })
+        .collect();
+    let mut rank = 0;
+    let mut previous = IBig::ONE;
+    for col in 0..m {
+        if rank == 6 {
+            break;
+        }
+        let Some(p) = (rank..6).find(|&i| rows[i][col] != IBig::ZERO) else {
+            continue;
+        };
+        rows.swap(rank, p);
+        let pivot_row = rows[rank].clone();
+        for row in &mut rows[rank + 1..] {
+            pivot_on(row, &pivot_row, col, &previous);
+        }
+        previous = pivot_row[col].clone();
+        rank += 1;
+    }
+    (rank < 6).then(|| std::array::from_fn(|k| rows[rank][m + k].clone()))
+}
+
+/// One row's fraction-free update for a pivot on column `s` of `pivot_row`:
+/// `x_j <- (x_j p - x_s q_j) / d` with `p = q_s`, every division exact.
+fn pivot_on(row: &mut [IBig], pivot_row: &[IBig], s: usize, d: &IBig) {
+    let pivot = &pivot_row[s];
+    let factor = row[s].clone();
+    if factor == IBig::ZERO {
+        for x in row.iter_mut() {
+            *x = &*x * pivot / d;
+        }
+        return;
+    }
+    for (x, q) in row.iter_mut().zip(pivot_row) {
+        *x = (&*x * pivot - &factor * q) / d;
+    }
+}

@@ -1,0 +1,211 @@
+//! Spatial grasps: contacts in `R^3` with friction pyramids (or primitive forces given
+//! outright) and soft-finger torsion, force closure in wrench space `R^6`, decided
+//! exactly on the `f64` values, with a certificate either way.
+//!
+//! A contact at `p` with primitive forces `e` (the rays `n + mu t_j` of its pyramid, each
+//! computed exactly: `mu t_j` is a product of two `f64` values) gives the primitive
+//! wrenches `(e, p x e)`; a soft finger of torsion `g` adds `(0, +g n)` and `(0, -g n)`.
+//! The grasp is **force closure** when those wrenches positively span `R^6`, strictly, as
+//! in the plane (a grasp whose only equilibria use forces on the pyramids' edges or
+//! facets is not). The design notes (`spatial-notes.md`) give the three equivalent
+//! statements; the certificates are the second and the third:
+//!
+//! * force closure: the wrenches span `R^6` and strictly positive weights `lambda` have
+//!   `sum lambda_j w_j = 0` exactly ([`SpatialCertificate::Weights`]);
+//! * not force closure: a twist `c != 0` with `c . w >= 0` for every primitive wrench,
+//!   exactly ([`SpatialCertificate::Twist`]); the external wrench `-c` (read as a wrench)
+//!   is one the grasp cannot resist.
+//!
+//! This first version decides every grasp in exact integer arithmetic (the phase 1 of a
+//! fraction-free simplex, in `spatial/exact.rs`): about 2.6 ms for four contacts of eight
+//! rays, no faster than qhull. The floating-point stage in front of it (a float simplex
+//! whose final basis the exact arithmetic only verifies, its signs those of 6x6
+//! determinants of wrenches through the planar predicates' filters) is the next step. The `forceclosure-reference` crate holds an independent brute force
+//! and exact checkers of both certificates, which the tests hold this module to.
+//!
+//! ```
+//! use forceclosure::spatial::{is_force_closure, SpatialContact};
+//! // Two soft fingers squeezing along z: force closure with friction and torsion...
+//! let finger = |z: f64, nz: f64, g: f64| {
+//!     SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.5, 4)?.with_torsion(g)
+//! };
+//! let soft = [finger(0.0, 1.0, 0.1)?, finger(1.0, -1.0, 0.1)?];
+//! assert!(is_force_closure(&soft));
+//! // ...never with two hard ones (the rotation about the line through them).
+//! let hard = [finger(0.0, 1.0, 0.0)?, finger(1.0, -1.0, 0.0)?];
+//! assert!(!is_force_closure(&hard));
+//! # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+//! ```
+
+mod contact;
+mod exact;
+
+pub use contact::{
+    pyramid_tangents, ContactForces, SpatialContact, SpatialField, SpatialInputError,
+};
+
+use crate::predicates::Dyadic;
+use dashu_int::IBig;
+
+/// Where a primitive wrench comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum WrenchSource {
+    /// The ray `n + mu t_j` of the contact's pyramid (`j` 0-based).
+    Ray(usize),
+    /// The contact's `j`-th given force.
+    Force(usize),
+    /// The torque `(0, +g n)`.
+    TorsionPositive,
+    /// The torque `(0, -g n)`.
+    TorsionNegative,
+}
+
+/// A primitive wrench, exact: `(f, p x f)` or a pure torque.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PrimitiveWrench {
+    /// The contact (0-based).
+    pub contact: usize,
+    /// Which of the contact's wrenches.
+    pub source: WrenchSource,
+    /// The force and the moment about the coordinate origin, `(fx, fy, fz, tx, ty, tz)`.
+    pub wrench: [Dyadic; 6],
+}
+
+/// The certificate of a verdict, exact.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum SpatialCertificate {
+    /// Force closure: one strictly positive weight per primitive wrench (in the order of
+    /// [`SpatialExplanation::wrenches`]) with `sum weights_j w_j = 0`, the wrenches
+    /// spanning `R^6`.
+    Weights(Vec<Dyadic>),
+    /// Not force closure: a twist `c != 0` with `c . w >= 0` for every primitive wrench.
+    Twist([Dyadic; 6]),
+}
+
+/// The verdict, the wrenches it was decided on, and its certificate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpatialExplanation {
+    /// Whether the grasp is force closure.
+    pub force_closure: bool,
+    /// Every primitive wrench, contact by contact.
+    pub wrenches: Vec<PrimitiveWrench>,
+    /// Why.
+    pub certificate: SpatialCertificate,
+}
+
+/// The exact primitive wrenches of the contacts, contact by contact: the rays (or given
+/// forces) in order, then the two torsion torques of a soft finger (`g > 0`).
+pub fn primitive_wrenches(contacts: &[SpatialContact]) -> Vec<PrimitiveWrench> {
+    let exact = |x: f64| Dyadic::from_f64(x).unwrap_or(Dyadic::ZERO);
+    let mut out = Vec::new();
+    for (k, c) in contacts.iter().enumerate() {
+        let p = c.point().map(exact);
+        let n = c.normal().map(exact);
+        let force = |e: [Dyadic; 3], source| {
+            let moment = [
+                &(&p[1] * &e[2]) - &(&p[2] * &e[1]),
+                &(&p[2] * &e[0]) - &(&p[0] * &e[2]),
+                &(&p[0] * &e[1]) - &(&p[1] * &e[0]),
+            ];
+            let [fx, fy, fz] = e;
+            let [tx, ty, tz] = moment;
+            PrimitiveWrench {
+                contact: k,
+                source,
+                wrench: [fx, fy, fz, tx, ty, tz],
+            }
+        };
+        match c.forces() {
+            ContactForces::Pyramid { mu, tangents } => {
+                let mu = exact(*mu);
+                for (j, t) in tangents.iter().enumerate() {
+                    let e = std::array::from_fn(|i| &n[i] + &(&mu * &exact(t[i])));
+                    out.push(force(e, WrenchSource::Ray(j)));
+                }
+            }
+            ContactForces::Given(forces) => {
+                for (j, f) in forces.iter().enumerate() {
+                    out.push(force(f.map(exact), WrenchSource::Force(j)));
+                }
+            }
+        }
+        if c.torsion() > 0.0 {
+            let g = exact(c.torsion());
+            for (sign, source) in [
+                (Dyadic::from_f64(1.0), WrenchSource::TorsionPositive),
+                (Dyadic::from_f64(-1.0), WrenchSource::TorsionNegative),
+            ] {
+                let s = sign.unwrap_or(Dyadic::ZERO);
+                let torque: [Dyadic; 3] = std::array::from_fn(|i| &(&s * &g) * &n[i]);
+                let [tx, ty, tz] = torque;
+                out.push(PrimitiveWrench {
+                    contact: k,
+                    source,
+                    wrench: [Dyadic::ZERO, Dyadic::ZERO, Dyadic::ZERO, tx, ty, tz],
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The wrenches as integer columns: each entry times one common power of two (positive,
+/// so neither a weight's nor a twist's certificate changes).
+fn integer_columns(wrenches: &[PrimitiveWrench]) -> Vec<[IBig; 6]> {
+    let lowest = wrenches
+        .iter()
+        .flat_map(|w| w.wrench.iter())
+        .filter(|x| *x.mantissa() != IBig::ZERO)
+        .map(Dyadic::exponent)
+        .min()
+        .unwrap_or(0);
+    wrenches
+        .iter()
+        .map(|w| {
+            std::array::from_fn(|i| {
+                let x = &w.wrench[i];
+                if *x.mantissa() == IBig::ZERO {
+                    IBig::ZERO
+                } else {
+                    x.mantissa() << (x.exponent() - lowest) as usize
+                }
+            })
+        })
+        .collect()
+}
+
+/// Whether the contacts are force closure in `R^6`, exactly, with the wrenches and the
+/// certificate ([`SpatialCertificate`]).
+///
+/// ```
+/// use forceclosure::spatial::{explain, SpatialCertificate, SpatialContact};
+/// let c = [SpatialContact::with_forces([0.0; 3], vec![[1.0, 0.0, 0.0]])?];
+/// let e = explain(&c);
+/// assert!(!e.force_closure);
+/// assert!(matches!(e.certificate, SpatialCertificate::Twist(_)));
+/// # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+/// ```
+pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
+    let wrenches = primitive_wrenches(contacts);
+    let columns = integer_columns(&wrenches);
+    let integer = |x: IBig| Dyadic::from_parts(x, 0);
+    let (force_closure, certificate) = match exact::decide(&columns) {
+        exact::Decision::Weights(w) => (
+            true,
+            SpatialCertificate::Weights(w.into_iter().map(integer).collect()),
+        ),
+        exact::Decision::Twist(c) => (false, SpatialCertificate::Twist(c.map(integer))),
+    };
+    SpatialExplanation {
+        force_closure,
+        wrenches,
+        certificate,
+    }
+}
+
+/// Whether the contacts are force closure in `R^6`, exactly ([`explain`] for why).
+pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
+    explain(contacts).force_closure
+}

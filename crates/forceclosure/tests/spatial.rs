@@ -1,0 +1,296 @@
+//! The spatial engine against the independent reference (`forceclosure_reference::spatial`:
+//! its own big numbers, the brute force of five-wrench cross products): the same wrenches,
+//! the same verdicts, and every certificate checked by the reference's exact checkers; and
+//! the hand-derived cases of "Grasps in space".
+
+use forceclosure::spatial::{
+    explain, is_force_closure, primitive_wrenches, SpatialCertificate, SpatialContact,
+    SpatialField, SpatialInputError,
+};
+use forceclosure::Dyadic;
+use forceclosure_reference::spatial as reference;
+use forceclosure_reference::Exact;
+use num_bigint::BigInt;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn exact(x: &Dyadic) -> Exact {
+    Exact {
+        mantissa: x.mantissa().to_string().parse::<BigInt>().unwrap(),
+        exponent: x.exponent(),
+    }
+}
+
+/// The reference's wrenches of the same contacts, computed its own way.
+fn reference_wrenches(contacts: &[SpatialContact]) -> Vec<reference::Wrench> {
+    let mut out = Vec::new();
+    for c in contacts {
+        match c.forces() {
+            forceclosure::spatial::ContactForces::Pyramid { mu, tangents } => {
+                out.extend(reference::pyramid_wrenches(
+                    c.point(),
+                    c.normal(),
+                    *mu,
+                    tangents,
+                ));
+            }
+            forceclosure::spatial::ContactForces::Given(forces) => {
+                out.extend(reference::force_wrenches(c.point(), forces));
+            }
+            _ => unreachable!(),
+        }
+        if c.torsion() > 0.0 {
+            out.extend(reference::torsion_wrenches(c.normal(), c.torsion()));
+        }
+    }
+    out
+}
+
+/// Holds the library to the reference on one grasp; returns the verdict.
+fn check(contacts: &[SpatialContact]) -> bool {
+    let e = explain(contacts);
+    let ours: Vec<reference::Wrench> = e
+        .wrenches
+        .iter()
+        .map(|w| w.wrench.each_ref().map(exact))
+        .collect();
+    let theirs = reference_wrenches(contacts);
+    assert_eq!(ours.len(), theirs.len());
+    for (a, b) in ours.iter().zip(&theirs) {
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!((x - y).signum(), 0, "a wrench differs from the reference's");
+        }
+    }
+    let verdict = matches!(
+        reference::positively_span(&theirs),
+        reference::Spanning::Spans
+    );
+    assert_eq!(e.force_closure, verdict, "{contacts:?}");
+    assert_eq!(is_force_closure(contacts), verdict);
+    match &e.certificate {
+        SpatialCertificate::Weights(w) => {
+            let w: Vec<Exact> = w.iter().map(exact).collect();
+            assert!(e.force_closure);
+            assert!(
+                reference::is_positive_dependence(&theirs, &w),
+                "weights fail the checker"
+            );
+        }
+        SpatialCertificate::Twist(c) => {
+            assert!(!e.force_closure);
+            assert!(
+                reference::is_separating_twist(&theirs, &c.each_ref().map(exact)),
+                "twist fails the checker"
+            );
+        }
+        _ => unreachable!(),
+    }
+    verdict
+}
+
+fn axis_tangents() -> Vec<[f64; 3]> {
+    vec![
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+    ]
+}
+
+#[test]
+fn two_hard_contacts_are_never_force_closure() {
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    for _ in 0..30 {
+        let mut v = || std::array::from_fn(|_| rng.random_range(-2.0..2.0));
+        let contacts = [
+            SpatialContact::with_sides(v(), v(), 1.5, 6).unwrap(),
+            SpatialContact::with_sides(v(), v(), 1.5, 6).unwrap(),
+        ];
+        assert!(!check(&contacts));
+    }
+}
+
+#[test]
+fn two_antipodal_soft_fingers_are_force_closure() {
+    for (mu, g) in [(0.5, 0.1), (1e-3, 1e-3), (2.0, 5.0)] {
+        let finger = |z: f64, nz: f64| {
+            SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], mu, 8)
+                .unwrap()
+                .with_torsion(g)
+                .unwrap()
+        };
+        assert!(
+            check(&[finger(0.0, 1.0), finger(2.0, -1.0)]),
+            "mu {mu}, g {g}"
+        );
+        // Without torsion, or without friction, not.
+        let hard = |z: f64, nz: f64| {
+            SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], mu, 8).unwrap()
+        };
+        assert!(!check(&[hard(0.0, 1.0), hard(2.0, -1.0)]));
+        let slippery = |z: f64, nz: f64| {
+            SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.0, 8)
+                .unwrap()
+                .with_torsion(g)
+                .unwrap()
+        };
+        assert!(!check(&[slippery(0.0, 1.0), slippery(2.0, -1.0)]));
+    }
+}
+
+#[test]
+fn three_coplanar_frictionless_fingers_with_concurrent_normals_are_not() {
+    // In the plane z = 0, normals through the origin: nothing resists a push along z.
+    let at =
+        |x: f64, y: f64| SpatialContact::with_sides([x, y, 0.0], [-x, -y, 0.0], 0.0, 4).unwrap();
+    assert!(!check(&[at(1.0, 0.0), at(-0.5, 0.75), at(-0.5, -0.75)]));
+}
+
+#[test]
+fn two_soft_fingers_need_exactly_mu_r() {
+    // At (0, 0, 0) and (r, 0, 1), normals +z and -z, tangents +-x, +-y, torsion: the line
+    // between them leans by atan(r) from both normals, so mu* = r: marginal at mu = r.
+    for r in [0.5, 0.3, 1.0 / 3.0, 2.0] {
+        let grasp = |mu: f64| {
+            [
+                SpatialContact::pyramid([0.0; 3], [0.0, 0.0, 1.0], mu, axis_tangents())
+                    .unwrap()
+                    .with_torsion(0.25)
+                    .unwrap(),
+                SpatialContact::pyramid([r, 0.0, 1.0], [0.0, 0.0, -1.0], mu, axis_tangents())
+                    .unwrap()
+                    .with_torsion(0.25)
+                    .unwrap(),
+            ]
+        };
+        assert!(!check(&grasp(r)), "marginal at mu = r = {r}");
+        assert!(
+            check(&grasp(r.next_up())),
+            "force closure just above r = {r}"
+        );
+        assert!(!check(&grasp(r.next_down())));
+    }
+}
+
+/// Contacts on a sphere of radius 1 about `centre`, normals towards it (scaled), with
+/// pyramids of 3 to 5 sides, sometimes soft.
+fn random_grasp(rng: &mut ChaCha8Rng, contacts: usize) -> Vec<SpatialContact> {
+    (0..contacts)
+        .map(|_| {
+            let v: [f64; 3] = loop {
+                let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+                let n2: f64 = v.iter().map(|x| x * x).sum();
+                if n2 > 0.01 && n2 <= 1.0 {
+                    break v.map(|x| x / n2.sqrt());
+                }
+            };
+            let scale = rng.random_range(0.5..3.0);
+            let normal = v.map(|x| -x * scale);
+            let mu = rng.random_range(0.0..1.2);
+            let sides = rng.random_range(3..=4);
+            let c = SpatialContact::with_sides(v, normal, mu, sides).unwrap();
+            if rng.random_bool(0.3) {
+                c.with_torsion(rng.random_range(0.0..0.5)).unwrap()
+            } else {
+                c
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn random_grasps_agree_with_the_reference_and_their_certificates_check() {
+    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut counts = [0usize; 2];
+    for k in 0..160 {
+        let contacts = 2 + k % 2;
+        let grasp = random_grasp(&mut rng, contacts);
+        counts[usize::from(check(&grasp))] += 1;
+    }
+    // Both verdicts are exercised.
+    eprintln!("{counts:?}");
+    assert!(counts[0] > 20 && counts[1] > 20, "{counts:?}");
+}
+
+#[test]
+fn degenerate_grasps_agree_with_the_reference() {
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for k in 0..90 {
+        // Integer grids (exact zeros: coplanar and concurrent configurations), repeated
+        // contacts, given forces, frictionless pyramids, huge and tiny scales.
+        let g = |rng: &mut ChaCha8Rng| [0, 1, 2].map(|_| f64::from(rng.random_range(-2i32..=2)));
+        let scale = [1.0, 1e-150, 1e150][k % 3];
+        let grasp: Vec<SpatialContact> = (0..3)
+            .map(|i| {
+                let p = g(&mut rng).map(|x| x * scale);
+                let mut n = g(&mut rng);
+                if n == [0.0; 3] {
+                    n = [0.0, 0.0, 1.0];
+                }
+                let mu = [0.0, 0.5, 1.0, 5e-324][rng.random_range(0..4)];
+                let c = if i % 3 == 2 {
+                    SpatialContact::with_forces(p, vec![n, [1.0, 0.0, 0.0], [-1.0, 1.0, 0.0]])
+                        .unwrap()
+                } else {
+                    SpatialContact::pyramid(p, n, mu, axis_tangents()).unwrap()
+                };
+                if rng.random_bool(0.3) {
+                    c.with_torsion(0.5).unwrap()
+                } else {
+                    c
+                }
+            })
+            .collect();
+        check(&grasp);
+    }
+}
+
+#[test]
+fn the_computed_tangents_are_reported_and_about_orthogonal() {
+    let n = [0.3, -1.7, 2.5];
+    let c = SpatialContact::with_sides([0.0; 3], n, 0.5, 8).unwrap();
+    let len = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for t in c.tangents() {
+        let dot: f64 = t.iter().zip(&n).map(|(a, b)| a * b).sum();
+        assert!(dot.abs() < 1e-14 * len(&n) * len(t), "{dot}");
+        assert!((len(t) - len(&n)).abs() < 1e-14 * len(&n));
+    }
+    assert_eq!(primitive_wrenches(&[c]).len(), 8);
+}
+
+#[test]
+fn bad_values_are_refused_naming_the_field() {
+    let e = SpatialContact::with_sides([0.0, f64::NAN, 0.0], [0.0, 0.0, 1.0], 0.5, 8).unwrap_err();
+    assert_eq!(e.field(), SpatialField::Point);
+    assert_eq!(
+        e.for_contact(2).to_string(),
+        "contact 2, p[1]: NaN is not a finite number"
+    );
+    let e = SpatialContact::with_sides([0.0; 3], [0.0; 3], 0.5, 8).unwrap_err();
+    assert!(matches!(
+        e,
+        SpatialInputError::ZeroVector {
+            field: SpatialField::Normal,
+            ..
+        }
+    ));
+    let e = SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], -0.5, 8).unwrap_err();
+    assert_eq!(e.to_string(), "mu: -0.5 is negative");
+    let e = SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], 0.5, 2).unwrap_err();
+    assert_eq!(e.field(), SpatialField::Sides);
+    let e = SpatialContact::with_forces([0.0; 3], vec![[1.0, 0.0, 0.0], [0.0; 3]]).unwrap_err();
+    assert_eq!(e.to_string(), "edges 1 is the zero vector");
+    let e = SpatialContact::pyramid(
+        [0.0; 3],
+        [0.0, 0.0, 1.0],
+        0.5,
+        vec![[1.0, f64::INFINITY, 0.0]],
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "tangents 0: inf is not a finite number");
+    let c = SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], 0.5, 8).unwrap();
+    assert_eq!(
+        c.with_torsion(-1.0).unwrap_err().field(),
+        SpatialField::Torsion
+    );
+}
