@@ -83,16 +83,29 @@ pub struct Verdict {
 
 /// The verdict for one record, with no extras.
 pub fn evaluate(record: Record) -> Verdict {
-    let force_closure = record
-        .cones
-        .as_ref()
-        .is_ok_and(|cones| forceclosure::is_force_closure_cones(cones));
+    let force_closure = match &record.spatial {
+        Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
+        None => record
+            .cones
+            .as_ref()
+            .is_ok_and(|cones| forceclosure::is_force_closure_cones(cones)),
+    };
     evaluate_with(record, force_closure, Extras::default())
 }
 
-/// The row for one record whose verdict, when it is valid, is `force_closure`, with the
+/// The verdict for one record whose force-closure verdict is already known, with the
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
+    if record.spatial.is_some() && (extras.min_mu || extras.quality) {
+        // Said on the row, not dropped: the spatial engine has no minimal friction or
+        // quality yet.
+        return Verdict {
+            id: record.id,
+            outcome: Err("--min-mu and --quality are not available for spatial grasps yet".into()),
+            min_mu: None,
+            quality: None,
+        };
+    }
     let min_mu = match (&record.cones, extras.min_mu) {
         (Ok(cones), true) => Some(minimal_friction(cones)),
         _ => None,
@@ -272,11 +285,15 @@ fn decide_and_format(
     // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the rows.
     let valid: Vec<&Cones> = records
         .iter()
+        .filter(|r| r.spatial.is_none())
         .filter_map(|r| r.cones.as_ref().ok())
         .collect();
     let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
     for r in records {
-        let force_closure = r.cones.is_ok() && verdicts.next().unwrap_or(false);
+        let force_closure = match &r.spatial {
+            Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
+            None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
+        };
         let v = evaluate_with(r, force_closure, extras);
         match v.outcome {
             Ok(true) => summary.force_closure += 1,

@@ -217,7 +217,7 @@ impl CsvLayout {
         }
         let id = self.id_of(self.id.map(|_| id), line);
         let cones = self.validated(scratch, line);
-        Some(Record { id, cones })
+        Some(Record::planar(id, cones))
     }
 
     pub(super) fn record(
@@ -261,7 +261,7 @@ impl CsvLayout {
             }
             self.validated(scratch, line)
         })();
-        Record { id, cones }
+        Record::planar(id, cones)
     }
 }
 

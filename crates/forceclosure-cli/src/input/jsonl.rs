@@ -5,6 +5,7 @@ use super::blocks::{fill, parse_in_pieces, take_block, RecordBlocks, BLOCK};
 use super::{number_message, parse_number};
 use super::{validate, Id, Record};
 use anyhow::Result;
+use forceclosure::spatial::SpatialContact;
 use std::io::Read;
 
 /// JSON Lines read in blocks of whole lines, each block's lines parsed on all threads:
@@ -75,10 +76,10 @@ fn parse_jsonl_piece(piece: &[u8], first: u64) -> Vec<Record> {
     let mut out = Vec::new();
     for (line, bytes) in (first..).zip(piece.split(|&b| b == b'\n')) {
         match std::str::from_utf8(bytes) {
-            Err(_) => out.push(Record {
-                id: smol_str::format_smolstr!("line-{line}"),
-                cones: Err(format!("line {line}: not valid UTF-8")),
-            }),
+            Err(_) => out.push(Record::planar(
+                smol_str::format_smolstr!("line-{line}"),
+                Err(format!("line {line}: not valid UTF-8")),
+            )),
             Ok(text) if !text.trim().is_empty() => out.push(json_record(text.trim(), line)),
             Ok(_) => {}
         }
@@ -105,10 +106,10 @@ pub(super) fn json_record(text: &str, line: u64) -> Record {
     let value = match value {
         Ok(v) => v,
         Err(e) => {
-            return Record {
-                id: fallback_id(),
-                cones: Err(format!("line {line}: not valid JSON: {e}")),
-            }
+            return Record::planar(
+                fallback_id(),
+                Err(format!("line {line}: not valid JSON: {e}")),
+            )
         }
     };
     let id = match value.get("id") {
@@ -116,6 +117,9 @@ pub(super) fn json_record(text: &str, line: u64) -> Record {
         Some(serde_json::Value::Number(n)) => smol_str::format_smolstr!("{n}"),
         _ => fallback_id(),
     };
+    if is_spatial(&value) {
+        return Record::spatial(id, spatial_contacts(&value, line));
+    }
     let cones = (|| {
         let contacts = value
             .get("contacts")
@@ -153,5 +157,118 @@ pub(super) fn json_record(text: &str, line: u64) -> Record {
         }
         validate(&raw, &mus).map_err(|e| format!("line {line}: {e}"))
     })();
-    Record { id, cones }
+    Record::planar(id, cones)
+}
+
+/// Whether a grasp object is spatial: a contact with a three-coordinate point, or with a
+/// key only spatial contacts have.
+fn is_spatial(value: &serde_json::Value) -> bool {
+    let contacts = value.get("contacts").and_then(|c| c.as_array());
+    contacts.is_some_and(|cs| {
+        cs.iter().any(|c| {
+            let three = c
+                .get("p")
+                .and_then(|p| p.as_array())
+                .is_some_and(|a| a.len() == 3);
+            three
+                || ["tangents", "sides", "edges", "torsion"]
+                    .iter()
+                    .any(|k| c.get(k).is_some())
+        })
+    })
+}
+
+/// The contacts of a spatial grasp object in the schema of "Grasps in space": `p`, then
+/// `n` with `tangents` or `sides` (8 by default) and `mu` (the contact's, else the
+/// grasp's), or `edges` instead; `torsion` for a soft finger. Errors name the line, the
+/// contact and the field.
+fn spatial_contacts(value: &serde_json::Value, line: u64) -> Result<Vec<SpatialContact>, String> {
+    let contacts = value
+        .get("contacts")
+        .and_then(|c| c.as_array())
+        .ok_or_else(|| format!("line {line}: missing \"contacts\" array"))?;
+    let shared = value.get("mu");
+    let mut out = Vec::with_capacity(contacts.len());
+    for (i, c) in contacts.iter().enumerate() {
+        let k = i + 1;
+        let vector = |v: &serde_json::Value, what: &str| -> Result<[f64; 3], String> {
+            let a = v
+                .as_array()
+                .filter(|a| a.len() == 3)
+                .ok_or_else(|| format!("line {line}, contact {k}: \"{what}\" must be [x, y, z]"))?;
+            let mut xyz = [0.0; 3];
+            for (j, x) in xyz.iter_mut().enumerate() {
+                *x = json_number(&a[j], &format!("contacts[{i}].{what}[{j}]"), line)?;
+            }
+            Ok(xyz)
+        };
+        let list = |key: &str| -> Result<Option<Vec<[f64; 3]>>, String> {
+            let Some(v) = c.get(key) else { return Ok(None) };
+            let a = v.as_array().ok_or_else(|| {
+                format!("line {line}, contact {k}: \"{key}\" must be a list of [x, y, z]")
+            })?;
+            let items: Result<Vec<[f64; 3]>, String> = a
+                .iter()
+                .enumerate()
+                .map(|(j, item)| vector(item, &format!("{key}[{j}]")))
+                .collect();
+            items.map(Some)
+        };
+        let p = vector(
+            c.get("p")
+                .ok_or_else(|| format!("line {line}, contact {k}: missing \"p\""))?,
+            "p",
+        )?;
+        let library = |e: forceclosure::spatial::SpatialInputError| {
+            format!("line {line}: {}", e.for_contact(k))
+        };
+        let (edges, tangents, sides) = (list("edges")?, list("tangents")?, c.get("sides"));
+        let contact = match (edges, tangents, sides) {
+            (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+                return Err(format!(
+                    "line {line}, contact {k}: give \"edges\" or \"n\" with \"tangents\" or \"sides\", not both"
+                ))
+            }
+            (_, Some(_), Some(_)) => {
+                return Err(format!("line {line}, contact {k}: give \"tangents\" or \"sides\", not both"))
+            }
+            (Some(edges), None, None) => SpatialContact::with_forces(p, edges).map_err(library)?,
+            (None, tangents, sides) => {
+                let n = vector(
+                    c.get("n").ok_or_else(|| format!("line {line}, contact {k}: missing \"n\" (or \"edges\")"))?,
+                    "n",
+                )?;
+                let mu = match (c.get("mu"), shared) {
+                    (Some(m), _) => json_number(m, &format!("contacts[{i}].mu"), line)?,
+                    (None, Some(m)) => json_number(m, "mu", line)?,
+                    (None, None) => {
+                        return Err(format!("line {line}, contact {k}: no mu and no shared \"mu\""))
+                    }
+                };
+                match (tangents, sides) {
+                    (Some(t), _) => SpatialContact::pyramid(p, n, mu, t).map_err(library)?,
+                    (None, Some(s)) => {
+                        let sides = s
+                            .as_u64()
+                            .and_then(|s| usize::try_from(s).ok())
+                            .filter(|&s| s <= 1 << 16)
+                            .ok_or_else(|| {
+                                format!("line {line}, contact {k}, field contacts[{i}].sides: expected a whole number of sides, found {s}")
+                            })?;
+                        SpatialContact::with_sides(p, n, mu, sides).map_err(library)?
+                    }
+                    (None, None) => SpatialContact::with_sides(p, n, mu, 8).map_err(library)?,
+                }
+            }
+        };
+        let contact = match c.get("torsion") {
+            Some(g) => {
+                let g = json_number(g, &format!("contacts[{i}].torsion"), line)?;
+                contact.with_torsion(g).map_err(library)?
+            }
+            None => contact,
+        };
+        out.push(contact);
+    }
+    Ok(out)
 }

@@ -34,6 +34,7 @@ pub use jsonl::JsonlBlocks;
 pub use polygon::{outline_for_planning, read_outline, PolygonFormat};
 pub use sequential::Records;
 
+use forceclosure::spatial::SpatialContact;
 use forceclosure::{Contact, FrictionCone, InputError};
 
 /// Input formats.
@@ -70,8 +71,34 @@ pub type Id = smol_str::SmolStr;
 pub struct Record {
     /// The `id` column or field, or `line-N` when there is none.
     pub id: Id,
-    /// The validated cones, or what is wrong, naming the line and the field.
+    /// The validated cones, or what is wrong, naming the line and the field. For a
+    /// spatial grasp, `Ok` and empty (its contacts are in `spatial`).
     pub cones: Result<Cones, String>,
+    /// A valid spatial grasp (JSON Lines whose points have three coordinates).
+    pub spatial: Option<Vec<SpatialContact>>,
+}
+
+impl Record {
+    /// A planar record (or one that is not valid).
+    pub fn planar(id: Id, cones: Result<Cones, String>) -> Record {
+        Record {
+            id,
+            cones,
+            spatial: None,
+        }
+    }
+
+    /// A spatial record: valid contacts, or what is wrong.
+    pub fn spatial(id: Id, contacts: Result<Vec<SpatialContact>, String>) -> Record {
+        match contacts {
+            Ok(contacts) => Record {
+                id,
+                cones: Ok(Cones::new()),
+                spatial: Some(contacts),
+            },
+            Err(e) => Record::planar(id, Err(e)),
+        }
+    }
 }
 
 /// Validates contacts given as `[x, y, nx, ny]` with their friction coefficients; `mus`

@@ -113,10 +113,10 @@ impl<R: Read> Records<R> {
                         }
                         // A malformed record (such as invalid UTF-8): an error row, and on.
                         let line = lines.line_of(e.position().map_or(at, |p| p.byte()));
-                        Ok(Some(Record {
-                            id: smol_str::format_smolstr!("line-{line}"),
-                            cones: Err(format!("line {line}: {}", csv_error_text(&e))),
-                        }))
+                        Ok(Some(Record::planar(
+                            smol_str::format_smolstr!("line-{line}"),
+                            Err(format!("line {line}: {}", csv_error_text(&e))),
+                        )))
                     }
                 }
             }
@@ -130,10 +130,10 @@ impl<R: Read> Records<R> {
                 }
                 *line += 1;
                 let Ok(text) = String::from_utf8(bytes) else {
-                    return Ok(Some(Record {
-                        id: smol_str::format_smolstr!("line-{line}"),
-                        cones: Err(format!("line {line}: not valid UTF-8")),
-                    }));
+                    return Ok(Some(Record::planar(
+                        smol_str::format_smolstr!("line-{line}"),
+                        Err(format!("line {line}: not valid UTF-8")),
+                    )));
                 };
                 let text = text.trim();
                 if text.is_empty() {

@@ -1,0 +1,133 @@
+//! `check` on spatial JSON Lines in the schema of "Grasps in space": the verdicts are the
+//! library's (`forceclosure::spatial`, itself held to the reference), bad rows are
+//! reported with the line, the contact and the field, and the run goes on past them.
+
+mod common;
+
+use forceclosure::spatial::{is_force_closure, SpatialContact};
+
+fn write(dir: &tempfile::TempDir, name: &str, text: &str) -> String {
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// Two soft fingers at `(0, 0, 0)` and `(r, 0, 1)`, normals `+z` and `-z`, tangents along
+/// the axes: force closure exactly for `mu > r`.
+fn soft_pair(id: &str, r: f64, mu: f64) -> String {
+    let t = "[[1.0,0.0,0.0],[-1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,-1.0,0.0]]";
+    format!(
+        r#"{{"id":"{id}","mu":{mu:?},"contacts":[{{"p":[0.0,0.0,0.0],"n":[0.0,0.0,1.0],"tangents":{t},"torsion":0.25}},{{"p":[{r:?},0.0,1.0],"n":[0.0,0.0,-1.0],"tangents":{t},"torsion":0.25}}]}}"#
+    )
+}
+
+fn rows(out: &str) -> Vec<serde_json::Value> {
+    out.lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn spatial_rows_get_the_librarys_verdicts() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = 0.3;
+    let lines = [
+        soft_pair("marginal", r, r),
+        soft_pair("above", r, r.next_up()),
+        soft_pair("below", r, r.next_down()),
+        // Sides instead of tangents (8 by default), a contact's own mu, explicit edges.
+        r#"{"id":"sides","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":6,"torsion":0.1},{"p":[0,0,1],"n":[0,0,-1],"mu":0.7,"torsion":0.1}]}"#.to_string(),
+        r#"{"id":"edges","contacts":[{"p":[0,0,0],"edges":[[0,0,1],[1,0,1]]},{"p":[0,0,1],"n":[0,0,-1],"mu":0.5}]}"#.to_string(),
+    ];
+    let path = write(&dir, "s.jsonl", &(lines.join("\n") + "\n"));
+    let (code, out, err) = common::run("check", &[&path]);
+    assert_eq!(code, Some(0), "{err}");
+    let got = rows(&out);
+    let verdict = |i: usize| got[i]["force_closure"].as_bool().unwrap();
+    assert_eq!(
+        [verdict(0), verdict(1), verdict(2)],
+        [false, true, false],
+        "mu* = r: marginal at r"
+    );
+    let z = |c: SpatialContact, g: f64| c.with_torsion(g).unwrap();
+    let sides = [
+        z(
+            SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], 0.5, 6).unwrap(),
+            0.1,
+        ),
+        z(
+            SpatialContact::with_sides([0.0, 0.0, 1.0], [0.0, 0.0, -1.0], 0.7, 8).unwrap(),
+            0.1,
+        ),
+    ];
+    assert_eq!(verdict(3), is_force_closure(&sides));
+    assert!(verdict(3));
+    let edges = [
+        SpatialContact::with_forces([0.0; 3], vec![[0.0, 0.0, 1.0], [1.0, 0.0, 1.0]]).unwrap(),
+        SpatialContact::with_sides([0.0, 0.0, 1.0], [0.0, 0.0, -1.0], 0.5, 8).unwrap(),
+    ];
+    assert_eq!(verdict(4), is_force_closure(&edges));
+    assert_eq!(got[0]["id"], "marginal");
+    let holding = (0..5).filter(|&i| verdict(i)).count();
+    let summary = format!(
+        "5 grasps: {holding} force closure, {} not, 0 errors",
+        5 - holding
+    );
+    assert!(err.contains(&summary), "{err}");
+}
+
+#[test]
+fn bad_spatial_rows_name_the_line_contact_and_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = soft_pair("good", 0.3, 0.5);
+    let lines = [
+        good.as_str(),
+        r#"{"id":"zero","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,0],"sides":4}]}"#,
+        r#"{"id":"nan","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1]},{"p":[0,"nan",1],"n":[0,0,-1]}]}"#,
+        r#"{"id":"few","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":2}]}"#,
+        r#"{"id":"both","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4,"tangents":[[1,0,0]]}]}"#,
+        r#"{"id":"nomu","contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4}]}"#,
+        r#"{"id":"neg","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"torsion":-1}]}"#,
+        r#"{"id":"short","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,1],"sides":4}]}"#,
+        good.as_str(),
+    ];
+    let path = write(&dir, "bad.jsonl", &(lines.join("\n") + "\n"));
+    let (code, out, err) = common::run("check", &[&path]);
+    assert_eq!(code, Some(0), "{err}");
+    let got = rows(&out);
+    assert_eq!(got.len(), 9, "every row is reported");
+    let error = |i: usize| got[i]["error"].as_str().unwrap_or("").to_string();
+    for (i, want) in [
+        (1, "line 2: contact 1, n is the zero vector"),
+        (2, "line 3: contact 2, p[1]: NaN is not a finite number"),
+        (
+            3,
+            "line 4: contact 1, sides: a pyramid needs at least 3 sides",
+        ),
+        (
+            4,
+            "line 5, contact 1: give \"tangents\" or \"sides\", not both",
+        ),
+        (5, "line 6, contact 1: no mu and no shared \"mu\""),
+        (6, "line 7: contact 1, torsion: -1 is negative"),
+        (7, "line 8, contact 1: \"n\" must be [x, y, z]"),
+    ] {
+        assert!(
+            error(i).contains(want),
+            "row {i}: {:?} lacks {want:?}",
+            error(i)
+        );
+        assert!(got[i]["force_closure"].is_null());
+    }
+    assert_eq!(got[0]["force_closure"], true);
+    assert_eq!(got[8]["force_closure"], true);
+    // Extras the spatial engine does not have yet are said on the row.
+    let (_, out, _) = common::run("check", &[&path, "--min-mu", "--format", "csv"]);
+    assert!(
+        out.lines()
+            .nth(1)
+            .unwrap()
+            .contains("not available for spatial grasps yet"),
+        "{out}"
+    );
+}
