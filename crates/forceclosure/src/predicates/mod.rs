@@ -57,6 +57,7 @@ pub mod on_edges;
 pub mod plane;
 pub(crate) mod polynomials;
 mod signs;
+pub(crate) mod spatial;
 mod vocabulary;
 
 pub use dyadic::Dyadic;
@@ -67,6 +68,7 @@ pub use signs::{
     approximate_moment, direction_side, dual_coordinate_order, dual_turn, edge_cross_sign,
     exact_evaluations, filter_misses, moment_sign, wrench_orientation,
 };
+pub(crate) use vocabulary::Ring;
 pub use vocabulary::{Axis, ConeEdge, EdgeId, Sign};
 
 #[cfg(test)]

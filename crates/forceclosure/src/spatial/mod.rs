@@ -39,11 +39,13 @@
 
 mod contact;
 mod exact;
+mod fast;
 
 pub use contact::{
     pyramid_tangents, ContactForces, SpatialContact, SpatialField, SpatialInputError,
 };
 
+use crate::predicates::spatial::WrenchLeaves;
 use crate::predicates::Dyadic;
 use dashu_int::IBig;
 
@@ -205,7 +207,47 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
     }
 }
 
-/// Whether the contacts are force closure in `R^6`, exactly ([`explain`] for why).
+/// Whether the contacts are force closure in `R^6`, exactly ([`explain`] for why, and the
+/// certificate).
+///
+/// A floating-point phase 1 proposes a basis and the error bound of the planar
+/// predicates' filter certifies the signs that make it a proof (Cramer's signs of `B^-1 b`
+/// for force closure, the signs of `det[B_5, w]` for a separating twist); whatever it
+/// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
-    explain(contacts).force_closure
+    fast::decide(&wrench_leaves(contacts)).unwrap_or_else(|| explain(contacts).force_closure)
+}
+
+/// The leaves of every primitive wrench, in the order of [`primitive_wrenches`].
+fn wrench_leaves(contacts: &[SpatialContact]) -> Vec<WrenchLeaves> {
+    let mut out = Vec::new();
+    for c in contacts {
+        let (p, n) = (c.point(), c.normal());
+        match c.forces() {
+            ContactForces::Pyramid { mu, tangents } => {
+                out.extend(
+                    tangents
+                        .iter()
+                        .map(|&t| WrenchLeaves::Ray { p, n, mu: *mu, t }),
+                );
+            }
+            ContactForces::Given(forces) => {
+                out.extend(forces.iter().map(|&f| WrenchLeaves::Force { p, f }));
+            }
+        }
+        if c.torsion() > 0.0 {
+            let g = c.torsion();
+            out.push(WrenchLeaves::Torsion {
+                n,
+                g,
+                negative: false,
+            });
+            out.push(WrenchLeaves::Torsion {
+                n,
+                g,
+                negative: true,
+            });
+        }
+    }
+    out
 }

@@ -1,0 +1,119 @@
+//! The spatial polynomials, over a [`Ring`]: a primitive wrench's six entries from its
+//! leaves (degree 2 for a ray's force, 3 for its moment), and the cofactors of five
+//! wrenches (the generalised cross product), from which every 6x6 determinant of wrenches
+//! the spatial test signs is a dot product: `det[w_1 .. w_5, v] = c . v`, degree 15 in
+//! the inputs for six rays. The spatial module evaluates them in [`super::filter::Bounded`]
+//! and leaves whatever the bound cannot certify to its exact integer path.
+
+use super::vocabulary::Ring;
+
+/// The inputs of one primitive wrench, as given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum WrenchLeaves {
+    /// The ray `n + mu t` at `p`.
+    Ray {
+        p: [f64; 3],
+        n: [f64; 3],
+        mu: f64,
+        t: [f64; 3],
+    },
+    /// The force `f` at `p`.
+    Force { p: [f64; 3], f: [f64; 3] },
+    /// The torque `(0, g n)`, negated when `negative`.
+    Torsion { n: [f64; 3], g: f64, negative: bool },
+}
+
+/// The wrench `(e, p x e)` (or the pure torque) of `w`.
+#[inline]
+pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
+    let force = |p: &[f64; 3], e: [T; 3]| -> [T; 6] {
+        let p = p.map(T::leaf);
+        let moment = [
+            p[1].mul(&e[2]).sub(&p[2].mul(&e[1])),
+            p[2].mul(&e[0]).sub(&p[0].mul(&e[2])),
+            p[0].mul(&e[1]).sub(&p[1].mul(&e[0])),
+        ];
+        let [fx, fy, fz] = e;
+        let [tx, ty, tz] = moment;
+        [fx, fy, fz, tx, ty, tz]
+    };
+    match w {
+        WrenchLeaves::Ray { p, n, mu, t } => {
+            let mu = T::leaf(*mu);
+            force(
+                p,
+                std::array::from_fn(|i| T::leaf(n[i]).add(&mu.mul(&T::leaf(t[i])))),
+            )
+        }
+        WrenchLeaves::Force { p, f } => force(p, f.map(T::leaf)),
+        WrenchLeaves::Torsion { n, g, negative } => {
+            let g = if *negative { T::leaf(-*g) } else { T::leaf(*g) };
+            let [tx, ty, tz] = n.map(|x| g.mul(&T::leaf(x)));
+            [T::leaf(0.0), T::leaf(0.0), T::leaf(0.0), tx, ty, tz]
+        }
+    }
+}
+
+/// The cofactors `c` of five columns: `det[cols_0 .. cols_4, v] = sum_r c_r v_r` for every
+/// `v` (Laplace's expansion along the last column; the minors of the first `k` columns
+/// on every set of `k` rows, built column by column: 186 products).
+pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
+    // minors[mask]: the determinant of the rows in `mask` (ascending) and the first
+    // popcount(mask) columns; only the masks of the current size are live.
+    let mut minors: Vec<Option<T>> = vec![None; 64];
+    minors[0] = Some(T::leaf(1.0));
+    for (k, col) in cols.iter().enumerate() {
+        let mut next: Vec<Option<T>> = vec![None; 64];
+        for mask in (0u32..64).filter(|m| m.count_ones() as usize == k + 1) {
+            // Expand along column k: row s_t of the mask, sign (-1)^(t + k).
+            let mut total: Option<T> = None;
+            for (t, row) in (0..6).filter(|&r| mask >> r & 1 == 1).enumerate() {
+                let Some(minor) = &minors[(mask & !(1 << row)) as usize] else {
+                    continue;
+                };
+                let term = col[row].mul(minor);
+                total = Some(match (total, (t + k) % 2 == 0) {
+                    (None, true) => term,
+                    (None, false) => term.neg(),
+                    (Some(s), true) => s.add(&term),
+                    (Some(s), false) => s.sub(&term),
+                });
+            }
+            next[mask as usize] = total;
+        }
+        minors = next;
+    }
+    // det[cols, v] along its last column (index 5): sum_r (-1)^(r + 5) v_r M_r, with M_r
+    // the minor of the five columns without row r.
+    std::array::from_fn(|r| {
+        let minor = minors[(63 & !(1 << r)) as usize]
+            .clone()
+            .unwrap_or_else(|| T::leaf(0.0));
+        if (r + 5) % 2 == 0 {
+            minor
+        } else {
+            minor.neg()
+        }
+    })
+}
+
+/// `c . v`, summed as a tree (two levels of two, then the pairs: five additions, depth
+/// three).
+#[inline]
+pub(crate) fn dot6<T: Ring>(c: &[T; 6], v: &[T; 6]) -> T {
+    let p: [T; 6] = std::array::from_fn(|i| c[i].mul(&v[i]));
+    p[0].add(&p[1]).add(&p[2].add(&p[3])).add(&p[4].add(&p[5]))
+}
+
+/// The sum of wrenches, entry by entry, as a balanced tree (depth `ceil(log2 n)`).
+pub(crate) fn sum_wrenches<T: Ring + Clone>(ws: &[[T; 6]]) -> [T; 6] {
+    match ws {
+        [] => std::array::from_fn(|_| T::leaf(0.0)),
+        [one] => one.clone(),
+        _ => {
+            let (a, b) = ws.split_at(ws.len() / 2);
+            let (a, b) = (sum_wrenches(a), sum_wrenches(b));
+            std::array::from_fn(|i| a[i].add(&b[i]))
+        }
+    }
+}
