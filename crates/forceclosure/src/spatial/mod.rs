@@ -16,12 +16,14 @@
 //!   exactly ([`SpatialCertificate::Twist`]); the external wrench `-c` (read as a wrench)
 //!   is one the grasp cannot resist.
 //!
-//! This first version decides every grasp in exact integer arithmetic (the phase 1 of a
-//! fraction-free simplex, in `spatial/exact.rs`): about 2.6 ms for four contacts of eight
-//! rays, no faster than qhull. The floating-point stage in front of it (a float simplex
-//! whose final basis the exact arithmetic only verifies, its signs those of 6x6
-//! determinants of wrenches through the planar predicates' filters) is the next step. The `forceclosure-reference` crate holds an independent brute force
-//! and exact checkers of both certificates, which the tests hold this module to.
+//! [`is_force_closure`] runs a floating-point phase 1 of the simplex method and certifies
+//! the basis it ends on with the planar predicates' error bound (`spatial/fast.rs`; the
+//! few products it cannot certify, exact zeros mostly, in dyadic arithmetic); whatever
+//! it cannot certify, and [`explain`] always, goes to the exact phase 1, fraction-free in
+//! integers (`spatial/exact.rs`), which also gives the certificate. About 20 us a grasp
+//! of four contacts of eight rays (random), against 2.6 ms for the exact path alone.
+//! The `forceclosure-reference` crate holds an independent brute force and exact checkers
+//! of both certificates, which the tests hold this module to.
 //!
 //! ```
 //! use forceclosure::spatial::{is_force_closure, SpatialContact};
