@@ -23,6 +23,16 @@ pub(crate) enum WrenchLeaves {
     Torsion { n: [f64; 3], g: f64, negative: bool },
 }
 
+impl WrenchLeaves {
+    /// The point a force acts at (`None` for a pure torque).
+    pub(crate) fn point(&self) -> Option<[f64; 3]> {
+        match self {
+            WrenchLeaves::Ray { p, .. } | WrenchLeaves::Force { p, .. } => Some(*p),
+            WrenchLeaves::Torsion { .. } => None,
+        }
+    }
+}
+
 /// The wrench `(e, p x e)` (or the pure torque) of `w`.
 #[inline]
 pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
@@ -54,43 +64,59 @@ pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
     }
 }
 
+/// The subsets of the six rows by size, as bit masks (`BY_SIZE[k][..COUNT[k]]`).
+const BY_SIZE: [[u8; 20]; 7] = {
+    let mut table = [[0u8; 20]; 7];
+    let mut count = [0usize; 7];
+    let mut mask = 0;
+    while mask < 64 {
+        let k = (mask as u8).count_ones() as usize;
+        table[k][count[k]] = mask as u8;
+        count[k] += 1;
+        mask += 1;
+    }
+    table
+};
+/// How many subsets of each size: the binomial coefficients of 6.
+const COUNT: [usize; 7] = [1, 6, 15, 20, 15, 6, 1];
+
 /// The cofactors `c` of five columns: `det[cols_0 .. cols_4, v] = sum_r c_r v_r` for every
 /// `v` (Laplace's expansion along the last column; the minors of the first `k` columns
 /// on every set of `k` rows, built column by column: 186 products).
 pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
     // minors[mask]: the determinant of the rows in `mask` (ascending) and the first
-    // popcount(mask) columns; only the masks of the current size are live.
-    let mut minors: Vec<Option<T>> = vec![None; 64];
-    minors[0] = Some(T::leaf(1.0));
+    // popcount(mask) columns. A level reads the masks one smaller than those it writes.
+    let mut minors: [T; 64] = std::array::from_fn(|_| T::leaf(0.0));
+    minors[0] = T::leaf(1.0);
     for (k, col) in cols.iter().enumerate() {
-        let mut next: Vec<Option<T>> = vec![None; 64];
-        for mask in (0u32..64).filter(|m| m.count_ones() as usize == k + 1) {
-            // Expand along column k: row s_t of the mask, sign (-1)^(t + k).
+        for &mask in &BY_SIZE[k + 1][..COUNT[k + 1]] {
+            // Expand along column k: row s_t of the mask with the sign (-1)^(t + k).
+            let mut bits = mask;
+            let mut t = 0;
             let mut total: Option<T> = None;
-            for (t, row) in (0..6).filter(|&r| mask >> r & 1 == 1).enumerate() {
-                let Some(minor) = &minors[(mask & !(1 << row)) as usize] else {
-                    continue;
-                };
-                let term = col[row].mul(minor);
+            while bits != 0 {
+                let row = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let term = col[row].mul(&minors[usize::from(mask & !(1 << row))]);
                 total = Some(match (total, (t + k) % 2 == 0) {
                     (None, true) => term,
                     (None, false) => term.neg(),
                     (Some(s), true) => s.add(&term),
                     (Some(s), false) => s.sub(&term),
                 });
+                t += 1;
             }
-            next[mask as usize] = total;
+            if let Some(total) = total {
+                minors[usize::from(mask)] = total;
+            }
         }
-        minors = next;
     }
     // det[cols, v] along its last column (index 5): sum_r (-1)^(r + 5) v_r M_r, with M_r
     // the minor of the five columns without row r.
     std::array::from_fn(|r| {
-        let minor = minors[(63 & !(1 << r)) as usize]
-            .clone()
-            .unwrap_or_else(|| T::leaf(0.0));
+        let minor = &minors[63 & !(1 << r)];
         if (r + 5) % 2 == 0 {
-            minor
+            minor.clone()
         } else {
             minor.neg()
         }

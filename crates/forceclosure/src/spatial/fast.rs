@@ -34,18 +34,16 @@ pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
         // Fewer than seven vectors never positively span R^6.
         return Some(false);
     }
-    let rounded: Vec<[f64; 6]> = leaves.iter().map(rounded_wrench).collect();
+    // The wrenches once, with their error bounds; their values are the rounded wrenches.
+    let w: Vec<[Bounded; 6]> = leaves.iter().map(wrench_entries::<Bounded>).collect();
+    let rounded: Vec<[f64; 6]> = w.iter().map(|w| w.map(Bounded::value)).collect();
     if rounded.iter().flatten().any(|x| !x.is_finite()) {
         return None;
     }
     match phase_one(&rounded)? {
-        Candidate::Feasible(basis) => certify_closure(leaves, &basis).then_some(true),
-        Candidate::Infeasible(five) => certify_twist(leaves, &five).then_some(false),
+        Candidate::Feasible(basis) => certify_closure(&w, &basis).then_some(true),
+        Candidate::Infeasible(five) => certify_twist(leaves, &w, &five).then_some(false),
     }
-}
-
-fn rounded_wrench(w: &WrenchLeaves) -> [f64; 6] {
-    wrench_entries::<Bounded>(w).map(Bounded::value)
 }
 
 enum Candidate {
@@ -223,11 +221,10 @@ fn tight_five(w: &[[f64; 6]], twist: &[f64; 6]) -> Option<[usize; 5]> {
 }
 
 /// The certified signs of the force-closure certificate of the module docs.
-fn certify_closure(leaves: &[WrenchLeaves], basis: &[usize; 6]) -> bool {
+fn certify_closure(w: &[[Bounded; 6]], basis: &[usize; 6]) -> bool {
     // (A leaf out of the filter's range poisons every value it enters: no sign is then
     // certified, and the exact path decides.)
-    let w: Vec<[Bounded; 6]> = leaves.iter().map(wrench_entries::<Bounded>).collect();
-    let b = sum_wrenches(&w).map(|x| Ring::neg(&x));
+    let b = sum_wrenches(w).map(|x| Ring::neg(&x));
     let columns: [&[Bounded; 6]; 6] = basis.map(|j| &w[j]);
     let mut det_sign = None;
     let mut replaced = [Sign::Zero; 6];
@@ -260,16 +257,31 @@ fn certify_closure(leaves: &[WrenchLeaves], basis: &[usize; 6]) -> bool {
 /// cannot certify (an exact zero, typically: every wrench at a point on the axis of the
 /// twist's rotation) is evaluated exactly, in dyadic arithmetic, which is still far
 /// cheaper than the exact simplex.
-fn certify_twist(leaves: &[WrenchLeaves], five: &[usize; 5]) -> bool {
+fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5]) -> bool {
     // (A leaf out of the filter's range poisons every value it enters: no sign is then
     // certified, and the exact evaluation decides it.)
-    let w: Vec<[Bounded; 6]> = leaves.iter().map(wrench_entries::<Bounded>).collect();
     let c = cofactors(five.map(|j| &w[j]));
     let mut exact: Option<[Dyadic; 6]> = None;
     let (mut positive, mut negative) = (false, false);
+    // The forces at one point form a space of dimension 3 (`f -> (f, p x f)` is linear):
+    // three of the five at a point span every force there, or the five are dependent and
+    // `c = 0`. Either way `det[B_5, w] = 0` exactly for every other force at that point.
+    let at = |p: [f64; 3]| {
+        five.iter()
+            .filter(|&&k| leaves[k].point() == Some(p))
+            .count()
+    };
+    let spanned: Vec<[f64; 3]> = five
+        .iter()
+        .filter_map(|&k| leaves[k].point())
+        .filter(|&p| at(p) >= 3)
+        .collect();
     for (j, wj) in w.iter().enumerate() {
         if five.contains(&j) {
             continue; // det[B_5, w] with w among them: an exact zero.
+        }
+        if leaves[j].point().is_some_and(|p| spanned.contains(&p)) {
+            continue; // A force at a point where three of the five span the forces.
         }
         let sign = dot6(&c, wj).certified_sign().unwrap_or_else(|| {
             let c = exact.get_or_insert_with(|| {
