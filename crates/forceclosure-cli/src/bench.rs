@@ -296,6 +296,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         ));
     }
     let quality_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
+    let spatial = SpatialTimes::measure(n.min(20_000), seed);
     let mut out = String::new();
     if json {
         writeln!(
@@ -310,8 +311,12 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "dual_over_floor": dual_over_floor,
                 "hull_over_dual": hull_ns / dual_ns,
                 "fallback_rate": fallback_rate,
-                "agree": agree,
+                "agree": agree && spatial.agree,
                 "grasps": n,
+                "spatial_median_us": spatial.median_us,
+                "spatial_p99_us": spatial.p99_us,
+                "spatial_fallback_rate": spatial.fallback_rate,
+                "spatial_exact_median_us": spatial.exact_median_us,
             })
         )?;
     } else {
@@ -388,10 +393,25 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             "  quality         {quality_us:>10.1}   us per grasp (both epsilons, first {} grasps)",
             few.len()
         )?;
+        writeln!(
+            out,
+            "  spatial         {:>10.2}   us median, p99 {:.2}: spatial::is_force_closure, {} random grasps of 4 contacts x 8 tangents ({} force closure); the floating-point stage declines {:.2e} of them; the exact simplex alone {:.0} us median (first {}), agreeing: {}",
+            spatial.median_us,
+            spatial.p99_us,
+            spatial.grasps,
+            spatial.positives,
+            spatial.fallback_rate,
+            spatial.exact_median_us,
+            spatial.exact_grasps,
+            spatial.agree
+        )?;
     }
     std::io::stdout().write_all(out.as_bytes())?;
     if !agree {
         bail!("the dual-plane test and the reference disagree");
+    }
+    if !spatial.agree {
+        bail!("the spatial test and its exact simplex disagree");
     }
     Ok(())
 }
@@ -524,4 +544,57 @@ pub fn run_plan(seed: u64, json: bool) -> Result<()> {
         write!(stdout, "{out}")?;
     }
     Ok(())
+}
+
+/// `spatial::is_force_closure` timed grasp by grasp on random grasps of four contacts of
+/// eight tangents ("Grasps in space"), how often its floating-point stage declines, and
+/// the exact simplex alone on the first few, which must agree.
+struct SpatialTimes {
+    grasps: usize,
+    positives: usize,
+    median_us: f64,
+    p99_us: f64,
+    fallback_rate: f64,
+    exact_grasps: usize,
+    exact_median_us: f64,
+    agree: bool,
+}
+
+impl SpatialTimes {
+    fn measure(n: usize, seed: u64) -> SpatialTimes {
+        use forceclosure::spatial::{decide_in_floating_point, explain, is_force_closure};
+        let grasps = forceclosure::sampling::random_spatial_grasps(n.max(1), 4, 8, seed);
+        let mut times = Vec::with_capacity(grasps.len());
+        let mut verdicts = Vec::with_capacity(grasps.len());
+        for g in &grasps {
+            let t = Instant::now();
+            verdicts.push(is_force_closure(black_box(g)));
+            times.push(t.elapsed().as_secs_f64() * 1e6);
+        }
+        let declined = grasps
+            .iter()
+            .filter(|g| decide_in_floating_point(g).is_none())
+            .count();
+        let exact_grasps = grasps.len().min(200);
+        let mut exact_times = Vec::with_capacity(exact_grasps);
+        let mut agree = true;
+        for (g, &v) in grasps.iter().zip(&verdicts).take(exact_grasps) {
+            let t = Instant::now();
+            let e = explain(black_box(g));
+            exact_times.push(t.elapsed().as_secs_f64() * 1e6);
+            agree &= e.force_closure == v;
+        }
+        times.sort_by(f64::total_cmp);
+        let p99 = times[(times.len() * 99 / 100).min(times.len() - 1)];
+        SpatialTimes {
+            grasps: grasps.len(),
+            positives: verdicts.iter().filter(|&&v| v).count(),
+            median_us: median(times),
+            p99_us: p99,
+            fallback_rate: declined as f64 / grasps.len() as f64,
+            exact_grasps,
+            exact_median_us: median(exact_times),
+            agree,
+        }
+    }
 }

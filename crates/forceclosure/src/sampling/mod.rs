@@ -7,6 +7,8 @@
 //!   in `[0.05, 2]`, shared by the contacts.
 //! * [`hard_cases`]: variants of given grasps that the floating-point filter cannot decide.
 //! * [`stress`]: families that stress the boundary, for the agreement tests.
+//! * [`random_spatial_grasps`]: spatial grasps, contacts on the unit sphere with inward
+//!   normals, for the spatial benchmarks.
 
 pub mod stress;
 
@@ -126,4 +128,44 @@ pub fn random_edge_tuples(n: usize, fingers: usize, count: usize, seed: u64) -> 
             t
         })
         .collect()
+}
+
+/// `n` spatial grasps of `contacts` contacts from the seed `seed`: points uniform on the
+/// unit sphere, inward normals (the point negated, times a length uniform in `[0.5, 2]`),
+/// `mu` uniform in `[0.2, 1]` shared by the contacts, pyramids of `sides` computed
+/// tangents. The distribution of `forceclosure bench`'s spatial line ("Grasps in space":
+/// random 4 contacts x 8 tangents).
+///
+/// ```
+/// let a = forceclosure::sampling::random_spatial_grasps(10, 4, 8, 1);
+/// assert_eq!(a, forceclosure::sampling::random_spatial_grasps(10, 4, 8, 1));
+/// assert!(a.iter().all(|g| g.len() == 4 && g[0].tangents().len() == 8));
+/// ```
+pub fn random_spatial_grasps(
+    n: usize,
+    contacts: usize,
+    sides: usize,
+    seed: u64,
+) -> Vec<Vec<crate::spatial::SpatialContact>> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let mu = rng.random_range(0.2..1.0);
+        let grasp: Option<Vec<_>> = (0..contacts)
+            .map(|_| {
+                let v: [f64; 3] = loop {
+                    let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+                    let r2: f64 = v.iter().map(|x| x * x).sum();
+                    if r2 > 1e-4 && r2 <= 1.0 {
+                        break v.map(|x| x / r2.sqrt());
+                    }
+                };
+                let length = rng.random_range(0.5..2.0);
+                crate::spatial::SpatialContact::with_sides(v, v.map(|x| -x * length), mu, sides)
+                    .ok()
+            })
+            .collect();
+        out.extend(grasp);
+    }
+    out
 }

@@ -220,6 +220,22 @@ pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
     fast::decide(&wrench_leaves(contacts)).unwrap_or_else(|| explain(contacts).force_closure)
 }
 
+/// The verdict of [`is_force_closure`]'s floating-point stage alone, when it certifies
+/// one (`None`: the exact simplex decides): exact like every verdict here, for a benchmark
+/// that counts how often the stage declines.
+///
+/// ```
+/// use forceclosure::spatial::{decide_in_floating_point, is_force_closure};
+/// for g in forceclosure::sampling::random_spatial_grasps(20, 4, 8, 3) {
+///     if let Some(v) = decide_in_floating_point(&g) {
+///         assert_eq!(v, is_force_closure(&g));
+///     }
+/// }
+/// ```
+pub fn decide_in_floating_point(contacts: &[SpatialContact]) -> Option<bool> {
+    fast::decide(&wrench_leaves(contacts))
+}
+
 /// The leaves of every primitive wrench, in the order of [`primitive_wrenches`].
 fn wrench_leaves(contacts: &[SpatialContact]) -> Vec<WrenchLeaves> {
     let mut out = Vec::new();
