@@ -123,6 +123,87 @@ pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
     })
 }
 
+/// The position of each row mask among the masks of its size (`BY_SIZE`).
+const INDEX: [u8; 64] = {
+    let mut index = [0u8; 64];
+    let mut k = 0;
+    while k < 7 {
+        let mut i = 0;
+        while i < COUNT[k] {
+            index[BY_SIZE[k][i] as usize] = i as u8;
+            i += 1;
+        }
+        k += 1;
+    }
+    index
+};
+
+/// The minors of one level, compact: `[i]` is that of the `i`-th row mask of the level's
+/// size (`BY_SIZE`).
+type Level<T> = [T; 20];
+
+/// The minors after one more column: from those of the first `k` columns on every `k`
+/// rows, those of the first `k + 1` on every `k + 1` rows, by Laplace's expansion along
+/// the new column.
+fn add_column<T: Ring + Clone>(minors: &Level<T>, k: usize, col: &[T; 6]) -> Level<T> {
+    let mut next: Level<T> = std::array::from_fn(|_| T::leaf(0.0));
+    for (slot, &mask) in next.iter_mut().zip(&BY_SIZE[k + 1][..COUNT[k + 1]]) {
+        let mut bits = mask;
+        let mut t = 0;
+        let mut total: Option<T> = None;
+        while bits != 0 {
+            let row = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let sub = usize::from(INDEX[usize::from(mask & !(1 << row))]);
+            let term = col[row].mul(&minors[sub]);
+            total = Some(match (total, (t + k) % 2 == 0) {
+                (None, true) => term,
+                (None, false) => term.neg(),
+                (Some(s), true) => s.add(&term),
+                (Some(s), false) => s.sub(&term),
+            });
+            t += 1;
+        }
+        if let Some(total) = total {
+            *slot = total;
+        }
+    }
+    next
+}
+
+/// Cramer's numerators of `B x = b`: `det B[i := b]` for each column `i`, and `det B`.
+///
+/// Each `det B[i := b]` is `(-1)^(5 - i)` times the determinant of the columns of `B`
+/// without column `i`, then `b`; the minors of the columns before `i` are shared, so the
+/// six take 672 products where six cofactor sets would take 1,116 (and `det B` six more).
+pub(crate) fn cramer_numerators<T: Ring + Clone>(b_cols: [&[T; 6]; 6], b: &[T; 6]) -> ([T; 6], T) {
+    // prefix[k]: the minors of the first k columns of B.
+    let mut prefix: Vec<Level<T>> = Vec::with_capacity(7);
+    let mut start: Level<T> = std::array::from_fn(|_| T::leaf(0.0));
+    start[0] = T::leaf(1.0);
+    prefix.push(start);
+    for (k, col) in b_cols.iter().enumerate() {
+        let next = add_column(&prefix[k], k, col);
+        prefix.push(next);
+    }
+    let det = prefix[6][0].clone();
+    let numerators = std::array::from_fn(|i| {
+        let mut minors = prefix[i].clone();
+        let mut k = i;
+        for col in b_cols.iter().skip(i + 1).copied().chain(std::iter::once(b)) {
+            minors = add_column(&minors, k, col);
+            k += 1;
+        }
+        let value = minors[0].clone();
+        if (5 - i) % 2 == 0 {
+            value
+        } else {
+            value.neg()
+        }
+    });
+    (numerators, det)
+}
+
 /// `c . v`, summed as a tree (two levels of two, then the pairs: five additions, depth
 /// three).
 #[inline]
@@ -140,6 +221,43 @@ pub(crate) fn sum_wrenches<T: Ring + Clone>(ws: &[[T; 6]]) -> [T; 6] {
             let (a, b) = ws.split_at(ws.len() / 2);
             let (a, b) = (sum_wrenches(a), sum_wrenches(b));
             std::array::from_fn(|i| a[i].add(&b[i]))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::predicates::Dyadic;
+    use rand::{Rng, SeedableRng};
+
+    /// Cramer's numerators from shared minors equal the cofactor expansion of each
+    /// determinant, exactly (dyadic arithmetic), and `det B` too.
+    #[test]
+    fn cramer_numerators_are_the_determinants_with_a_column_replaced() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        for _ in 0..200 {
+            let mut column = || -> [Dyadic; 6] {
+                std::array::from_fn(|_| {
+                    Dyadic::from_f64(f64::from(rng.random_range(-3i32..=3))).unwrap()
+                })
+            };
+            let cols: Vec<[Dyadic; 6]> = (0..6).map(|_| column()).collect();
+            let b = column();
+            let refs: [&[Dyadic; 6]; 6] = std::array::from_fn(|i| &cols[i]);
+            let (numerators, det) = cramer_numerators(refs, &b);
+            let det_with = |replace: Option<usize>| {
+                let c: [&[Dyadic; 6]; 6] =
+                    std::array::from_fn(|k| if Some(k) == replace { &b } else { &cols[k] });
+                dot6(&cofactors([c[0], c[1], c[2], c[3], c[4]]), c[5])
+            };
+            assert_eq!(det, det_with(None));
+            for (i, n) in numerators.iter().enumerate() {
+                assert_eq!(
+                    (n - &det_with(Some(i))).sign(),
+                    crate::predicates::Sign::Zero
+                );
+            }
         }
     }
 }

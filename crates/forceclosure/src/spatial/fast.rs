@@ -18,7 +18,9 @@
 //! the exact simplex decides. So the stage changes the time, never the verdict.
 
 use crate::predicates::filter::Bounded;
-use crate::predicates::spatial::{cofactors, dot6, sum_wrenches, wrench_entries, WrenchLeaves};
+use crate::predicates::spatial::{
+    cofactors, cramer_numerators, dot6, sum_wrenches, wrench_entries, WrenchLeaves,
+};
 use crate::predicates::{Dyadic, Ring, Sign};
 
 /// A wrench whose product with a twist is below this, relative to both lengths, is taken
@@ -226,31 +228,15 @@ fn certify_closure(w: &[[Bounded; 6]], basis: &[usize; 6]) -> bool {
     // certified, and the exact path decides.)
     let b = sum_wrenches(w).map(|x| Ring::neg(&x));
     let columns: [&[Bounded; 6]; 6] = basis.map(|j| &w[j]);
-    let mut det_sign = None;
-    let mut replaced = [Sign::Zero; 6];
-    for i in 0..6 {
-        // The other five in order; det B[i := v] = (-1)^(5 - i) det[others, v].
-        let others: [&[Bounded; 6]; 5] =
-            std::array::from_fn(|k| columns[if k < i { k } else { k + 1 }]);
-        let c = cofactors(others);
-        let parity = if (5 - i) % 2 == 0 {
-            Sign::Positive
-        } else {
-            Sign::Negative
-        };
-        let Some(s) = dot6(&c, &b).certified_sign() else {
-            return false;
-        };
-        replaced[i] = s.times(parity);
-        if i == 5 {
-            det_sign = dot6(&c, columns[5]).certified_sign();
-        }
-    }
-    match det_sign {
-        // x_i = det B[i := b] / det B >= 0 for every i.
-        Some(d) if d != Sign::Zero => replaced.iter().all(|&s| s == Sign::Zero || s == d),
-        _ => false,
-    }
+    let (numerators, det) = cramer_numerators(columns, &b);
+    let Some(d) = det.certified_sign().filter(|&d| d != Sign::Zero) else {
+        return false;
+    };
+    // x_i = det B[i := b] / det B >= 0 for every i.
+    numerators.iter().all(|n| match n.certified_sign() {
+        Some(s) => s == Sign::Zero || s == d,
+        None => false,
+    })
 }
 
 /// The certified signs of the twist certificate of the module docs; a product the bound
@@ -263,18 +249,22 @@ fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5])
     let c = cofactors(five.map(|j| &w[j]));
     let mut exact: Option<[Dyadic; 6]> = None;
     let (mut positive, mut negative) = (false, false);
-    // The forces at one point form a space of dimension 3 (`f -> (f, p x f)` is linear):
-    // three of the five at a point span every force there, or the five are dependent and
-    // `c = 0`. Either way `det[B_5, w] = 0` exactly for every other force at that point.
+    // Exact zeros known without arithmetic. The forces at one point form a space of
+    // dimension 3 (`f -> (f, p x f)` is linear): three of the five at a point `B` span
+    // every force there (or the five are dependent and `c = 0`), so `c` is orthogonal to
+    // every force at `B`. If two more act at a point `A`, the rotation about the line
+    // `AB` is orthogonal to all five, so it is `c` up to a factor (the five, if
+    // independent, leave one direction): orthogonal to every force at `A` too. Either
+    // way `det[B_5, w] = 0` exactly for every force at those points.
     let at = |p: [f64; 3]| {
         five.iter()
             .filter(|&&k| leaves[k].point() == Some(p))
             .count()
     };
-    let spanned: Vec<[f64; 3]> = five
-        .iter()
-        .filter_map(|&k| leaves[k].point())
-        .filter(|&p| at(p) >= 3)
+    let points = || five.iter().filter_map(|&k| leaves[k].point());
+    let spans_a_point = points().any(|p| at(p) >= 3);
+    let spanned: Vec<[f64; 3]> = points()
+        .filter(|&p| at(p) >= 3 || (spans_a_point && at(p) >= 2))
         .collect();
     for (j, wj) in w.iter().enumerate() {
         if five.contains(&j) {
