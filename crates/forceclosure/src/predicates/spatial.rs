@@ -98,7 +98,7 @@ pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
                 let row = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
                 let term = col[row].mul(&minors[usize::from(mask & !(1 << row))]);
-                total = Some(match (total, (t + k) % 2 == 0) {
+                total = Some(match (total, (t + k).is_multiple_of(2)) {
                     (None, true) => term,
                     (None, false) => term.neg(),
                     (Some(s), true) => s.add(&term),
@@ -156,7 +156,7 @@ fn add_column<T: Ring + Clone>(minors: &Level<T>, k: usize, col: &[T; 6]) -> Lev
             bits &= bits - 1;
             let sub = usize::from(INDEX[usize::from(mask & !(1 << row))]);
             let term = col[row].mul(&minors[sub]);
-            total = Some(match (total, (t + k) % 2 == 0) {
+            total = Some(match (total, (t + k).is_multiple_of(2)) {
                 (None, true) => term,
                 (None, false) => term.neg(),
                 (Some(s), true) => s.add(&term),
@@ -189,10 +189,9 @@ pub(crate) fn cramer_numerators<T: Ring + Clone>(b_cols: [&[T; 6]; 6], b: &[T; 6
     let det = prefix[6][0].clone();
     let numerators = std::array::from_fn(|i| {
         let mut minors = prefix[i].clone();
-        let mut k = i;
-        for col in b_cols.iter().skip(i + 1).copied().chain(std::iter::once(b)) {
+        let rest = b_cols.iter().skip(i + 1).copied().chain(std::iter::once(b));
+        for (k, col) in (i..).zip(rest) {
             minors = add_column(&minors, k, col);
-            k += 1;
         }
         let value = minors[0].clone();
         if (5 - i) % 2 == 0 {
