@@ -561,10 +561,19 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
             "float_floor_ns",
             "grasps",
             "hull_over_dual",
+            "spatial_exact_median_us",
+            "spatial_fallback_rate",
+            "spatial_median_us",
+            "spatial_p99_us",
             "wrench_hull_ns"
         ]
     );
     assert_eq!(json["agree"], true);
+    assert!(json["spatial_median_us"].as_f64().unwrap() > 0.0);
+    assert!(
+        json["spatial_p99_us"].as_f64().unwrap() >= json["spatial_median_us"].as_f64().unwrap()
+    );
+    assert!((0.0..=1.0).contains(&json["spatial_fallback_rate"].as_f64().unwrap()));
     assert_eq!(json["grasps"], 300);
     assert!(json["dual_plane_ns"].as_f64().unwrap() > 0.0);
 
