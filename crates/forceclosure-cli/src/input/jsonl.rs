@@ -101,6 +101,12 @@ fn json_number(v: &serde_json::Value, what: &str, line: u64) -> Result<f64, Stri
 }
 
 pub(super) fn json_record(text: &str, line: u64) -> Record {
+    typed_spatial_record(text, line).unwrap_or_else(|| general_record(text, line))
+}
+
+/// Any grasp object, through a `serde_json::Value`: every spelling the format allows, and
+/// the message for whatever is wrong.
+fn general_record(text: &str, line: u64) -> Record {
     let value: Result<serde_json::Value, _> = serde_json::from_str(text);
     let fallback_id = || smol_str::format_smolstr!("line-{line}");
     let value = match value {
@@ -271,4 +277,129 @@ fn spatial_contacts(value: &serde_json::Value, line: u64) -> Result<Vec<SpatialC
         out.push(contact);
     }
     Ok(out)
+}
+
+/// A field that may be absent but, when present, is a `T` (not `null`: the general reader
+/// calls a `null` number missing, and says so).
+fn present<'de, D: serde::Deserializer<'de>, T: serde::Deserialize<'de>>(
+    d: D,
+) -> Result<Option<T>, D::Error> {
+    T::deserialize(d).map(Some)
+}
+
+/// A spatial grasp object as typed fields: numbers as JSON numbers, the id a string.
+#[derive(serde::Deserialize)]
+struct TypedGrasp {
+    #[serde(default, deserialize_with = "present")]
+    id: Option<Id>,
+    #[serde(default, deserialize_with = "present")]
+    mu: Option<f64>,
+    contacts: Vec<TypedContact>,
+}
+
+#[derive(serde::Deserialize)]
+struct TypedContact {
+    p: [f64; 3],
+    #[serde(default, deserialize_with = "present")]
+    n: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "present")]
+    tangents: Option<Vec<[f64; 3]>>,
+    #[serde(default, deserialize_with = "present")]
+    sides: Option<u64>,
+    #[serde(default, deserialize_with = "present")]
+    edges: Option<Vec<[f64; 3]>>,
+    #[serde(default, deserialize_with = "present")]
+    torsion: Option<f64>,
+    #[serde(default, deserialize_with = "present")]
+    mu: Option<f64>,
+}
+
+/// The common case of a spatial row, read straight into typed fields instead of a
+/// `serde_json::Value` tree (about a thousand small allocations for 32 tangents): only a
+/// row the general reader accepts the same way, with the same contacts. Anything else
+/// (a number written as a string, `null`, a numeric id, a bad value, a duplicate key)
+/// returns `None`, and the general reader reads the line and names what is wrong.
+fn typed_spatial_record(text: &str, line: u64) -> Option<Record> {
+    // Only lines whose first point has three coordinates (a glance, not a parse: a
+    // planar line costs one search).
+    let after = &text[text.find("\"p\"")? + 3..];
+    let open = after.find('[')?;
+    let close = after[open..].find(']')?;
+    if after[open..open + close]
+        .bytes()
+        .filter(|&b| b == b',')
+        .count()
+        != 2
+    {
+        return None;
+    }
+    let g: TypedGrasp = serde_json::from_str(text).ok()?;
+    if g.contacts.is_empty() {
+        return None;
+    }
+    let id =
+        g.id.unwrap_or_else(|| smol_str::format_smolstr!("line-{line}"));
+    let mut contacts = Vec::with_capacity(g.contacts.len());
+    for c in g.contacts {
+        let contact = match (c.edges, c.tangents, c.sides) {
+            (Some(edges), None, None) => SpatialContact::with_forces(c.p, edges).ok()?,
+            (None, tangents, sides) => {
+                let mu = c.mu.or(g.mu)?;
+                match (tangents, sides) {
+                    (Some(t), None) => SpatialContact::pyramid(c.p, c.n?, mu, t).ok()?,
+                    (None, Some(k)) if k <= 1 << 16 => {
+                        SpatialContact::with_sides(c.p, c.n?, mu, usize::try_from(k).ok()?).ok()?
+                    }
+                    (None, None) => SpatialContact::with_sides(c.p, c.n?, mu, 8).ok()?,
+                    _ => return None,
+                }
+            }
+            _ => return None,
+        };
+        let contact = match c.torsion {
+            Some(g) => contact.with_torsion(g).ok()?,
+            None => contact,
+        };
+        contacts.push(contact);
+    }
+    Some(Record::spatial(id, Ok(contacts)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The typed reader accepts a line only as the general reader reads it: the same id
+    /// and the same contacts; every other line it leaves to the general reader.
+    #[test]
+    fn the_typed_reader_agrees_with_the_general_one() {
+        let t = "[[1,0,0],[-1,0,0],[0,1,0],[0,-1,0]]";
+        let lines = [
+            format!(r#"{{"id":"a","mu":0.5,"contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t}}},{{"p":[0,0,1],"n":[0,0,-1],"sides":6,"torsion":0.5}}]}}"#),
+            format!(r#"{{"mu":0.5,"contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t},"mu":0.25}},{{"p":[1,2,3],"edges":[[0,0,1],[1,0,1]],"n":[1,1,1]}}]}}"#),
+            format!(r#"{{"id":"s","mu":"0.5","contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t}}}]}}"#),
+            format!(r#"{{"id":7,"mu":0.5,"contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t}}}]}}"#),
+            format!(r#"{{"id":"nul","mu":null,"contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t}}}]}}"#),
+            format!(r#"{{"id":"dup","mu":0.5,"mu":0.7,"contacts":[{{"p":[0,0,0],"n":[0,0,1],"tangents":{t}}}]}}"#),
+            r#"{"id":"empty","mu":0.5,"contacts":[],"tangents":1}"#.to_string(),
+            r#"{"id":"float-sides","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4.0}]}"#.to_string(),
+            r#"{"id":"both","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4,"tangents":[[1,0,0]]}]}"#.to_string(),
+            r#"{"id":"zero","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,0],"sides":4}]}"#.to_string(),
+            r#"{"id":"nomu","contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4}]}"#.to_string(),
+            r#"{"id":"big","mu":0.5,"contacts":[{"p":[1e308,-0.0,123456789012345678901234567890],"n":[0,0,1],"sides":3}]}"#.to_string(),
+            r#"{"id":"planar","mu":0.5,"contacts":[{"p":[0,0],"n":[0,1]}],"sides":3}"#.to_string(),
+        ];
+        let mut typed = 0;
+        for (k, text) in lines.iter().enumerate() {
+            let general = general_record(text, k as u64 + 1);
+            if let Some(fast) = typed_spatial_record(text, k as u64 + 1) {
+                typed += 1;
+                assert_eq!(fast.id, general.id, "{text}");
+                assert_eq!(fast.spatial, general.spatial, "{text}");
+                assert!(general.cones.is_ok(), "{text}");
+            }
+        }
+        // The three well-formed rows with numbers as numbers, and the big one.
+        assert_eq!(typed, 3);
+    }
 }
