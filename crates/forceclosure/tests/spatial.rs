@@ -294,3 +294,45 @@ fn bad_values_are_refused_naming_the_field() {
         SpatialField::Torsion
     );
 }
+
+#[test]
+fn normals_of_any_length_get_finite_tangents() {
+    for n in [
+        [1e-320, 0.0, 0.0],
+        [0.0, 5e-324, -5e-324],
+        [1e300, 1e300, -1e300],
+        [f64::MAX, 0.0, 1.0],
+        [1e-200, 3e-200, 2e-200],
+    ] {
+        let c = SpatialContact::with_sides([0.0; 3], n, 0.5, 8)
+            .unwrap_or_else(|e| panic!("{n:?}: {e}"));
+        assert!(
+            c.tangents().iter().flatten().all(|x| x.is_finite()),
+            "{n:?}"
+        );
+        assert!(
+            c.tangents().iter().any(|t| t.iter().any(|&x| x != 0.0)),
+            "{n:?}"
+        );
+    }
+    // The same grasp at two scales of its normals: the pyramids are the same rays scaled
+    // (powers of two), so the verdicts agree.
+    let grasp = |s: f64| -> Vec<SpatialContact> {
+        [
+            ([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+            ([-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
+            ([0.0, 1.0, 0.0], [0.0, -1.0, 0.0]),
+        ]
+        .iter()
+        .map(|&(p, n)| {
+            SpatialContact::with_sides(p, n.map(|x: f64| x * s), 0.5, 6)
+                .unwrap()
+                .with_torsion(0.1)
+                .unwrap()
+        })
+        .collect()
+    };
+    let base = check(&grasp(1.0));
+    assert_eq!(base, check(&grasp(2f64.powi(-1060))));
+    assert_eq!(base, check(&grasp(2f64.powi(1000))));
+}

@@ -344,8 +344,11 @@ impl SpatialContact {
 /// * `v = (n x u) / |u|` and `u' = u (|n| / |u|)`: both about `|n|` long, about orthogonal;
 /// * `t_j = cos(2 pi j / k) u' + sin(2 pi j / k) v'`, `j = 0 .. k - 1`.
 ///
-/// Rounded: the pyramid is the one the rounded tangents span, and the exact test decides
-/// on those. `n` must be finite and nonzero (else the tangents are not finite).
+/// A normal of any length is first scaled by powers of two (exact) so that its largest
+/// entry lies in `[2^-500, 2^500]`, and the tangents scaled back (exact unless they fall
+/// below the normal range). Rounded: the pyramid is the one the rounded tangents span,
+/// and the exact test decides on those. `n` must be finite and nonzero (else the tangents
+/// are not finite).
 ///
 /// ```
 /// use forceclosure::spatial::pyramid_tangents;
@@ -354,6 +357,41 @@ impl SpatialContact {
 /// assert!(t.iter().all(|t| (t[0].hypot(t[1]) - 2.0).abs() < 1e-15 && t[2] == 0.0));
 /// ```
 pub fn pyramid_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
+    // A normal of any length: scaled by powers of two (exact) into a range where the
+    // squares neither overflow nor underflow, the tangents computed there and scaled back.
+    let largest = n.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let (up, down) = (2f64.powi(500), 2f64.powi(-500));
+    let mut steps = 0i32;
+    let mut m = largest;
+    while m > 0.0 && m < down && steps < 4 {
+        m *= up;
+        steps += 1;
+    }
+    while m > up && steps > -4 {
+        m *= down;
+        steps -= 1;
+    }
+    let scale = |v: [f64; 3], by: f64, times: i32| (0..times).fold(v, |v, _| v.map(|x| x * by));
+    let scaled = if steps >= 0 {
+        scale(n, up, steps)
+    } else {
+        scale(n, down, -steps)
+    };
+    let tangents = unit_range_tangents(scaled, k);
+    tangents
+        .into_iter()
+        .map(|t| {
+            if steps >= 0 {
+                scale(t, down, steps)
+            } else {
+                scale(t, up, -steps)
+            }
+        })
+        .collect()
+}
+
+/// [`pyramid_tangents`] for a normal whose largest entry is in `[2^-500, 2^500]`.
+fn unit_range_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
     let smallest = (0..3)
         .min_by(|&i, &j| n[i].abs().total_cmp(&n[j].abs()))
         .unwrap_or(0);
