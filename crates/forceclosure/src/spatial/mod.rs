@@ -20,8 +20,9 @@
 //! the basis it ends on with the planar predicates' error bound (`spatial/fast.rs`; the
 //! few products it cannot certify, exact zeros mostly, in dyadic arithmetic); whatever
 //! it cannot certify, and [`explain`] always, goes to the exact phase 1, fraction-free in
-//! integers (`spatial/exact.rs`), which also gives the certificate. About 20 us a grasp
-//! of four contacts of eight rays (random), against 2.6 ms for the exact path alone.
+//! integers (`spatial/exact.rs`), which also gives the certificate. About 9 us at the
+//! median for a random grasp of four contacts of eight rays (p99 under 30 us), against
+//! 2.2-2.6 ms for the exact path alone (`forceclosure bench`, spatial line).
 //! The `forceclosure-reference` crate holds an independent brute force and exact checkers
 //! of both certificates, which the tests hold this module to.
 //!
