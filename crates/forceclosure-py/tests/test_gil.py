@@ -44,8 +44,12 @@ def test_a_long_call_answers_ctrl_c() -> None:
     import subprocess
     import sys
 
+    # The default Ctrl-C handler whatever the parent left: a process started in the
+    # background of a non-interactive shell inherits SIGINT ignored, and Python then
+    # installs no handler (a CI run launched that way failed here, the call finishing).
     script = (
-        "import time, numpy as np, forceclosure as fc\n"
+        "import signal, time, numpy as np, forceclosure as fc\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "c = np.random.default_rng(2).uniform(-1, 1, (200_000, 6, 4))\n"
         "print('ready', flush=True)\n"
         "t = time.perf_counter()\n"
