@@ -516,14 +516,6 @@ impl ThreeFingerSigns {
         // The eight determinants of one edge of each contact are multilinear in the rows:
         // `det(N_A + s T_A, N_B + t T_B, N_C + u T_C)` (lambda in the T's) from the eight
         // determinants of N's and T's, four cross products and eight dot products.
-        let cross = |b: &[f64; 3], c: &[f64; 3]| {
-            [
-                b[1] * c[2] - b[2] * c[1],
-                b[2] * c[0] - b[0] * c[2],
-                b[0] * c[1] - b[1] * c[0],
-            ]
-        };
-        let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
         let (nn, tn, nt, tt) = (
             cross(&nb, &nc),
             cross(&tb, &nc),
@@ -805,6 +797,20 @@ fn edge_lines(c: &Contact, w: f64) -> [([f64; 3], [f64; 3]); 2] {
     })
 }
 
+/// `b x c`, rounded.
+fn cross(b: &[f64; 3], c: &[f64; 3]) -> [f64; 3] {
+    [
+        b[1] * c[2] - b[2] * c[1],
+        b[2] * c[0] - b[0] * c[2],
+        b[0] * c[1] - b[1] * c[0],
+    ]
+}
+
+/// `a . v`, rounded.
+fn dot(a: &[f64; 3], v: &[f64; 3]) -> f64 {
+    a[0] * v[0] + a[1] * v[1] + a[2] * v[2]
+}
+
 /// `det(a, b, c)` of three affine rows `base + lambda slope` as a cubic in `lambda`
 /// (coefficients of `1, lambda, lambda^2, lambda^3`, rounded): `a . (b x c)`, with the
 /// four cross products of `b`'s and `c`'s parts once.
@@ -813,14 +819,6 @@ fn cubic(
     b: (&[f64; 3], &[f64; 3]),
     c: (&[f64; 3], &[f64; 3]),
 ) -> [f64; 4] {
-    let cross = |b: &[f64; 3], c: &[f64; 3]| {
-        [
-            b[1] * c[2] - b[2] * c[1],
-            b[2] * c[0] - b[0] * c[2],
-            b[0] * c[1] - b[1] * c[0],
-        ]
-    };
-    let dot = |a: &[f64; 3], v: &[f64; 3]| a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
     let (b0c0, b0c1, b1c0, b1c1) = (
         cross(b.0, c.0),
         cross(b.0, c.1),

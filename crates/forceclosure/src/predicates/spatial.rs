@@ -84,37 +84,15 @@ const COUNT: [usize; 7] = [1, 6, 15, 20, 15, 6, 1];
 /// `v` (Laplace's expansion along the last column; the minors of the first `k` columns
 /// on every set of `k` rows, built column by column: 186 products).
 pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
-    // minors[mask]: the determinant of the rows in `mask` (ascending) and the first
-    // popcount(mask) columns. A level reads the masks one smaller than those it writes.
-    let mut minors: [T; 64] = std::array::from_fn(|_| T::leaf(0.0));
+    let mut minors: Level<T> = std::array::from_fn(|_| T::leaf(0.0));
     minors[0] = T::leaf(1.0);
     for (k, col) in cols.iter().enumerate() {
-        for &mask in &BY_SIZE[k + 1][..COUNT[k + 1]] {
-            // Expand along column k: row s_t of the mask with the sign (-1)^(t + k).
-            let mut bits = mask;
-            let mut t = 0;
-            let mut total: Option<T> = None;
-            while bits != 0 {
-                let row = bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                let term = col[row].mul(&minors[usize::from(mask & !(1 << row))]);
-                total = Some(match (total, (t + k).is_multiple_of(2)) {
-                    (None, true) => term,
-                    (None, false) => term.neg(),
-                    (Some(s), true) => s.add(&term),
-                    (Some(s), false) => s.sub(&term),
-                });
-                t += 1;
-            }
-            if let Some(total) = total {
-                minors[usize::from(mask)] = total;
-            }
-        }
+        minors = add_column(&minors, k, col);
     }
     // det[cols, v] along its last column (index 5): sum_r (-1)^(r + 5) v_r M_r, with M_r
     // the minor of the five columns without row r.
     std::array::from_fn(|r| {
-        let minor = &minors[63 & !(1 << r)];
+        let minor = &minors[usize::from(INDEX[63 & !(1 << r)])];
         if (r + 5) % 2 == 0 {
             minor.clone()
         } else {
