@@ -8,12 +8,16 @@
 //! valgrind --tool=callgrind target/release/examples/instruction_counts batch
 //! valgrind --tool=callgrind target/release/examples/instruction_counts tiny-mu
 //! valgrind --tool=callgrind target/release/examples/instruction_counts hard-case
+//! valgrind --tool=callgrind target/release/examples/instruction_counts spatial-generate
+//! valgrind --tool=callgrind target/release/examples/instruction_counts spatial
 //! ```
 //!
 //! `random` minus `generate`, over 100,000, is the cost of `is_force_closure` a random
 //! grasp, `batch` minus `generate` that of `batch::is_force_closure_all`; `tiny-mu` calls it 200 times on the public data set's slowest exact fallback
 //! (`pub-006436`: integer contacts, `mu = 1.5e-323`), `hard-case` on one of `forceclosure
-//! bench`'s slowest hard cases (a random grasp's contacts, `mu = 3.5e-323`).
+//! bench`'s slowest hard cases (a random grasp's contacts, `mu = 3.5e-323`); `spatial` minus
+//! `spatial-generate`, over 2,000, is the cost of `spatial::is_force_closure` a random grasp
+//! of four contacts of eight rays.
 
 use forceclosure::{is_force_closure, Grasp};
 use std::hint::black_box;
@@ -31,6 +35,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let n = grasps
                     .iter()
                     .filter(|g| is_force_closure(black_box(g)))
+                    .count();
+                println!("{n} of {} force closure", grasps.len());
+            }
+        }
+        Some(mode @ ("spatial-generate" | "spatial")) => {
+            let grasps = forceclosure::sampling::random_spatial_grasps(2_000, 4, 8, 1);
+            if mode == "spatial" {
+                let n = grasps
+                    .iter()
+                    .filter(|g| forceclosure::spatial::is_force_closure(black_box(g)))
                     .count();
                 println!("{n} of {} force closure", grasps.len());
             }

@@ -99,6 +99,27 @@ pub(crate) struct Bounded {
 }
 
 impl Bounded {
+    /// A value, its magnitude and its rounding count, as computed elsewhere by the module's
+    /// rules (a hand-written tree: the caller proves the count and the range).
+    #[inline]
+    pub(crate) fn from_parts(value: f64, magnitude: f64, roundings: u32) -> Bounded {
+        Bounded {
+            value,
+            magnitude,
+            roundings,
+        }
+    }
+
+    /// An evaluation the filter does not cover (a leaf out of range).
+    #[inline]
+    pub(crate) fn poisoned() -> Bounded {
+        Bounded {
+            value: 0.0,
+            magnitude: 0.0,
+            roundings: POISONED,
+        }
+    }
+
     /// The sign of the exact value, if the error bound certifies it.
     #[inline]
     pub(crate) fn certified_sign(self) -> Option<Sign> {

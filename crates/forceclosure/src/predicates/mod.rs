@@ -68,7 +68,6 @@ pub use signs::{
     approximate_moment, direction_side, dual_coordinate_order, dual_turn, edge_cross_sign,
     exact_evaluations, filter_misses, moment_sign, wrench_orientation,
 };
-pub(crate) use vocabulary::Ring;
 pub use vocabulary::{Axis, ConeEdge, EdgeId, Sign};
 
 #[cfg(test)]

@@ -5,7 +5,8 @@
 //! the inputs for six rays. The spatial module evaluates them in [`super::filter::Bounded`]
 //! and leaves whatever the bound cannot certify to its exact integer path.
 
-use super::vocabulary::Ring;
+use super::filter::{Bounded, LEAF_MIN};
+use super::vocabulary::{Ring, Sign};
 
 /// The inputs of one primitive wrench, as given.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,6 +61,58 @@ pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
             let g = if *negative { T::leaf(-*g) } else { T::leaf(*g) };
             let [tx, ty, tz] = n.map(|x| g.mul(&T::leaf(x)));
             [T::leaf(0.0), T::leaf(0.0), T::leaf(0.0), tx, ty, tz]
+        }
+    }
+}
+
+/// [`wrench_entries`] in [`Bounded`], the same trees with the filter's bookkeeping done
+/// once a wrench instead of at every operation (a sixth of the instructions).
+///
+/// With every leaf zero or of magnitude in the filter's range `[2^-64, 2^64)`, no product
+/// of these trees underflows: `mu t` and `g n` are at least `2^-128` when nonzero; a force
+/// entry `n + mu t`, a sum of multiples of `2^-180`, is at least that when nonzero, so a
+/// moment's products are at least `2^-244`. The rounding counts are then those of the
+/// trees: 2 for a ray's force (`n + mu t`), 0 for a given force, 4 for a moment
+/// (`p_a e_b - p_b e_a` over entries of count 2), 2 for a given force's moment, 1 for a
+/// torsion torque. A leaf out of range poisons the whole wrench.
+pub(crate) fn bounded_wrench(w: &WrenchLeaves) -> [Bounded; 6] {
+    let in_range = |v: &[f64]| v.iter().all(|&x| super::filter::in_range(x));
+    let with_moment = |p: &[f64; 3], e: [f64; 3], me: [f64; 3], k: u32| -> [Bounded; 6] {
+        let mp = p.map(f64::abs);
+        let moment = |a: usize, b: usize| {
+            // `p_a e_b` has count k + 1, their difference one more.
+            Bounded::from_parts(
+                p[a] * e[b] - p[b] * e[a],
+                mp[a] * me[b] + mp[b] * me[a],
+                k + 2,
+            )
+        };
+        let [fx, fy, fz] = std::array::from_fn(|i| Bounded::from_parts(e[i], me[i], k));
+        [fx, fy, fz, moment(1, 2), moment(2, 0), moment(0, 1)]
+    };
+    match w {
+        WrenchLeaves::Ray { p, n, mu, t } => {
+            if !(in_range(p) && in_range(n) && in_range(t) && in_range(&[*mu])) {
+                return [Bounded::poisoned(); 6];
+            }
+            let e = std::array::from_fn(|i| n[i] + mu * t[i]);
+            let me = std::array::from_fn(|i| n[i].abs() + mu.abs() * t[i].abs());
+            with_moment(p, e, me, 2)
+        }
+        WrenchLeaves::Force { p, f } => {
+            if !(in_range(p) && in_range(f)) {
+                return [Bounded::poisoned(); 6];
+            }
+            with_moment(p, *f, f.map(f64::abs), 0)
+        }
+        WrenchLeaves::Torsion { n, g, negative } => {
+            if !(in_range(n) && in_range(&[*g])) {
+                return [Bounded::poisoned(); 6];
+            }
+            let g = if *negative { -*g } else { *g };
+            let zero = Bounded::from_parts(0.0, 0.0, 0);
+            let [tx, ty, tz] = n.map(|x| Bounded::from_parts(g * x, g.abs() * x.abs(), 1));
+            [zero, zero, zero, tx, ty, tz]
         }
     }
 }
@@ -149,36 +202,130 @@ fn add_column<T: Ring + Clone>(minors: &Level<T>, k: usize, col: &[T; 6]) -> Lev
     next
 }
 
-/// Cramer's numerators of `B x = b`: `det B[i := b]` for each column `i`, and `det B`.
+/// A leaf of the filter from an `f64` the caller chose freely (an approximate inverse, an
+/// approximate solution, a twist): one of magnitude below `2^-64` is replaced by zero, so
+/// that it stays in the filter's range; the caller's value is then that, exactly.
+#[inline]
+fn chosen_leaf(x: f64) -> Bounded {
+    Bounded::leaf(if x.abs() < LEAF_MIN { 0.0 } else { x })
+}
+
+/// An upper bound of `|v|` for the exact value `v` that `x` evaluates, or `None` when the
+/// filter's analysis does not cover `x` (then nothing is certified).
+#[inline]
+fn magnitude_bound(x: Bounded) -> Option<f64> {
+    x.is_certifiable()
+        .then(|| x.value().abs() + x.error_bound())
+}
+
+/// Whether `B y = b` has a solution with every `y_i > 0`, `B` nonsingular: certified from
+/// an approximate inverse `r` and an approximate solution `y` of the caller's choosing
+/// (any `f64` values; only whether the certificate succeeds depends on them), for exact
+/// `B` and `b` evaluated in [`Bounded`] (`b_cols` the columns of `B`).
 ///
-/// Each `det B[i := b]` is `(-1)^(5 - i)` times the determinant of the columns of `B`
-/// without column `i`, then `b`; the minors of the columns before `i` are shared, so the
-/// six take 672 products where six cofactor sets would take 1,116 (and `det B` six more).
-pub(crate) fn cramer_numerators<T: Ring + Clone>(b_cols: [&[T; 6]; 6], b: &[T; 6]) -> ([T; 6], T) {
-    // prefix[k]: the minors of the first k columns of B.
-    let mut prefix: Vec<Level<T>> = Vec::with_capacity(7);
-    let mut start: Level<T> = std::array::from_fn(|_| T::leaf(0.0));
-    start[0] = T::leaf(1.0);
-    prefix.push(start);
-    for (k, col) in b_cols.iter().enumerate() {
-        let next = add_column(&prefix[k], k, col);
-        prefix.push(next);
+/// The argument is Krawczyk's (Rump, "Verification methods", *Acta Numerica* 19, 2010,
+/// section 10.1): with `C = I - R B` and `z = R (b - B y)`, both exact polynomials in the
+/// inputs and in the chosen `R`, `y` (degree 1 in each), `||C|| < 1` makes `R B`, hence
+/// `B`, nonsingular, and `(I - C)(y* - y) = z` for the exact solution `y*` gives
+/// `||y* - y|| <= ||z|| / (1 - ||C||)` in the maximum norm. Each entry of `C` and `z` is
+/// evaluated in the filter, whose error bound gives `|v| <= |v_computed| + bound`; the
+/// norms are sums of at most six such nonnegative terms in `f64`, below the exact sums by
+/// at most `(1 - u)^-6 < 2`, so the computed norms are doubled. Asking `2 ||C|| <= 1/2`
+/// computed makes `1 / (1 - ||C||) <= 2`, and `y_i > 4 max |z|` computed (again doubled)
+/// puts every `y*_i` above zero. Overflow gives infinities, which fail the comparisons;
+/// underflow poisons the filter. About 300 products, against 672 for Cramer's rule.
+pub(crate) fn certify_positive_solution(
+    b_cols: [&[Bounded; 6]; 6],
+    b: &[Bounded; 6],
+    r: &[[f64; 6]; 6],
+    y: &[f64; 6],
+) -> bool {
+    let r = r.map(|row| row.map(chosen_leaf));
+    let y = y.map(chosen_leaf);
+    let (zero, one) = (Bounded::leaf(0.0), Bounded::leaf(1.0));
+    let mut norm_c = 0.0f64;
+    for (row, r_row) in r.iter().enumerate() {
+        let mut sum = 0.0;
+        for (k, col) in b_cols.iter().enumerate() {
+            let rb = (0..6).fold(zero, |s, i| s.add(&r_row[i].mul(&col[i])));
+            let c = if row == k { one.sub(&rb) } else { rb.neg() };
+            let Some(m) = magnitude_bound(c) else {
+                return false;
+            };
+            sum += m;
+        }
+        norm_c = norm_c.max(sum);
     }
-    let det = prefix[6][0].clone();
-    let numerators = std::array::from_fn(|i| {
-        let mut minors = prefix[i].clone();
-        let rest = b_cols.iter().skip(i + 1).copied().chain(std::iter::once(b));
-        for (k, col) in (i..).zip(rest) {
-            minors = add_column(&minors, k, col);
-        }
-        let value = minors[0].clone();
-        if (5 - i) % 2 == 0 {
-            value
-        } else {
-            value.neg()
-        }
+    if 2.0 * norm_c > 0.5 {
+        return false;
+    }
+    let residual: [Bounded; 6] = std::array::from_fn(|i| {
+        b_cols
+            .iter()
+            .zip(&y)
+            .fold(b[i], |s, (col, yk)| s.sub(&col[i].mul(yk)))
     });
-    (numerators, det)
+    let mut norm_z = 0.0f64;
+    for r_row in &r {
+        let z = (0..6).fold(zero, |s, i| s.add(&r_row[i].mul(&residual[i])));
+        let Some(m) = magnitude_bound(z) else {
+            return false;
+        };
+        norm_z = norm_z.max(m);
+    }
+    let error = 4.0 * (2.0 * norm_z);
+    y.iter().all(|yi| yi.value() > error)
+}
+
+/// Whether `c . w >= 0` for every wrench `w` of `ws`, every sign certified by the filter,
+/// with `c` scaled by a power of two so that its largest entry lies in `[1, 2)` and entries
+/// below `2^-64` after that replaced by zero (the twist certified is that one, exactly;
+/// its direction is the caller's up to those entries). `false` when `c` is zero, a sign is
+/// uncertain or negative.
+pub(crate) fn certify_nonnegative_products(c: &[f64; 6], ws: &[[Bounded; 6]]) -> bool {
+    let largest = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let Some(scale) = super::filter::inverse_power_of_two(largest).filter(|_| largest > 0.0) else {
+        return false;
+    };
+    let c = c.map(|x| chosen_leaf(x * scale));
+    ws.iter().all(|w| {
+        matches!(
+            dot6(&c, w).certified_sign(),
+            Some(Sign::Positive | Sign::Zero)
+        )
+    })
+}
+
+/// `-(sum of the wrenches of ws not in skip)`, in [`Bounded`]: added in runs of sixteen and
+/// the runs' sums in a balanced tree, so the rounding count grows with the logarithm of the
+/// number of wrenches, not with their number.
+pub(crate) fn negated_sum_except(ws: &[[Bounded; 6]], skip: &[usize]) -> [Bounded; 6] {
+    let zero = [Bounded::leaf(0.0); 6];
+    let mut runs: Vec<[Bounded; 6]> = Vec::with_capacity(ws.len() / 16 + 1);
+    let mut kept = ws
+        .iter()
+        .enumerate()
+        .filter(|(j, _)| !skip.contains(j))
+        .map(|(_, w)| w)
+        .peekable();
+    while kept.peek().is_some() {
+        let run = kept
+            .by_ref()
+            .take(16)
+            .fold(zero, |s, w| std::array::from_fn(|i| s[i].sub(&w[i])));
+        runs.push(run);
+    }
+    while runs.len() > 1 {
+        runs = runs
+            .chunks(2)
+            .map(|pair| match pair {
+                [a, b] => std::array::from_fn(|i| a[i].add(&b[i])),
+                [a] => *a,
+                _ => zero,
+            })
+            .collect();
+    }
+    runs.pop().unwrap_or(zero)
 }
 
 /// `c . v`, summed as a tree (two levels of two, then the pairs: five additions, depth
@@ -189,52 +336,166 @@ pub(crate) fn dot6<T: Ring>(c: &[T; 6], v: &[T; 6]) -> T {
     p[0].add(&p[1]).add(&p[2].add(&p[3])).add(&p[4].add(&p[5]))
 }
 
-/// The sum of wrenches, entry by entry, as a balanced tree (depth `ceil(log2 n)`).
-pub(crate) fn sum_wrenches<T: Ring + Clone>(ws: &[[T; 6]]) -> [T; 6] {
-    match ws {
-        [] => std::array::from_fn(|_| T::leaf(0.0)),
-        [one] => one.clone(),
-        _ => {
-            let (a, b) = ws.split_at(ws.len() / 2);
-            let (a, b) = (sum_wrenches(a), sum_wrenches(b));
-            std::array::from_fn(|i| a[i].add(&b[i]))
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::predicates::Dyadic;
     use rand::{Rng, SeedableRng};
 
-    /// Cramer's numerators from shared minors equal the cofactor expansion of each
-    /// determinant, exactly (dyadic arithmetic), and `det B` too.
+    /// The Krawczyk certificate agrees with exact arithmetic: on random small-integer
+    /// systems it never certifies a solution with an entry `<= 0` or a singular `B`, and
+    /// it certifies the well-conditioned ones with positive solutions.
     #[test]
-    fn cramer_numerators_are_the_determinants_with_a_column_replaced() {
+    fn positive_solutions_are_certified_as_exact_arithmetic_finds_them() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
-        for _ in 0..200 {
-            let mut column = || -> [Dyadic; 6] {
-                std::array::from_fn(|_| {
-                    Dyadic::from_f64(f64::from(rng.random_range(-3i32..=3))).unwrap()
-                })
+        let (mut certified, mut positive) = (0, 0);
+        for round in 0..400 {
+            let cols: [[f64; 6]; 6] = std::array::from_fn(|_| {
+                std::array::from_fn(|_| f64::from(rng.random_range(-3i32..=3)))
+            });
+            // Some singular systems: a column repeated.
+            let mut cols = cols;
+            if round % 10 == 0 {
+                cols[5] = cols[0];
+            }
+            // b = B y for an integer y, mostly positive: y is then the solution when B is
+            // nonsingular.
+            let y_true: [i32; 6] = std::array::from_fn(|_| {
+                if rng.random_bool(0.9) {
+                    rng.random_range(1..=4)
+                } else {
+                    rng.random_range(-1..=0)
+                }
+            });
+            let b: [f64; 6] =
+                std::array::from_fn(|i| (0..6).map(|k| cols[k][i] * f64::from(y_true[k])).sum());
+            let exact_cols: Vec<[Dyadic; 6]> = cols
+                .iter()
+                .map(|v| v.map(|x| Dyadic::from_f64(x).unwrap()))
+                .collect();
+            let c: [&[Dyadic; 6]; 6] = std::array::from_fn(|k| &exact_cols[k]);
+            let det = dot6(&cofactors([c[0], c[1], c[2], c[3], c[4]]), c[5]).sign();
+            let truly_positive = det != Sign::Zero && y_true.iter().all(|&y| y > 0);
+            // The caller's approximations: Gauss-Jordan in f64.
+            let Some((r, y)) = approximate_inverse_and_solution(&cols, &b) else {
+                continue;
             };
-            let cols: Vec<[Dyadic; 6]> = (0..6).map(|_| column()).collect();
-            let b = column();
-            let refs: [&[Dyadic; 6]; 6] = std::array::from_fn(|i| &cols[i]);
-            let (numerators, det) = cramer_numerators(refs, &b);
-            let det_with = |replace: Option<usize>| {
-                let c: [&[Dyadic; 6]; 6] =
-                    std::array::from_fn(|k| if Some(k) == replace { &b } else { &cols[k] });
-                dot6(&cofactors([c[0], c[1], c[2], c[3], c[4]]), c[5])
-            };
-            assert_eq!(det, det_with(None));
-            for (i, n) in numerators.iter().enumerate() {
-                assert_eq!(
-                    (n - &det_with(Some(i))).sign(),
-                    crate::predicates::Sign::Zero
-                );
+            let bounded: Vec<[Bounded; 6]> = cols.iter().map(|c| c.map(Bounded::leaf)).collect();
+            let refs: [&[Bounded; 6]; 6] = std::array::from_fn(|k| &bounded[k]);
+            let ok = certify_positive_solution(refs, &b.map(Bounded::leaf), &r, &y);
+            assert!(
+                !ok || truly_positive,
+                "certified a wrong system {cols:?} {b:?}"
+            );
+            certified += usize::from(ok);
+            positive += usize::from(truly_positive);
+        }
+        eprintln!("{certified} certified of {positive} positive");
+        assert!(
+            positive > 100 && certified * 10 >= positive * 9,
+            "{certified} of {positive}"
+        );
+    }
+
+    /// `R ~ B^-1` and `y ~ B^-1 b` by Gauss-Jordan with partial pivoting (the columns of
+    /// `B` given), `None` when a pivot is zero.
+    fn approximate_inverse_and_solution(
+        cols: &[[f64; 6]; 6],
+        b: &[f64; 6],
+    ) -> Option<([[f64; 6]; 6], [f64; 6])> {
+        let mut a: [[f64; 13]; 6] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| match j {
+                0..6 => cols[j][i],
+                6..12 => f64::from(u8::from(j - 6 == i)),
+                _ => b[i],
+            })
+        });
+        for k in 0..6 {
+            let p = (k..6).max_by(|&x, &y| a[x][k].abs().total_cmp(&a[y][k].abs()))?;
+            if a[p][k] == 0.0 {
+                return None;
+            }
+            a.swap(k, p);
+            let pivot = a[k][k];
+            a[k] = a[k].map(|x| x / pivot);
+            for i in (0..6).filter(|&i| i != k) {
+                let f = a[i][k];
+                let row_k = a[k];
+                for (x, y) in a[i].iter_mut().zip(row_k) {
+                    *x -= f * y;
+                }
             }
         }
+        Some((
+            std::array::from_fn(|i| std::array::from_fn(|j| a[i][6 + j])),
+            std::array::from_fn(|i| a[i][12]),
+        ))
+    }
+
+    /// The hand-kept wrench is the generic tree's, bit for bit, wherever the generic one
+    /// is certifiable, and poisoned wherever a leaf is out of range.
+    #[test]
+    fn the_bounded_wrench_is_the_generic_tree() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| -> f64 {
+            match rng.random_range(0..8) {
+                0 => 0.0,
+                1 => 1e-30,
+                2 => 3e25,
+                _ => rng.random_range(-4.0..4.0),
+            }
+        };
+        for k in 0..3000 {
+            let v3 = |rng: &mut rand_chacha::ChaCha8Rng| -> [f64; 3] {
+                std::array::from_fn(|_| pick(rng))
+            };
+            let (p, n, t, f) = (v3(&mut rng), v3(&mut rng), v3(&mut rng), v3(&mut rng));
+            let mu = pick(&mut rng).abs();
+            let leaves = match k % 3 {
+                0 => WrenchLeaves::Ray { p, n, mu, t },
+                1 => WrenchLeaves::Force { p, f },
+                _ => WrenchLeaves::Torsion {
+                    n,
+                    g: mu,
+                    negative: k % 2 == 0,
+                },
+            };
+            let generic = wrench_entries::<Bounded>(&leaves);
+            let kept = bounded_wrench(&leaves);
+            if generic.iter().all(|x| x.is_certifiable()) {
+                for (a, b) in generic.iter().zip(&kept) {
+                    assert_eq!(a.value().to_bits(), b.value().to_bits(), "{leaves:?}");
+                    assert_eq!(a.magnitude().to_bits(), b.magnitude().to_bits());
+                    assert_eq!(a.roundings(), b.roundings(), "{leaves:?}");
+                }
+            } else {
+                assert!(kept.iter().all(|x| !x.is_certifiable()), "{leaves:?}");
+            }
+        }
+    }
+
+    /// A twist certified against exact products: never a negative one.
+    #[test]
+    fn nonnegative_products_are_certified_only_when_exactly_so() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut certified = 0;
+        for _ in 0..2000 {
+            let c: [f64; 6] = std::array::from_fn(|_| f64::from(rng.random_range(-2i32..=2)));
+            let ws: Vec<[f64; 6]> = (0..4)
+                .map(|_| std::array::from_fn(|_| f64::from(rng.random_range(-2i32..=2))))
+                .collect();
+            let exact = ws.iter().all(|w| {
+                let d: i64 = c.iter().zip(w).map(|(a, b)| (a * b) as i64).sum();
+                d >= 0
+            });
+            let bounded: Vec<[Bounded; 6]> = ws.iter().map(|w| w.map(Bounded::leaf)).collect();
+            let ok = certify_nonnegative_products(&c, &bounded);
+            assert!(
+                !ok || (exact && c.iter().any(|&x| x != 0.0)),
+                "{c:?} {ws:?}"
+            );
+            certified += usize::from(ok);
+        }
+        assert!(certified > 20, "{certified}");
     }
 }

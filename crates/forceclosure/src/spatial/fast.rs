@@ -1,33 +1,43 @@
 //! The floating-point stage in front of the exact simplex: the same phase 1 (`W mu = -W 1`,
 //! `mu >= 0`, module docs of `exact.rs`) in `f64` on the rounded wrenches, whose final
-//! basis is only a candidate; the verdict comes from signs the error bound of
-//! [`crate::predicates::filter::Bounded`] certifies, on the exact wrenches:
+//! tableau is only a candidate; the verdict comes from signs and bounds that
+//! [`crate::predicates::filter::Bounded`] certifies on the exact wrenches:
 //!
-//! * **force closure**, when the phase ends feasible on six wrenches `B`: `det B != 0`
-//!   (so the wrenches span `R^6`) and `x = B^-1 b >= 0` for `b = -sum_j w_j`, read by
-//!   Cramer's rule as the signs of `det B` and of `det B[i := b] = c^(i) . b` (the
-//!   cofactors of the other five). Then `lambda = 1` off the basis and `1 + x_i >= 1` on
-//!   it is strictly positive with `W lambda = 0`: statement 2 of the notes.
-//! * **not force closure**, when the phase ends infeasible with five wrenches in the basis:
-//!   their cofactors `c` (the generalised cross product) have `c . w = det[B_5, w]`, and if
-//!   every one is `>= 0` (those of the five are exact zeros), some `> 0`, or every one
-//!   `<= 0`, some `< 0`, then `c` or `-c` separates: statement 3.
+//! * **force closure**, when the phase ends feasible on six wrenches `B`: `B` nonsingular
+//!   (so the wrenches span `R^6`) and `y = B^-1 b_N > 0` for `b_N` minus the sum of the
+//!   other wrenches; then weight `1` on every other wrench and `y_i` on the basis' is
+//!   strictly positive with `W lambda = 0`, statement 2 of the notes. The phase ends with
+//!   `y = 1 + x`, `x >= 0` its solution, so the margin is about one; Krawczyk's bound from
+//!   the tableau's inverse certifies it
+//!   ([`crate::predicates::spatial::certify_positive_solution`]).
+//! * **not force closure**, when the phase ends infeasible: its optimal duals are a twist
+//!   `c` with `c . w >= 0` for every wrench, those of the basis tight. Moved off them
+//!   along the direction the basis inverse gives (`d . w = 1` on the basis' wrenches) by
+//!   less than any other wrench's margin allows, it has `c . w > 0` for every wrench when
+//!   the wrenches' cone is pointed (the generic case), and the filter certifies those
+//!   signs. When it cannot (a cone holding a line: two hard contacts, the torsion pairs),
+//!   five wrenches tight at a vertex of the cone of twists give the exact twist
+//!   `c = cofactors(B_5)`, with `c . w = det[B_5, w]`: statement 3, its exact zeros
+//!   recognised structurally or evaluated in dyadic arithmetic.
 //!
-//! Anything else (an uncertain sign, an exact zero the bound cannot certify, a leaf out
-//! of the filter's range, a basis of another shape, too many pivots) returns `None`, and
-//! the exact simplex decides. So the stage changes the time, never the verdict.
+//! Anything else (an uncertain sign, a leaf out of the filter's range, a basis of another
+//! shape, too many pivots) returns `None`, and the exact simplex decides. So the stage
+//! changes the time, never the verdict.
 
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
-    cofactors, cramer_numerators, dot6, sum_wrenches, wrench_entries, WrenchLeaves,
+    bounded_wrench, certify_nonnegative_products, certify_positive_solution, cofactors, dot6,
+    negated_sum_except, wrench_entries, WrenchLeaves,
 };
-use crate::predicates::{Dyadic, Ring, Sign};
+use crate::predicates::{Dyadic, Sign};
 
 /// A wrench whose product with a twist is below this, relative to both lengths, is taken
 /// as orthogonal to it (a choice of candidate only).
 const TIGHT: f64 = 1e-9;
 /// Pivots the floating-point phase may take before it gives the grasp to the exact path.
 const MAX_PIVOTS: usize = 200;
+/// A reduced cost below minus this enters the basis (scaled units; a choice only).
+const ENTERING: f64 = 1e-11;
 
 /// The verdict, when the floating-point stage can certify it.
 pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
@@ -37,102 +47,217 @@ pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
         return Some(false);
     }
     // The wrenches once, with their error bounds; their values are the rounded wrenches.
-    let w: Vec<[Bounded; 6]> = leaves.iter().map(wrench_entries::<Bounded>).collect();
+    let w: Vec<[Bounded; 6]> = leaves.iter().map(bounded_wrench).collect();
+    if w.iter().flatten().any(|x| !x.value().is_finite()) {
+        return None;
+    }
+    let mut tableau = Tableau::new(&w)?;
+    if tableau.phase_one()? {
+        return tableau.certify_closure(&w).then_some(true);
+    }
+    if tableau
+        .interior_twist(&w)
+        .is_some_and(|c| certify_nonnegative_products(&c, &w))
+    {
+        return Some(false);
+    }
     let rounded: Vec<[f64; 6]> = w.iter().map(|w| w.map(Bounded::value)).collect();
-    if rounded.iter().flatten().any(|x| !x.is_finite()) {
-        return None;
-    }
-    match phase_one(&rounded)? {
-        Candidate::Feasible(basis) => certify_closure(&w, &basis).then_some(true),
-        Candidate::Infeasible(five) => certify_twist(leaves, &w, &five).then_some(false),
-    }
+    let five = tight_five(&rounded, &tableau.twist())?;
+    certify_twist(leaves, &w, &five).then_some(false)
 }
 
-enum Candidate {
-    /// The phase ended feasible on these six wrench columns.
-    Feasible([usize; 6]),
-    /// It ended infeasible: five wrenches that the phase's separating twist (its optimal
-    /// duals) leaves tight and that are independent in floating point.
-    Infeasible([usize; 5]),
+/// The phase-1 tableau in `f64`: six constraint rows `S W / scale` (rows flipped by `S` so
+/// that the right-hand side is `>= 0`), the artificial columns (whose entries become the
+/// basis inverse), the right-hand side, and the row of reduced costs.
+struct Tableau {
+    /// Wrench columns.
+    m: usize,
+    /// Entries a row: `m` wrenches, six artificial columns, the right-hand side.
+    width: usize,
+    /// Seven rows of `width`, the reduced costs last.
+    t: Vec<f64>,
+    /// The column basic in each row.
+    basis: [usize; 6],
+    /// Rows negated (`-1`) or not (`1`).
+    flips: [f64; 6],
+    /// The largest wrench entry, which every row is divided by.
+    scale: f64,
 }
 
-/// Phase 1 in `f64` (Dantzig's rule, ties to the lowest index); tolerances choose the
-/// candidate only.
-fn phase_one(w: &[[f64; 6]]) -> Option<Candidate> {
-    let m = w.len();
-    let width = m + 7;
-    let rhs = m + 6;
-    let mut t = vec![0.0f64; 7 * width];
-    let scale = w.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
-    if scale == 0.0 {
-        return None;
-    }
-    let mut flips = [false; 6];
-    for i in 0..6 {
-        let b: f64 = -w.iter().map(|c| c[i]).sum::<f64>();
-        flips[i] = b < 0.0;
-        let s = if b < 0.0 { -1.0 } else { 1.0 };
-        for (j, c) in w.iter().enumerate() {
-            t[i * width + j] = s * c[i] / scale;
+impl Tableau {
+    fn new(w: &[[Bounded; 6]]) -> Option<Tableau> {
+        let m = w.len();
+        let width = m + 7;
+        let scale = w
+            .iter()
+            .flatten()
+            .fold(0.0f64, |a, x| a.max(x.value().abs()));
+        if scale == 0.0 {
+            return None;
         }
-        t[i * width + m + i] = 1.0;
-        t[i * width + rhs] = s * b / scale;
-    }
-    for j in (0..m).chain([rhs]) {
-        t[6 * width + j] = -(0..6).map(|i| t[i * width + j]).sum::<f64>();
-    }
-    let mut basis: [usize; 6] = std::array::from_fn(|i| m + i);
-    let tolerance = 1e-11;
-    for _ in 0..MAX_PIVOTS {
-        let (mut s, mut best) = (None, -tolerance);
-        for j in 0..m + 6 {
-            if t[6 * width + j] < best {
-                (s, best) = (Some(j), t[6 * width + j]);
+        let mut t = vec![0.0f64; 7 * width];
+        let mut flips = [1.0; 6];
+        let (rows, objective) = t.split_at_mut(6 * width);
+        for (i, row) in rows.chunks_exact_mut(width).enumerate() {
+            let b: f64 = -w.iter().map(|c| c[i].value()).sum::<f64>();
+            flips[i] = if b < 0.0 { -1.0 } else { 1.0 };
+            let s = flips[i] / scale;
+            for (x, c) in row.iter_mut().zip(w) {
+                *x = s * c[i].value();
             }
+            row[m + i] = 1.0;
+            row[m + 6] = s * b;
+            for (o, x) in objective.iter_mut().zip(row.iter()).take(m) {
+                *o -= x;
+            }
+            objective[m + 6] -= row[m + 6];
         }
-        let Some(s) = s else {
-            let infeasible = t[6 * width + rhs] < -1e-9;
-            let wrench_columns = basis.iter().filter(|&&v| v < m).count();
-            if !infeasible {
-                return (wrench_columns == 6).then_some(Candidate::Feasible(basis));
+        Some(Tableau {
+            m,
+            width,
+            t,
+            basis: std::array::from_fn(|i| m + i),
+            flips,
+            scale,
+        })
+    }
+
+    /// Dantzig's rule over the wrench columns (an artificial column that left never comes
+    /// back), ties to the lowest index. `Some(true)`: feasible with six wrenches in the
+    /// basis; `Some(false)`: infeasible; `None`: neither within the pivots allowed.
+    fn phase_one(&mut self) -> Option<bool> {
+        let (m, width) = (self.m, self.width);
+        for _ in 0..MAX_PIVOTS {
+            let objective = &self.t[6 * width..6 * width + m];
+            let mut entering = None;
+            let mut best = -ENTERING;
+            for (j, &r) in objective.iter().enumerate() {
+                if r < best {
+                    (entering, best) = (Some(j), r);
+                }
             }
-            // The duals y_i = 1 - r(a_i), the twist c_i = -s_i y_i (rows' flips s_i).
-            let twist: [f64; 6] = std::array::from_fn(|i| {
-                let y = 1.0 - t[6 * width + m + i];
-                if flips[i] {
-                    y
+            let Some(s) = entering else {
+                return self.finish();
+            };
+            let mut leave: Option<(usize, f64)> = None;
+            for (i, row) in self.t.chunks_exact(width).take(6).enumerate() {
+                let a = row[s];
+                if a > ENTERING {
+                    let ratio = row[m + 6] / a;
+                    if leave.is_none_or(|(_, r)| ratio < r) {
+                        leave = Some((i, ratio));
+                    }
+                }
+            }
+            self.pivot(leave?.0, s);
+        }
+        None
+    }
+
+    /// At the optimum: infeasible, or feasible once every artificial column still basic
+    /// (at level zero) is pivoted out for a wrench of its row.
+    fn finish(&mut self) -> Option<bool> {
+        let (m, width) = (self.m, self.width);
+        if self.t[6 * width + m + 6] < -1e-9 {
+            return Some(false);
+        }
+        for r in 0..6 {
+            if self.basis[r] < m {
+                continue;
+            }
+            let row = &self.t[r * width..r * width + m];
+            let (s, a) = row.iter().enumerate().fold((0, 0.0f64), |(s, a), (j, x)| {
+                if x.abs() > a {
+                    (j, x.abs())
                 } else {
-                    -y
+                    (s, a)
                 }
             });
-            return tight_five(w, &twist).map(Candidate::Infeasible);
-        };
-        let mut leave: Option<(usize, f64)> = None;
-        for i in 0..6 {
-            let a = t[i * width + s];
-            if a > tolerance {
-                let ratio = t[i * width + rhs] / a;
-                if leave.is_none_or(|(_, r)| ratio < r) {
-                    leave = Some((i, ratio));
-                }
+            if a <= 1e-9 {
+                return None;
             }
+            self.pivot(r, s);
         }
-        let (r, _) = leave?;
-        let pivot = t[r * width + s];
-        for j in 0..width {
-            t[r * width + j] /= pivot;
-        }
-        for i in (0..7).filter(|&i| i != r) {
-            let f = t[i * width + s];
-            if f != 0.0 {
-                for j in 0..width {
-                    t[i * width + j] -= f * t[r * width + j];
-                }
-            }
-        }
-        basis[r] = s;
+        Some(true)
     }
-    None
+
+    fn pivot(&mut self, r: usize, s: usize) {
+        let width = self.width;
+        let (before, rest) = self.t.split_at_mut(r * width);
+        let (pivot_row, after) = rest.split_at_mut(width);
+        let inverse = 1.0 / pivot_row[s];
+        for x in pivot_row.iter_mut() {
+            *x *= inverse;
+        }
+        pivot_row[s] = 1.0;
+        for row in before
+            .chunks_exact_mut(width)
+            .chain(after.chunks_exact_mut(width))
+        {
+            let f = row[s];
+            if f != 0.0 {
+                for (x, p) in row.iter_mut().zip(pivot_row.iter()) {
+                    *x -= f * p;
+                }
+                row[s] = 0.0;
+            }
+        }
+        self.basis[r] = s;
+    }
+
+    /// Row `r` of the basis inverse (artificial columns), in the wrenches' coordinates:
+    /// `B^-1 = B_t^-1 S / scale`.
+    fn inverse_row(&self, r: usize) -> [f64; 6] {
+        let start = r * self.width + self.m;
+        std::array::from_fn(|i| self.t[start + i] * self.flips[i] / self.scale)
+    }
+
+    /// The Krawczyk certificate of the module docs, on the basis the phase ended on.
+    fn certify_closure(&self, w: &[[Bounded; 6]]) -> bool {
+        let r: [[f64; 6]; 6] = std::array::from_fn(|row| self.inverse_row(row));
+        let y: [f64; 6] = std::array::from_fn(|row| self.t[row * self.width + self.m + 6] + 1.0);
+        let b = negated_sum_except(w, &self.basis);
+        certify_positive_solution(self.basis.map(|j| &w[j]), &b, &r, &y)
+    }
+
+    /// The optimal duals as a twist `c` (`c . w_j` is `scale` times column `j`'s reduced
+    /// cost): `y_i = 1 - r(a_i)` for the artificial column `a_i`, `c_i = -s_i y_i`.
+    fn twist(&self) -> [f64; 6] {
+        let objective = 6 * self.width + self.m;
+        std::array::from_fn(|i| -self.flips[i] * (1.0 - self.t[objective + i]))
+    }
+
+    /// The twist moved off the wrenches of the basis into the interior of the cone of
+    /// separating twists, when the floating-point margins say it can be: `c + eps d` with
+    /// `d` the sum of the basis inverse's rows of wrench columns (`d . w = scale` on each
+    /// of them) and `eps` half the largest step every other margin allows.
+    fn interior_twist(&self, w: &[[Bounded; 6]]) -> Option<[f64; 6]> {
+        let c = self.twist();
+        let mut d = [0.0; 6];
+        for r in (0..6).filter(|&r| self.basis[r] < self.m) {
+            for (x, y) in d.iter_mut().zip(self.inverse_row(r)) {
+                *x += y;
+            }
+        }
+        let dot = |a: &[f64; 6], v: &[Bounded; 6]| {
+            a.iter().zip(v).map(|(x, y)| x * y.value()).sum::<f64>()
+        };
+        let (mut upper, mut lower) = (f64::INFINITY, 0.0f64);
+        for v in w {
+            let (mc, md) = (dot(&c, v), dot(&d, v));
+            if md < 0.0 {
+                if mc <= 0.0 {
+                    return None;
+                }
+                upper = upper.min(mc / -md);
+            } else if mc < 0.0 {
+                lower = lower.max(-mc / md);
+            }
+        }
+        let length = |v: &[f64; 6]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let eps = (upper / 2.0).min(length(&c) / length(&d));
+        (eps > 2.0 * lower && eps.is_finite()).then(|| std::array::from_fn(|i| c[i] + eps * d[i]))
+    }
 }
 
 /// Five wrenches, independent in floating point, orthogonal to a twist of the cone of
@@ -220,23 +345,6 @@ fn tight_five(w: &[[f64; 6]], twist: &[f64; 6]) -> Option<[usize; 5]> {
         }
     }
     None
-}
-
-/// The certified signs of the force-closure certificate of the module docs.
-fn certify_closure(w: &[[Bounded; 6]], basis: &[usize; 6]) -> bool {
-    // (A leaf out of the filter's range poisons every value it enters: no sign is then
-    // certified, and the exact path decides.)
-    let b = sum_wrenches(w).map(|x| Ring::neg(&x));
-    let columns: [&[Bounded; 6]; 6] = basis.map(|j| &w[j]);
-    let (numerators, det) = cramer_numerators(columns, &b);
-    let Some(d) = det.certified_sign().filter(|&d| d != Sign::Zero) else {
-        return false;
-    };
-    // x_i = det B[i := b] / det B >= 0 for every i.
-    numerators.iter().all(|n| match n.certified_sign() {
-        Some(s) => s == Sign::Zero || s == d,
-        None => false,
-    })
 }
 
 /// The certified signs of the twist certificate of the module docs; a product the bound

@@ -17,12 +17,13 @@
 //!   is one the grasp cannot resist.
 //!
 //! [`is_force_closure`] runs a floating-point phase 1 of the simplex method and certifies
-//! the basis it ends on with the planar predicates' error bound (`spatial/fast.rs`; the
-//! few products it cannot certify, exact zeros mostly, in dyadic arithmetic); whatever
-//! it cannot certify, and [`explain`] always, goes to the exact phase 1, fraction-free in
-//! integers (`spatial/exact.rs`), which also gives the certificate. About 9 us at the
-//! median for a random grasp of four contacts of eight rays (p99 under 30 us), against
-//! 2.2-2.6 ms for the exact path alone (`forceclosure bench`, spatial line).
+//! what it ends on with the planar predicates' error bound (`spatial/fast.rs`: Krawczyk's
+//! bound for the weights, a twist moved into the interior of the separating cone for the
+//! rest; the few products it cannot certify, exact zeros mostly, in dyadic arithmetic);
+//! whatever it cannot certify, and [`explain`] always, goes to the exact phase 1,
+//! fraction-free in integers (`spatial/exact.rs`), which also gives the certificate.
+//! About 3.4 us at the median for a random grasp of four contacts of eight rays, against
+//! about 2 ms for the exact path alone (`forceclosure bench`, spatial line).
 //! The `forceclosure-reference` crate holds an independent brute force and exact checkers
 //! of both certificates, which the tests hold this module to.
 //!
@@ -214,8 +215,8 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
 /// certificate).
 ///
 /// A floating-point phase 1 proposes a basis and the error bound of the planar
-/// predicates' filter certifies the signs that make it a proof (Cramer's signs of `B^-1 b`
-/// for force closure, the signs of `det[B_5, w]` for a separating twist); whatever it
+/// predicates' filter certifies what makes it a proof (Krawczyk's bound on `B^-1 b > 0`
+/// for force closure, the signs of `c . w` for a separating twist `c`); whatever it
 /// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
     fast::decide(&wrench_leaves(contacts)).unwrap_or_else(|| explain(contacts).force_closure)
