@@ -141,6 +141,10 @@ pub struct SampleArgs {
     /// Seed of the generator.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Spatial grasps (4 contacts, pyramids of 8 sides: `bench`'s spatial line) as
+    /// spatial CSV, instead of the planar data set's three fingers.
+    #[arg(long)]
+    pub spatial: bool,
     /// Write here instead of stdout.
     #[arg(short, long, value_name = "OUT")]
     pub output: Option<String>,

@@ -35,3 +35,43 @@ pub fn sample(n: usize, seed: u64, mut out: impl std::io::Write) -> Result<()> {
     out.flush()?;
     Ok(())
 }
+
+/// Writes `n` seeded random spatial grasps (`sampling::random_spatial_grasp`: 4 contacts,
+/// pyramids of 8 sides, the distribution of `forceclosure bench`'s spatial line, the same
+/// grasps for the same seed) as spatial CSV: `id,mu,p1x,p1y,p1z,n1x,n1y,n1z,...`.
+pub fn sample_spatial(n: usize, seed: u64, mut out: impl std::io::Write) -> Result<()> {
+    use forceclosure::spatial::ContactForces;
+    use rand::SeedableRng;
+    let mut header = String::from("id,mu");
+    for i in 1..=4 {
+        for name in ["px", "py", "pz", "nx", "ny", "nz"] {
+            write!(header, ",{}{i}{}", &name[..1], &name[1..])?;
+        }
+    }
+    writeln!(out, "{header}")?;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut line = String::new();
+    let mut i = 0;
+    while i < n {
+        let Some(g) = forceclosure::sampling::random_spatial_grasp(&mut rng, 4, 8) else {
+            continue;
+        };
+        let ContactForces::Pyramid { mu, .. } = g[0].forces() else {
+            unreachable!("random spatial grasps have pyramids");
+        };
+        line.clear();
+        write!(line, "s{i},{mu:?}")?;
+        for c in &g {
+            let (p, m) = (c.point(), c.normal());
+            write!(
+                line,
+                ",{:?},{:?},{:?},{:?},{:?},{:?}",
+                p[0], p[1], p[2], m[0], m[1], m[2]
+            )?;
+        }
+        writeln!(out, "{line}")?;
+        i += 1;
+    }
+    out.flush()?;
+    Ok(())
+}

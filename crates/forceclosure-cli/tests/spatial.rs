@@ -131,3 +131,139 @@ fn bad_spatial_rows_name_the_line_contact_and_field() {
         "{out}"
     );
 }
+
+/// Spatial CSV (a `p1z` column): the library's verdicts on the same contacts (pyramids of
+/// `sides` sides, 8 without the column; every contact's `torsion`; per-contact `mu{i}`),
+/// quoted lines as unquoted ones, and the JSON Lines of the same grasps the same output.
+#[test]
+fn spatial_csv_gets_the_librarys_verdicts_and_matches_json_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let sampled = common::run("sample", &["--spatial", "--grasps", "300", "--seed", "5"]);
+    assert_eq!(sampled.0, Some(0), "{}", sampled.2);
+    let csv = write(&dir, "s.csv", &sampled.1);
+    let (code, out, err) = common::run("check", &[&csv, "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    // The same grasps as the library draws them, decided by the library.
+    let grasps = forceclosure::sampling::random_spatial_grasps(300, 4, 8, 5);
+    let verdicts: Vec<String> = out.lines().skip(1).map(|l| l.to_string()).collect();
+    assert_eq!(verdicts.len(), 300);
+    let mut holding = 0;
+    for (i, (line, g)) in verdicts.iter().zip(&grasps).enumerate() {
+        let fc = is_force_closure(g);
+        holding += usize::from(fc);
+        assert_eq!(line, &format!("s{i},{fc},"), "row {i}");
+    }
+    assert!(holding > 30 && holding < 290, "{holding} of 300");
+    // The JSON Lines of the same rows (sides 8 by default) give the same output.
+    let jsonl: String = sampled
+        .1
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let contacts: Vec<String> = (0..4)
+                .map(|c| {
+                    let v = &f[2 + 6 * c..8 + 6 * c];
+                    format!(
+                        r#"{{"p":[{},{},{}],"n":[{},{},{}]}}"#,
+                        v[0], v[1], v[2], v[3], v[4], v[5]
+                    )
+                })
+                .collect();
+            format!(
+                r#"{{"id":"{}","mu":{},"contacts":[{}]}}"#,
+                f[0],
+                f[1],
+                contacts.join(",")
+            ) + "\n"
+        })
+        .collect();
+    let json_path = write(&dir, "s.jsonl", &jsonl);
+    let (code, json_out, err) = common::run("check", &[&json_path, "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(json_out, out);
+
+    // Sides, torsion, own mu, quotes: the library's verdicts.
+    let text = "id,p1x,p1y,p1z,n1x,n1y,n1z,mu1,p2x,p2y,p2z,n2x,n2y,n2z,mu2,sides,torsion\n\
+                soft,0,0,0,0,0,1,0.5,0,0,1,0,0,-1,0.5,4,0.1\n\
+                hard,0,0,0,0,0,1,0.5,0,0,1,0,0,-1,0.5,4,0\n\
+                \"quoted\",0,0,0,0,0,1,0.5,0,0,1,0,0,-1,\"0.5\",6,0.1\n";
+    let path = write(&dir, "own.csv", text);
+    let (code, out, err) = common::run("check", &[&path, "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    let pair = |sides: usize, g: f64| {
+        let c = |p: [f64; 3], n: [f64; 3]| {
+            SpatialContact::with_sides(p, n, 0.5, sides)
+                .unwrap()
+                .with_torsion(g)
+                .unwrap()
+        };
+        is_force_closure(&[
+            c([0.0; 3], [0.0, 0.0, 1.0]),
+            c([0.0, 0.0, 1.0], [0.0, 0.0, -1.0]),
+        ])
+    };
+    assert!(pair(4, 0.1) && !pair(4, 0.0));
+    assert_eq!(
+        out,
+        format!(
+            "id,force_closure,message\nsoft,{},\nhard,{},\nquoted,{},\n",
+            pair(4, 0.1),
+            pair(4, 0.0),
+            pair(6, 0.1)
+        )
+    );
+}
+
+/// Bad spatial CSV rows are reported with the line, the contact or the column, and the
+/// run goes on; a header that mixes planar and spatial columns is refused.
+#[test]
+fn bad_spatial_csv_rows_name_the_line_and_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = "id,mu,p1x,p1y,p1z,n1x,n1y,n1z,p2x,p2y,p2z,n2x,n2y,n2z,sides\n\
+                zero,0.5,0,0,0,0,0,0,0,0,1,0,0,-1,4\n\
+                half,0.5,0,0,0,0,0,1,0,0,1,0,0,-1,4.5\n\
+                few,0.5,0,0,0,0,0,1,0,0,1,0,0,-1,2\n\
+                word,0.5,0,0,0,0,0,1,0,0,1,0,x,-1,4\n\
+                short,0.5,0,0,0,0,0,1\n\
+                fine,0.5,0,0,0,0,0,1,0,0,1,0,0,-1,4\n";
+    let path = write(&dir, "bad.csv", text);
+    let (code, out, err) = common::run("check", &[&path, "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 7, "{out}");
+    assert!(
+        lines[1].starts_with("zero,error,")
+            && lines[1].contains("line 2")
+            && lines[1].contains("contact 1"),
+        "{out}"
+    );
+    assert!(
+        lines[2].contains("line 3, field sides") && lines[2].contains("4.5"),
+        "{out}"
+    );
+    assert!(
+        lines[3].starts_with("few,error,")
+            && lines[3].contains("line 4")
+            && lines[3].contains("sides"),
+        "{out}"
+    );
+    assert!(lines[4].contains("line 5, field n2y"), "{out}");
+    assert!(
+        lines[5].contains("line 6") && lines[5].contains("expected 15 fields"),
+        "{out}"
+    );
+    assert!(lines[6].starts_with("fine,false,") || lines[6].starts_with("fine,true,"));
+    assert!(err.contains("5 errors"), "{err}");
+
+    for (header, says) in [
+        ("id,mu,p1x,p1y,p1z,n1x,n1y\n", "n1z"),
+        ("id,mu,p1x,p1y,n1x,n1y,sides\n", "only spatial grasps"),
+        ("id,p1x,p1y,p1z,n1x,n1y,n1z\n", "no mu column"),
+    ] {
+        let path = write(&dir, "h.csv", &format!("{header}1,2,3,4,5,6,7\n"));
+        let (code, _, err) = common::run("check", &[&path]);
+        assert_ne!(code, Some(0));
+        assert!(err.contains(says), "{header}: {err}");
+    }
+}

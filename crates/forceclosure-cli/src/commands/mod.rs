@@ -19,15 +19,19 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Check(a) => check::command(a),
         Command::Bench(a) if a.plan => bench::run_plan(a.seed, a.json),
         Command::Bench(a) => bench::run(a.grasps, a.seed, a.json, a.data.as_deref()),
-        Command::Sample(a) => match a.output.as_deref() {
-            None | Some("-") => {
-                sample::sample(a.grasps, a.seed, BufWriter::new(io::stdout().lock()))
+        Command::Sample(a) => {
+            let out: Box<dyn io::Write> = match a.output.as_deref() {
+                None | Some("-") => Box::new(BufWriter::new(io::stdout().lock())),
+                Some(path) => Box::new(BufWriter::new(
+                    File::create(path).with_context(|| format!("cannot create {path}"))?,
+                )),
+            };
+            if a.spatial {
+                sample::sample_spatial(a.grasps, a.seed, out)
+            } else {
+                sample::sample(a.grasps, a.seed, out)
             }
-            Some(path) => {
-                let f = File::create(path).with_context(|| format!("cannot create {path}"))?;
-                sample::sample(a.grasps, a.seed, BufWriter::new(f))
-            }
-        },
+        }
         Command::Plan(a) => plan::command(a),
         Command::Gait(a) => gait::command(a),
         Command::Explain(a) => {

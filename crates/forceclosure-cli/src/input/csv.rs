@@ -7,6 +7,7 @@ use super::blocks::{
 use super::{number_message, parse_number, parse_number_prefix};
 use super::{validate, Cones, Format, Id, Record, Records};
 use anyhow::{bail, Result};
+use forceclosure::spatial::SpatialContact;
 use forceclosure::Field;
 use std::io::Read;
 
@@ -16,15 +17,34 @@ use std::io::Read;
 pub(crate) const CONTACT_FIELDS: [Field; 4] =
     [Field::PointX, Field::PointY, Field::NormalX, Field::NormalY];
 
+/// A spatial contact's columns: `p{i}x, p{i}y, p{i}z, n{i}x, n{i}y, n{i}z`.
+fn spatial_columns(i: usize) -> [String; 6] {
+    ["px", "py", "pz", "nx", "ny", "nz"].map(|n| format!("{}{i}{}", &n[..1], &n[1..]))
+}
+
+/// The largest number of sides a pyramid may have, as in the JSON Lines reader.
+const MOST_SIDES: f64 = 65536.0;
+
 /// Where the numbers of a grasp sit in a CSV record.
+///
+/// A planar header has `p{i}x, p{i}y, n{i}x, n{i}y` for each contact; a spatial one (it
+/// has a `p1z` column) `p{i}x .. p{i}z, n{i}x .. n{i}z`, and may add `sides` (the pyramids'
+/// sides, 8 without it) and `torsion` (every contact's soft-finger torsion).
 #[derive(Clone, Debug)]
 pub(super) struct CsvLayout {
     id: Option<usize>,
     mu: Option<usize>,
-    /// Per contact: p x, p y, n x, n y, and an optional own mu.
-    contacts: Vec<([usize; 4], Option<usize>)>,
+    /// Numbers a contact has: 4 planar, 6 spatial.
+    per: usize,
+    /// Per contact: its `per` columns (the first `per` of six), and an optional own mu.
+    contacts: Vec<([usize; 6], Option<usize>)>,
+    /// Spatial only: the `sides` and `torsion` columns.
+    sides: Option<usize>,
+    torsion: Option<usize>,
     width: usize,
-    /// Per column, where its number goes in [`Scratch::slots`] (`None`: not a number).
+    /// Per column, where its number goes in [`Scratch::slots`] (`None`: not a number):
+    /// contact `i`'s numbers at `per i ..`, its own mu at `per d + i`, the shared mu at
+    /// `(per + 1) d`, then `sides` and `torsion`.
     slots: Vec<Option<usize>>,
 }
 
@@ -48,9 +68,15 @@ impl CsvLayout {
             }
             Ok(first)
         };
+        let spatial = find("p1z")?.is_some();
+        let per = if spatial { 6 } else { 4 };
         let mut contacts = Vec::new();
         for i in 1.. {
-            let names = CONTACT_FIELDS.map(|f| f.column(Some(i)));
+            let names: Vec<String> = if spatial {
+                spatial_columns(i).to_vec()
+            } else {
+                CONTACT_FIELDS.map(|f| f.column(Some(i))).to_vec()
+            };
             let cols = names.iter().map(|n| find(n)).collect::<Result<Vec<_>>>()?;
             if cols.iter().all(Option::is_none) {
                 break;
@@ -61,15 +87,30 @@ impl CsvLayout {
                     names[k]
                 );
             }
-            let c = [cols[0], cols[1], cols[2], cols[3]].map(|c| c.unwrap_or(0));
+            let mut c = [0usize; 6];
+            for (slot, col) in c.iter_mut().zip(&cols) {
+                *slot = col.unwrap_or(0);
+            }
             contacts.push((c, find(&Field::Mu.column(Some(i)))?));
         }
         if contacts.is_empty() {
             bail!(
                 "no recognisable header: expected columns mu,p1x,p1y,n1x,n1y,p2x,... \
-                 (found {:?})",
+                 (or mu,p1x,p1y,p1z,n1x,n1y,n1z,... for spatial grasps; found {:?})",
                 header.iter().take(8).collect::<Vec<_>>()
             );
+        }
+        let (sides, torsion) = (find("sides")?, find("torsion")?);
+        if !spatial {
+            if let Some(name) = [(sides, "sides"), (torsion, "torsion")]
+                .iter()
+                .find_map(|&(c, name)| c.map(|_| name))
+            {
+                bail!(
+                    "the header has a {name} column, which only spatial grasps have (their \
+                     points have a z column: p1z, ...)"
+                );
+            }
         }
         let mu = find(&Field::Mu.column(None))?;
         let own: Vec<String> = (1..=contacts.len())
@@ -89,28 +130,41 @@ impl CsvLayout {
                 bail!("the header has no mu column and no mu{} column", i + 1);
             }
         }
-        // The numbers' slots: contact i's four values at 4 i.., its own mu at 4 d + i,
-        // the shared mu at 5 d.
         let d = contacts.len();
         let mut slots = vec![None; header.len()];
         for (i, (cols, own)) in contacts.iter().enumerate() {
-            for (k, &c) in cols.iter().enumerate() {
-                slots[c] = Some(4 * i + k);
+            for (k, &c) in cols.iter().take(per).enumerate() {
+                slots[c] = Some(per * i + k);
             }
             if let Some(m) = own {
-                slots[*m] = Some(4 * d + i);
+                slots[*m] = Some(per * d + i);
             }
         }
         if let Some(m) = mu {
-            slots[m] = Some(5 * d);
+            slots[m] = Some((per + 1) * d);
+        }
+        if let Some(c) = sides {
+            slots[c] = Some((per + 1) * d + 1);
+        }
+        if let Some(c) = torsion {
+            slots[c] = Some((per + 1) * d + 2);
         }
         Ok(CsvLayout {
             id: find("id")?,
             mu,
+            per,
             contacts,
+            sides,
+            torsion,
             width: header.len(),
             slots,
         })
+    }
+
+    /// How many numbers [`Scratch::slots`] holds for this layout.
+    #[inline]
+    fn slot_count(&self) -> usize {
+        (self.per + 1) * self.contacts.len() + 3
     }
 
     /// A record's id: the id column's bytes, or `line-N` without one.
@@ -128,6 +182,7 @@ impl CsvLayout {
     #[inline(always)]
     fn validated(&self, scratch: &mut Scratch, line: u64) -> Result<Cones, String> {
         let d = self.contacts.len();
+        debug_assert_eq!(self.per, 4);
         let Scratch {
             contacts,
             mus,
@@ -151,6 +206,58 @@ impl CsvLayout {
             mus.push(slots[5 * d]);
         }
         validate(contacts, mus).map_err(|e| format!("line {line}: {e}"))
+    }
+
+    /// The record of the numbers in `scratch.slots`: planar cones, or spatial contacts.
+    #[inline(always)]
+    fn finish(&self, id: Id, scratch: &mut Scratch, line: u64) -> Record {
+        if self.per == 4 {
+            let cones = self.validated(scratch, line);
+            Record::planar(id, cones)
+        } else {
+            Record::spatial(id, self.spatial_contacts(&scratch.slots, line))
+        }
+    }
+
+    /// The spatial contacts of the numbers in `slots`: pyramids of `sides` sides (8
+    /// without the column) with each contact's own mu or the shared one, every contact
+    /// given the `torsion` column's torsion. Errors name the line, the contact and the
+    /// column.
+    fn spatial_contacts(&self, slots: &[f64], line: u64) -> Result<Vec<SpatialContact>, String> {
+        let d = self.contacts.len();
+        let sides = match self.sides {
+            None => 8,
+            Some(_) => {
+                let k = slots[7 * d + 1];
+                if !(k.fract() == 0.0 && (0.0..=MOST_SIDES).contains(&k)) {
+                    return Err(format!(
+                        "line {line}, field sides: expected a whole number of sides (at most {MOST_SIDES}), found {k}"
+                    ));
+                }
+                k as usize
+            }
+        };
+        let torsion = self.torsion.map(|_| slots[7 * d + 2]);
+        let mut out = Vec::with_capacity(d);
+        for (i, (_, own)) in self.contacts.iter().enumerate() {
+            let v = &slots[6 * i..6 * i + 6];
+            let mu = if own.is_some() {
+                slots[6 * d + i]
+            } else {
+                slots[7 * d]
+            };
+            let library = |e: forceclosure::spatial::SpatialInputError| {
+                format!("line {line}: {}", e.for_contact(i + 1))
+            };
+            let contact =
+                SpatialContact::with_sides([v[0], v[1], v[2]], [v[3], v[4], v[5]], mu, sides)
+                    .map_err(library)?;
+            out.push(match torsion {
+                Some(g) => contact.with_torsion(g).map_err(library)?,
+                None => contact,
+            });
+        }
+        Ok(out)
     }
 
     /// The record of one line of a file without quotes, read in one pass when every
@@ -185,8 +292,7 @@ impl CsvLayout {
     /// [`CsvLayout::plain_record`]'s single pass, or `None` when the line needs the
     /// general reader.
     fn one_pass(&self, text: &[u8], line: u64, scratch: &mut Scratch) -> Option<Record> {
-        let d = self.contacts.len();
-        scratch.slots.resize(5 * d + 1, 0.0);
+        scratch.slots.resize(self.slot_count(), 0.0);
         let mut id: &[u8] = b"";
         let mut at = 0usize;
         for (column, slot) in self.slots.iter().enumerate() {
@@ -216,8 +322,7 @@ impl CsvLayout {
             return None;
         }
         let id = self.id_of(self.id.map(|_| id), line);
-        let cones = self.validated(scratch, line);
-        Some(Record::planar(id, cones))
+        Some(self.finish(id, scratch, line))
     }
 
     pub(super) fn record(
@@ -228,7 +333,7 @@ impl CsvLayout {
         scratch: &mut Scratch,
     ) -> Record {
         let id = self.id_of(self.id.and_then(|i| rec.get(i)), line);
-        let cones = (|| {
+        let numbers = (|| {
             if rec.len() != self.width {
                 return Err(format!(
                     "line {line}: expected {} fields as in the header, found {}",
@@ -243,25 +348,34 @@ impl CsvLayout {
                 })
             };
             // The numbers in the order their errors are reported: each contact's point and
-            // normal, then its own mu; the shared mu last, when some contact has none.
-            let d = self.contacts.len();
-            scratch.slots.resize(5 * d + 1, 0.0);
+            // normal, then its own mu; the shared mu last, when some contact has none;
+            // then sides and torsion.
+            let (d, per) = (self.contacts.len(), self.per);
+            scratch.slots.resize(self.slot_count(), 0.0);
             let mut own = 0;
             for (i, (cols, own_mu)) in self.contacts.iter().enumerate() {
-                for (k, &col) in cols.iter().enumerate() {
-                    scratch.slots[4 * i + k] = num(col)?;
+                for (k, &col) in cols.iter().take(per).enumerate() {
+                    scratch.slots[per * i + k] = num(col)?;
                 }
                 if let Some(m) = own_mu {
-                    scratch.slots[4 * d + i] = num(*m)?;
+                    scratch.slots[per * d + i] = num(*m)?;
                     own += 1;
                 }
             }
             if own != d {
-                scratch.slots[5 * d] = num(self.mu.unwrap_or(0))?;
+                scratch.slots[(per + 1) * d] = num(self.mu.unwrap_or(0))?;
             }
-            self.validated(scratch, line)
+            for (k, col) in [self.sides, self.torsion].into_iter().enumerate() {
+                if let Some(col) = col {
+                    scratch.slots[(per + 1) * d + 1 + k] = num(col)?;
+                }
+            }
+            Ok(())
         })();
-        Record::planar(id, cones)
+        match numbers {
+            Ok(()) => self.finish(id, scratch, line),
+            Err(e) => Record::planar(id, Err(e)),
+        }
     }
 }
 

@@ -74,13 +74,24 @@ impl<R: Read> RecordBlocks for JsonlBlocks<R> {
 /// The records of the JSON Lines in `piece`, whose first line is number `first`.
 fn parse_jsonl_piece(piece: &[u8], first: u64) -> Vec<Record> {
     let mut out = Vec::new();
-    for (line, bytes) in (first..).zip(piece.split(|&b| b == b'\n')) {
+    let ends = memchr::memchr_iter(b'\n', piece).chain(std::iter::once(piece.len()));
+    let mut start = 0;
+    for (line, end) in (first..).zip(ends) {
+        let bytes = &piece[start..end];
+        start = end + 1;
+        // The typed reader first, on the bytes (serde_json checks UTF-8 inside strings,
+        // the only place valid JSON can hold anything but ASCII): a whole-line check and
+        // trim only for the lines it leaves to the general reader.
+        if let Some(record) = typed_spatial_record(bytes, line) {
+            out.push(record);
+            continue;
+        }
         match std::str::from_utf8(bytes) {
             Err(_) => out.push(Record::planar(
                 smol_str::format_smolstr!("line-{line}"),
                 Err(format!("line {line}: not valid UTF-8")),
             )),
-            Ok(text) if !text.trim().is_empty() => out.push(json_record(text.trim(), line)),
+            Ok(text) if !text.trim().is_empty() => out.push(general_record(text.trim(), line)),
             Ok(_) => {}
         }
     }
@@ -101,7 +112,7 @@ fn json_number(v: &serde_json::Value, what: &str, line: u64) -> Result<f64, Stri
 }
 
 pub(super) fn json_record(text: &str, line: u64) -> Record {
-    typed_spatial_record(text, line).unwrap_or_else(|| general_record(text, line))
+    typed_spatial_record(text.as_bytes(), line).unwrap_or_else(|| general_record(text, line))
 }
 
 /// Any grasp object, through a `serde_json::Value`: every spelling the format allows, and
@@ -319,21 +330,16 @@ struct TypedContact {
 /// row the general reader accepts the same way, with the same contacts. Anything else
 /// (a number written as a string, `null`, a numeric id, a bad value, a duplicate key)
 /// returns `None`, and the general reader reads the line and names what is wrong.
-fn typed_spatial_record(text: &str, line: u64) -> Option<Record> {
+fn typed_spatial_record(text: &[u8], line: u64) -> Option<Record> {
     // Only lines whose first point has three coordinates (a glance, not a parse: a
     // planar line costs one search).
-    let after = &text[text.find("\"p\"")? + 3..];
-    let open = after.find('[')?;
-    let close = after[open..].find(']')?;
-    if after[open..open + close]
-        .bytes()
-        .filter(|&b| b == b',')
-        .count()
-        != 2
-    {
+    let after = &text[memchr::memmem::find(text, b"\"p\"")? + 3..];
+    let open = memchr::memchr(b'[', after)?;
+    let close = memchr::memchr(b']', &after[open..])?;
+    if memchr::memchr_iter(b',', &after[open..open + close]).count() != 2 {
         return None;
     }
-    let g: TypedGrasp = serde_json::from_str(text).ok()?;
+    let g: TypedGrasp = serde_json::from_slice(text).ok()?;
     if g.contacts.is_empty() {
         return None;
     }
@@ -392,7 +398,7 @@ mod tests {
         let mut typed = 0;
         for (k, text) in lines.iter().enumerate() {
             let general = general_record(text, k as u64 + 1);
-            if let Some(fast) = typed_spatial_record(text, k as u64 + 1) {
+            if let Some(fast) = typed_spatial_record(text.as_bytes(), k as u64 + 1) {
                 typed += 1;
                 assert_eq!(fast.id, general.id, "{text}");
                 assert_eq!(fast.spatial, general.spatial, "{text}");

@@ -296,23 +296,24 @@ pub(crate) fn certify_nonnegative_products(c: &[f64; 6], ws: &[[Bounded; 6]]) ->
     })
 }
 
-/// `-(sum of the wrenches of ws not in skip)`, in [`Bounded`]: added in runs of sixteen and
-/// the runs' sums in a balanced tree, so the rounding count grows with the logarithm of the
-/// number of wrenches, not with their number.
-pub(crate) fn negated_sum_except(ws: &[[Bounded; 6]], skip: &[usize]) -> [Bounded; 6] {
+/// Minus the sum of the wrenches, in [`Bounded`]: added in runs of sixteen and the runs'
+/// sums in a balanced tree, so the rounding count grows with the logarithm of the number
+/// of wrenches, not with their number.
+pub(crate) fn negated_sum(ws: impl Iterator<Item = [Bounded; 6]>) -> [Bounded; 6] {
     let zero = [Bounded::leaf(0.0); 6];
-    let mut runs: Vec<[Bounded; 6]> = Vec::with_capacity(ws.len() / 16 + 1);
-    let mut kept = ws
-        .iter()
-        .enumerate()
-        .filter(|(j, _)| !skip.contains(j))
-        .map(|(_, w)| w)
-        .peekable();
-    while kept.peek().is_some() {
-        let run = kept
-            .by_ref()
-            .take(16)
-            .fold(zero, |s, w| std::array::from_fn(|i| s[i].sub(&w[i])));
+    let mut runs: Vec<[Bounded; 6]> = Vec::new();
+    let (mut run, mut in_run) = (zero, 0);
+    for w in ws {
+        for (s, x) in run.iter_mut().zip(&w) {
+            *s = s.sub(x);
+        }
+        in_run += 1;
+        if in_run == 16 {
+            runs.push(run);
+            (run, in_run) = (zero, 0);
+        }
+    }
+    if in_run > 0 || runs.is_empty() {
         runs.push(run);
     }
     while runs.len() > 1 {
@@ -325,7 +326,7 @@ pub(crate) fn negated_sum_except(ws: &[[Bounded; 6]], skip: &[usize]) -> [Bounde
             })
             .collect();
     }
-    runs.pop().unwrap_or(zero)
+    runs[0]
 }
 
 /// `c . v`, summed as a tree (two levels of two, then the pairs: five additions, depth

@@ -150,22 +150,43 @@ pub fn random_spatial_grasps(
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut out = Vec::with_capacity(n);
     while out.len() < n {
-        let mu = rng.random_range(0.2..1.0);
-        let grasp: Option<Vec<_>> = (0..contacts)
-            .map(|_| {
-                let v: [f64; 3] = loop {
-                    let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-                    let r2: f64 = v.iter().map(|x| x * x).sum();
-                    if r2 > 1e-4 && r2 <= 1.0 {
-                        break v.map(|x| x / r2.sqrt());
-                    }
-                };
-                let length = rng.random_range(0.5..2.0);
-                crate::spatial::SpatialContact::with_sides(v, v.map(|x| -x * length), mu, sides)
-                    .ok()
-            })
-            .collect();
-        out.extend(grasp);
+        out.extend(random_spatial_grasp(&mut rng, contacts, sides));
     }
     out
+}
+
+/// One draw of [`random_spatial_grasps`]' distribution from `rng` (`None`, rarely, when a
+/// contact the draw made is invalid: `random_spatial_grasps` then draws again), for a
+/// writer that streams them.
+///
+/// ```
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let first: Vec<_> = std::iter::from_fn(|| {
+///     Some(forceclosure::sampling::random_spatial_grasp(&mut rng, 4, 8))
+/// })
+/// .flatten()
+/// .take(3)
+/// .collect();
+/// assert_eq!(first, forceclosure::sampling::random_spatial_grasps(3, 4, 8, 1));
+/// ```
+pub fn random_spatial_grasp(
+    rng: &mut impl Rng,
+    contacts: usize,
+    sides: usize,
+) -> Option<Vec<crate::spatial::SpatialContact>> {
+    let mu = rng.random_range(0.2..1.0);
+    (0..contacts)
+        .map(|_| {
+            let v: [f64; 3] = loop {
+                let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+                let r2: f64 = v.iter().map(|x| x * x).sum();
+                if r2 > 1e-4 && r2 <= 1.0 {
+                    break v.map(|x| x / r2.sqrt());
+                }
+            };
+            let length = rng.random_range(0.5..2.0);
+            crate::spatial::SpatialContact::with_sides(v, v.map(|x| -x * length), mu, sides).ok()
+        })
+        .collect()
 }

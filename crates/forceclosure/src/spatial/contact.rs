@@ -378,6 +378,9 @@ pub fn pyramid_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
         scale(n, down, -steps)
     };
     let tangents = unit_range_tangents(scaled, k);
+    if steps == 0 {
+        return tangents;
+    }
     tangents
         .into_iter()
         .map(|t| {
@@ -388,6 +391,27 @@ pub fn pyramid_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
             }
         })
         .collect()
+}
+
+/// Pyramids of at most this many sides keep their `(cos, sin)` table.
+const KEPT_TURNS: usize = 64;
+
+/// The `(cos, sin)` of `2 pi j / k` for `j = 0 .. k - 1`, computed once per `k` up to
+/// [`KEPT_TURNS`] (the same values as computed in place: the same expression; 64 calls
+/// of `libm` for a contact of 8 sides were a sixth of checking a spatial CSV row).
+fn turns(k: usize) -> Option<&'static [(f64, f64)]> {
+    type Table = std::sync::OnceLock<Box<[(f64, f64)]>>;
+    static TABLES: [Table; KEPT_TURNS + 1] = [const { Table::new() }; KEPT_TURNS + 1];
+    let table = TABLES
+        .get(k)?
+        .get_or_init(|| (0..k).map(|j| turn(j, k)).collect());
+    Some(table)
+}
+
+/// `(cos, sin)` of `2 pi j / k`, by `libm`.
+fn turn(j: usize, k: usize) -> (f64, f64) {
+    let angle = 2.0 * std::f64::consts::PI * j as f64 / k as f64;
+    (libm::cos(angle), libm::sin(angle))
 }
 
 /// [`pyramid_tangents`] for a normal whose largest entry is in `[2^-500, 2^500]`.
@@ -409,10 +433,10 @@ fn unit_range_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
     let (nu, nn) = (norm(u), norm(n));
     let v = cross(n, u).map(|x| x / nu);
     let u = u.map(|x| x * (nn / nu));
+    let kept = turns(k);
     (0..k)
         .map(|j| {
-            let angle = 2.0 * std::f64::consts::PI * j as f64 / k as f64;
-            let (c, s) = (libm::cos(angle), libm::sin(angle));
+            let (c, s) = kept.map_or_else(|| turn(j, k), |t| t[j]);
             [
                 c * u[0] + s * v[0],
                 c * u[1] + s * v[1],

@@ -27,7 +27,7 @@
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
     bounded_wrench, certify_nonnegative_products, certify_positive_solution, cofactors, dot6,
-    negated_sum_except, wrench_entries, WrenchLeaves,
+    negated_sum, wrench_entries, WrenchLeaves,
 };
 use crate::predicates::{Dyadic, Sign};
 
@@ -46,22 +46,23 @@ pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
         // Fewer than seven vectors never positively span R^6.
         return Some(false);
     }
-    // The wrenches once, with their error bounds; their values are the rounded wrenches.
-    let w: Vec<[Bounded; 6]> = leaves.iter().map(bounded_wrench).collect();
-    if w.iter().flatten().any(|x| !x.value().is_finite()) {
+    // The rounded wrenches for the tableau; the bounded ones where a certificate needs
+    // them (for force closure, those of the basis and of a few more).
+    let rounded: Vec<[f64; 6]> = leaves.iter().map(wrench_entries::<f64>).collect();
+    if rounded.iter().flatten().any(|x| !x.is_finite()) {
         return None;
     }
-    let mut tableau = Tableau::new(&w)?;
+    let mut tableau = Tableau::new(&rounded)?;
     if tableau.phase_one()? {
-        return tableau.certify_closure(&w).then_some(true);
+        return tableau.certify_closure(leaves).then_some(true);
     }
+    let w: Vec<[Bounded; 6]> = leaves.iter().map(bounded_wrench).collect();
     if tableau
         .interior_twist(&w)
         .is_some_and(|c| certify_nonnegative_products(&c, &w))
     {
         return Some(false);
     }
-    let rounded: Vec<[f64; 6]> = w.iter().map(|w| w.map(Bounded::value)).collect();
     let five = tight_five(&rounded, &tableau.twist())?;
     certify_twist(leaves, &w, &five).then_some(false)
 }
@@ -85,32 +86,28 @@ struct Tableau {
 }
 
 impl Tableau {
-    fn new(w: &[[Bounded; 6]]) -> Option<Tableau> {
+    fn new(w: &[[f64; 6]]) -> Option<Tableau> {
         let m = w.len();
         let width = m + 7;
-        let scale = w
-            .iter()
-            .flatten()
-            .fold(0.0f64, |a, x| a.max(x.value().abs()));
+        let scale = w.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
         if scale == 0.0 {
             return None;
         }
-        let mut t = vec![0.0f64; 7 * width];
+        // Row by row without zeroing first (a third of the stage's memory traffic).
+        let mut t: Vec<f64> = Vec::with_capacity(7 * width);
         let mut flips = [1.0; 6];
-        let (rows, objective) = t.split_at_mut(6 * width);
-        for (i, row) in rows.chunks_exact_mut(width).enumerate() {
-            let b: f64 = -w.iter().map(|c| c[i].value()).sum::<f64>();
+        for i in 0..6 {
+            let b: f64 = -w.iter().map(|c| c[i]).sum::<f64>();
             flips[i] = if b < 0.0 { -1.0 } else { 1.0 };
             let s = flips[i] / scale;
-            for (x, c) in row.iter_mut().zip(w) {
-                *x = s * c[i].value();
-            }
-            row[m + i] = 1.0;
-            row[m + 6] = s * b;
-            for (o, x) in objective.iter_mut().zip(row.iter()).take(m) {
-                *o -= x;
-            }
-            objective[m + 6] -= row[m + 6];
+            t.extend(w.iter().map(|c| s * c[i]));
+            t.extend((0..6).map(|k| if k == i { 1.0 } else { 0.0 }));
+            t.push(s * b);
+        }
+        // The reduced costs: minus the sum of the rows, zero on the artificial columns.
+        for j in 0..width {
+            let sum: f64 = (0..6).map(|i| t[i * width + j]).sum();
+            t.push(if (m..m + 6).contains(&j) { 0.0 } else { -sum });
         }
         Some(Tableau {
             m,
@@ -212,12 +209,62 @@ impl Tableau {
         std::array::from_fn(|i| self.t[start + i] * self.flips[i] / self.scale)
     }
 
-    /// The Krawczyk certificate of the module docs, on the basis the phase ended on.
-    fn certify_closure(&self, w: &[[Bounded; 6]]) -> bool {
+    /// The Krawczyk certificate of the module docs, on the basis the phase ended on: first
+    /// with the few other wrenches [`Tableau::few_others`] finds, then with all of them.
+    fn certify_closure(&self, leaves: &[WrenchLeaves]) -> bool {
         let r: [[f64; 6]; 6] = std::array::from_fn(|row| self.inverse_row(row));
+        let basis = self.basis.map(|j| bounded_wrench(&leaves[j]));
+        let columns: [&[Bounded; 6]; 6] = std::array::from_fn(|k| &basis[k]);
+        if let Some((others, y)) = self.few_others() {
+            let b = negated_sum(others.iter().map(|&j| bounded_wrench(&leaves[j])));
+            if certify_positive_solution(columns, &b, &r, &y) {
+                return true;
+            }
+        }
         let y: [f64; 6] = std::array::from_fn(|row| self.t[row * self.width + self.m + 6] + 1.0);
-        let b = negated_sum_except(w, &self.basis);
-        certify_positive_solution(self.basis.map(|j| &w[j]), &b, &r, &y)
+        let others = (0..self.m).filter(|j| !self.basis.contains(j));
+        let b = negated_sum(others.map(|j| bounded_wrench(&leaves[j])));
+        certify_positive_solution(columns, &b, &r, &y)
+    }
+
+    /// A few wrenches `E` off the basis whose negated sum lies well inside the cone of the
+    /// basis, by the tableau (its column `j` is `B^-1 w_j`): `y = -sum_E B^-1 w_e` with
+    /// every entry above a hundredth of the largest. Then the weights `1` on `E` and `y` on
+    /// the basis certify force closure alone (a spanning subset that positively spans
+    /// `R^6` is enough), and the certificate needs the bounded values of those wrenches
+    /// only. Greedy: the most negative entry in the row of the smallest `y_i`, at most
+    /// twelve wrenches; `None` when that does not get there.
+    fn few_others(&self) -> Option<(Vec<usize>, [f64; 6])> {
+        let (m, width) = (self.m, self.width);
+        let mut y = [0.0f64; 6];
+        let mut others: Vec<usize> = Vec::with_capacity(12);
+        for _ in 0..12 {
+            let (worst, low) =
+                (0..6)
+                    .map(|i| (i, y[i]))
+                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+            let top = y.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            if top > 0.0 && low > 0.01 * top {
+                return Some((others, y));
+            }
+            let row = &self.t[worst * width..worst * width + m];
+            let (j, entry) = row
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| !self.basis.contains(j) && !others.contains(j))
+                .fold(
+                    (usize::MAX, 0.0f64),
+                    |a, (j, &x)| if x < a.1 { (j, x) } else { a },
+                );
+            if j == usize::MAX || entry >= 0.0 {
+                return None;
+            }
+            for (i, yi) in y.iter_mut().enumerate() {
+                *yi -= self.t[i * width + j];
+            }
+            others.push(j);
+        }
+        None
     }
 
     /// The optimal duals as a twist `c` (`c . w_j` is `scale` times column `j`'s reduced

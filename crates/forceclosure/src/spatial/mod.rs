@@ -240,7 +240,17 @@ pub fn decide_in_floating_point(contacts: &[SpatialContact]) -> Option<bool> {
 
 /// The leaves of every primitive wrench, in the order of [`primitive_wrenches`].
 fn wrench_leaves(contacts: &[SpatialContact]) -> Vec<WrenchLeaves> {
-    let mut out = Vec::new();
+    let count = contacts
+        .iter()
+        .map(|c| {
+            let forces = match c.forces() {
+                ContactForces::Pyramid { tangents, .. } => tangents.len(),
+                ContactForces::Given(forces) => forces.len(),
+            };
+            forces + if c.torsion() > 0.0 { 2 } else { 0 }
+        })
+        .sum();
+    let mut out = Vec::with_capacity(count);
     for c in contacts {
         let (p, n) = (c.point(), c.normal());
         match c.forces() {
