@@ -5,7 +5,7 @@
 //! the inputs for six rays. The spatial module evaluates them in [`super::filter::Bounded`]
 //! and leaves whatever the bound cannot certify to its exact integer path.
 
-use super::filter::{Bounded, LEAF_MIN};
+use super::filter::{Bounded, LEAF_BOUND, LEAF_MIN};
 use super::vocabulary::{Ring, Sign};
 
 /// The inputs of one primitive wrench, as given.
@@ -65,6 +65,32 @@ pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
     }
 }
 
+/// [`wrench_entries`] in plain rounded `f64` (the same trees, so the values of
+/// [`bounded_wrench`]), written out for the spatial stage's tableau: a candidate only.
+#[inline]
+pub(crate) fn rounded_wrench(w: &WrenchLeaves) -> [f64; 6] {
+    let with_moment = |p: &[f64; 3], e: [f64; 3]| {
+        [
+            e[0],
+            e[1],
+            e[2],
+            p[1] * e[2] - p[2] * e[1],
+            p[2] * e[0] - p[0] * e[2],
+            p[0] * e[1] - p[1] * e[0],
+        ]
+    };
+    match w {
+        WrenchLeaves::Ray { p, n, mu, t } => {
+            with_moment(p, [n[0] + mu * t[0], n[1] + mu * t[1], n[2] + mu * t[2]])
+        }
+        WrenchLeaves::Force { p, f } => with_moment(p, *f),
+        WrenchLeaves::Torsion { n, g, negative } => {
+            let g = if *negative { -*g } else { *g };
+            [0.0, 0.0, 0.0, g * n[0], g * n[1], g * n[2]]
+        }
+    }
+}
+
 /// [`wrench_entries`] in [`Bounded`], the same trees with the filter's bookkeeping done
 /// once a wrench instead of at every operation (a sixth of the instructions).
 ///
@@ -72,7 +98,8 @@ pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
 /// of these trees underflows: `mu t` and `g n` are at least `2^-128` when nonzero; a force
 /// entry `n + mu t`, a sum of multiples of `2^-180`, is at least that when nonzero, so a
 /// moment's products are at least `2^-244`. The rounding counts are then those of the
-/// trees: 2 for a ray's force (`n + mu t`), 0 for a given force, 4 for a moment
+/// trees (a nonzero moment, a difference of two such products rounded, is at least
+/// `2^-296`, a multiple of their last place): 2 for a ray's force (`n + mu t`), 0 for a given force, 4 for a moment
 /// (`p_a e_b - p_b e_a` over entries of count 2), 2 for a given force's moment, 1 for a
 /// torsion torque. A leaf out of range poisons the whole wrench.
 pub(crate) fn bounded_wrench(w: &WrenchLeaves) -> [Bounded; 6] {
@@ -227,38 +254,81 @@ fn magnitude_bound(x: Bounded) -> Option<f64> {
 /// section 10.1): with `C = I - R B` and `z = R (b - B y)`, both exact polynomials in the
 /// inputs and in the chosen `R`, `y` (degree 1 in each), `||C|| < 1` makes `R B`, hence
 /// `B`, nonsingular, and `(I - C)(y* - y) = z` for the exact solution `y*` gives
-/// `||y* - y|| <= ||z|| / (1 - ||C||)` in the maximum norm. Each entry of `C` and `z` is
-/// evaluated in the filter, whose error bound gives `|v| <= |v_computed| + bound`; the
-/// norms are sums of at most six such nonnegative terms in `f64`, below the exact sums by
-/// at most `(1 - u)^-6 < 2`, so the computed norms are doubled. Asking `2 ||C|| <= 1/2`
-/// computed makes `1 / (1 - ||C||) <= 2`, and `y_i > 4 max |z|` computed (again doubled)
-/// puts every `y*_i` above zero. Overflow gives infinities, which fail the comparisons;
-/// underflow poisons the filter. About 300 products, against 672 for Cramer's rule.
+/// `||y* - y|| <= ||z|| / (1 - ||C||)` in the maximum norm.
+///
+/// `|C|` entrywise, as a matrix product in `f64` (the filter's bookkeeping at each of its
+/// 216 products was most of the certificate's time): with `B^` the computed entries of `B`
+/// and `E` their filter bounds (`|B - B^| <= E`), `C = (I - R B^) - R (B - B^)`, and the
+/// computed `c = fl(I - R B^)` (an inner product of seven terms counting the identity's)
+/// is within `gamma_7 (I + |R| |B^|)` of `I - R B^` (Higham, *Accuracy and Stability of
+/// Numerical Algorithms*, section 3.1, when nothing underflows), so
+/// `|C| <= |c| + gamma_7 I + |R| (gamma_7 |B^| + E)`, with `gamma_7 < 8 u = 2^-50`.
+/// Nothing underflows: a nonzero `R` entry is at least `2^-64` (smaller ones are zeroed
+/// first: `R` is the caller's choice) and below `2^64` (else `false`), and a nonzero
+/// entry of `B^` or of its magnitudes is at least `2^-300` (checked; `bounded_wrench`'s
+/// are at least `2^-296`), so every product exceeds `2^-420`. `z` is evaluated in the filter, whose bound gives
+/// `|v| <= |v_computed| + bound`. The norms are sums of at most a few dozen nonnegative
+/// terms computed in `f64`, below the exact sums by at most `(1 - u)^-40 < 2`, so the
+/// computed norms are doubled. Asking `2 ||C|| <= 1/2` computed makes
+/// `1 / (1 - ||C||) <= 2`, and `y_i > 4 max |z|` computed (again doubled) puts every
+/// `y*_i` above zero. Overflow gives infinities, which fail the comparisons.
 pub(crate) fn certify_positive_solution(
     b_cols: [&[Bounded; 6]; 6],
     b: &[Bounded; 6],
     r: &[[f64; 6]; 6],
     y: &[f64; 6],
 ) -> bool {
-    let r = r.map(|row| row.map(chosen_leaf));
-    let y = y.map(chosen_leaf);
-    let (zero, one) = (Bounded::leaf(0.0), Bounded::leaf(1.0));
+    const GAMMA_7: f64 = 8.0 * f64::EPSILON / 2.0;
+    const TWO_TO_MINUS_300: f64 = f64::from_bits((1023 - 300) << 52);
+    let flushed = |x: f64| if x.abs() < LEAF_MIN { 0.0 } else { x };
+    let r = r.map(|row| row.map(flushed));
+    if r.iter()
+        .flatten()
+        .any(|x| !x.is_finite() || x.abs() >= LEAF_BOUND)
+    {
+        return false;
+    }
+    let tiny = |x: f64| x != 0.0 && x.abs() < TWO_TO_MINUS_300;
+    if b_cols
+        .iter()
+        .flat_map(|c| c.iter())
+        .any(|x| !x.is_certifiable() || tiny(x.value()) || tiny(x.magnitude()))
+    {
+        return false;
+    }
+    // Per column of B: its values, and gamma_7 |B^| + E.
+    let mut values = [[0.0f64; 6]; 6];
+    let mut slack = [[0.0f64; 6]; 6];
+    for (k, col) in b_cols.iter().enumerate() {
+        for (i, x) in col.iter().enumerate() {
+            values[k][i] = x.value();
+            slack[k][i] = GAMMA_7 * x.value().abs() + x.error_bound();
+        }
+    }
     let mut norm_c = 0.0f64;
     for (row, r_row) in r.iter().enumerate() {
         let mut sum = 0.0;
-        for (k, col) in b_cols.iter().enumerate() {
-            let rb = (0..6).fold(zero, |s, i| s.add(&r_row[i].mul(&col[i])));
-            let c = if row == k { one.sub(&rb) } else { rb.neg() };
-            let Some(m) = magnitude_bound(c) else {
-                return false;
-            };
-            sum += m;
+        for k in 0..6 {
+            let (mut product, mut bound) = (0.0, 0.0);
+            for i in 0..6 {
+                product += r_row[i] * values[k][i];
+                bound += r_row[i].abs() * slack[k][i];
+            }
+            let identity = if row == k { 1.0 } else { 0.0 };
+            sum += (identity - product).abs() + GAMMA_7 * identity + bound;
+        }
+        // (A NaN, which the checks above exclude, would fail here rather than vanish.)
+        if sum.is_nan() {
+            return false;
         }
         norm_c = norm_c.max(sum);
     }
     if 2.0 * norm_c > 0.5 {
         return false;
     }
+    let r = r.map(|row| row.map(Bounded::leaf));
+    let y = y.map(chosen_leaf);
+    let zero = Bounded::leaf(0.0);
     let residual: [Bounded; 6] = std::array::from_fn(|i| {
         b_cols
             .iter()
@@ -463,6 +533,10 @@ mod tests {
             };
             let generic = wrench_entries::<Bounded>(&leaves);
             let kept = bounded_wrench(&leaves);
+            let plain = rounded_wrench(&leaves);
+            for (a, b) in generic.iter().zip(&plain) {
+                assert_eq!(a.value().to_bits(), b.to_bits(), "{leaves:?}");
+            }
             if generic.iter().all(|x| x.is_certifiable()) {
                 for (a, b) in generic.iter().zip(&kept) {
                     assert_eq!(a.value().to_bits(), b.value().to_bits(), "{leaves:?}");

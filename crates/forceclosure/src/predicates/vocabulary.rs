@@ -71,31 +71,6 @@ pub(crate) trait Ring: Sized {
     }
 }
 
-/// Plain rounded `f64`, with no bound: for candidates only (the spatial stage's tableau),
-/// never for a sign.
-impl Ring for f64 {
-    #[inline]
-    fn leaf(x: f64) -> Self {
-        x
-    }
-    #[inline]
-    fn add(&self, o: &Self) -> Self {
-        self + o
-    }
-    #[inline]
-    fn sub(&self, o: &Self) -> Self {
-        self - o
-    }
-    #[inline]
-    fn mul(&self, o: &Self) -> Self {
-        self * o
-    }
-    #[inline]
-    fn neg(&self) -> Self {
-        -self
-    }
-}
-
 /// A coordinate axis of the dual plane.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {

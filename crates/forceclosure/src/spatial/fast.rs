@@ -27,7 +27,7 @@
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
     bounded_wrench, certify_nonnegative_products, certify_positive_solution, cofactors, dot6,
-    negated_sum, wrench_entries, WrenchLeaves,
+    negated_sum, rounded_wrench, wrench_entries, WrenchLeaves,
 };
 use crate::predicates::{Dyadic, Sign};
 
@@ -48,7 +48,7 @@ pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
     }
     // The rounded wrenches for the tableau; the bounded ones where a certificate needs
     // them (for force closure, those of the basis and of a few more).
-    let rounded: Vec<[f64; 6]> = leaves.iter().map(wrench_entries::<f64>).collect();
+    let rounded: Vec<[f64; 6]> = leaves.iter().map(rounded_wrench).collect();
     if rounded.iter().flatten().any(|x| !x.is_finite()) {
         return None;
     }
