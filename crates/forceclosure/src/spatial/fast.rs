@@ -40,19 +40,51 @@ const MAX_PIVOTS: usize = 200;
 const ENTERING: f64 = 1e-11;
 
 /// The verdict, when the floating-point stage can certify it.
-pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
-    let m = leaves.len();
-    if m < 7 {
-        // Fewer than seven vectors never positively span R^6.
-        return Some(false);
+pub(super) fn decide(contacts: &[super::SpatialContact]) -> Option<bool> {
+    // The thread's buffers, taken for the call and given back after it: a grasp of 32
+    // wrenches allocated (and zeroed) about five kilobytes each time.
+    type Buffers = (Vec<WrenchLeaves>, Vec<[f64; 6]>, Vec<f64>);
+    thread_local! {
+        static BUFFERS: std::cell::Cell<Buffers> =
+            const { std::cell::Cell::new((Vec::new(), Vec::new(), Vec::new())) };
     }
+    let (mut leaves, mut rounded, table) = BUFFERS.with(|b| b.take());
+    super::wrench_leaves_into(contacts, &mut leaves);
+    let (verdict, table) = if leaves.len() < 7 {
+        // Fewer than seven vectors never positively span R^6.
+        (Some(false), table)
+    } else {
+        decide_with(&leaves, &mut rounded, table)
+    };
+    BUFFERS.with(|b| b.set((leaves, rounded, table)));
+    verdict
+}
+
+/// [`decide`] on the caller's buffers, which it gives back.
+fn decide_with(
+    leaves: &[WrenchLeaves],
+    rounded: &mut Vec<[f64; 6]>,
+    table: Vec<f64>,
+) -> (Option<bool>, Vec<f64>) {
     // The rounded wrenches for the tableau; the bounded ones where a certificate needs
     // them (for force closure, those of the basis and of a few more).
-    let rounded: Vec<[f64; 6]> = leaves.iter().map(rounded_wrench).collect();
+    rounded.clear();
+    rounded.extend(leaves.iter().map(rounded_wrench));
     if rounded.iter().flatten().any(|x| !x.is_finite()) {
-        return None;
+        return (None, table);
     }
-    let mut tableau = Tableau::new(&rounded)?;
+    let Some(mut tableau) = Tableau::new(rounded, table) else {
+        return (None, Vec::new());
+    };
+    let verdict = verdict_of(leaves, rounded, &mut tableau);
+    (verdict, tableau.t)
+}
+
+fn verdict_of(
+    leaves: &[WrenchLeaves],
+    rounded: &[[f64; 6]],
+    tableau: &mut Tableau,
+) -> Option<bool> {
     if tableau.phase_one()? {
         return tableau.certify_closure(leaves).then_some(true);
     }
@@ -63,7 +95,7 @@ pub(super) fn decide(leaves: &[WrenchLeaves]) -> Option<bool> {
     {
         return Some(false);
     }
-    let five = tight_five(&rounded, &tableau.twist())?;
+    let five = tight_five(rounded, &tableau.twist())?;
     certify_twist(leaves, &w, &five).then_some(false)
 }
 
@@ -86,28 +118,34 @@ struct Tableau {
 }
 
 impl Tableau {
-    fn new(w: &[[f64; 6]]) -> Option<Tableau> {
+    /// The tableau of `w`, in `t` (a buffer of any contents: every entry is written).
+    fn new(w: &[[f64; 6]], mut t: Vec<f64>) -> Option<Tableau> {
         let m = w.len();
         let width = m + 7;
         let scale = w.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
         if scale == 0.0 {
             return None;
         }
-        // Row by row without zeroing first (a third of the stage's memory traffic).
-        let mut t: Vec<f64> = Vec::with_capacity(7 * width);
+        t.resize(7 * width, 0.0);
+        let (rows, objective) = t.split_at_mut(6 * width);
+        objective.fill(0.0);
         let mut flips = [1.0; 6];
-        for i in 0..6 {
+        for (i, row) in rows.chunks_exact_mut(width).enumerate() {
             let b: f64 = -w.iter().map(|c| c[i]).sum::<f64>();
             flips[i] = if b < 0.0 { -1.0 } else { 1.0 };
             let s = flips[i] / scale;
-            t.extend(w.iter().map(|c| s * c[i]));
-            t.extend((0..6).map(|k| if k == i { 1.0 } else { 0.0 }));
-            t.push(s * b);
-        }
-        // The reduced costs: minus the sum of the rows, zero on the artificial columns.
-        for j in 0..width {
-            let sum: f64 = (0..6).map(|i| t[i * width + j]).sum();
-            t.push(if (m..m + 6).contains(&j) { 0.0 } else { -sum });
+            let (wrenches, rest) = row.split_at_mut(m);
+            for (x, c) in wrenches.iter_mut().zip(w) {
+                *x = s * c[i];
+            }
+            rest.fill(0.0);
+            rest[i] = 1.0;
+            rest[6] = s * b;
+            // The reduced costs: minus the sum of the rows, zero on the artificial columns.
+            for (o, x) in objective[..m].iter_mut().zip(wrenches.iter()) {
+                *o -= x;
+            }
+            objective[m + 6] -= rest[6];
         }
         Some(Tableau {
             m,
@@ -449,7 +487,7 @@ fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5])
 
 #[cfg(test)]
 mod tests {
-    use super::super::{explain, wrench_leaves, SpatialContact};
+    use super::super::{explain, SpatialContact};
     use rand::{Rng, SeedableRng};
 
     /// The stage decides almost every random grasp of three to five contacts, and always
@@ -478,7 +516,7 @@ mod tests {
                 })
                 .collect();
             let exact = explain(&contacts).force_closure;
-            if let Some(fast) = super::decide(&wrench_leaves(&contacts)) {
+            if let Some(fast) = super::decide(&contacts) {
                 assert_eq!(fast, exact, "{contacts:?}");
                 decided += 1;
                 holding += usize::from(fast);

@@ -219,7 +219,7 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
 /// for force closure, the signs of `c . w` for a separating twist `c`); whatever it
 /// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
-    fast::decide(&wrench_leaves(contacts)).unwrap_or_else(|| explain(contacts).force_closure)
+    fast::decide(contacts).unwrap_or_else(|| explain(contacts).force_closure)
 }
 
 /// The verdict of [`is_force_closure`]'s floating-point stage alone, when it certifies
@@ -235,22 +235,13 @@ pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
 /// }
 /// ```
 pub fn decide_in_floating_point(contacts: &[SpatialContact]) -> Option<bool> {
-    fast::decide(&wrench_leaves(contacts))
+    fast::decide(contacts)
 }
 
-/// The leaves of every primitive wrench, in the order of [`primitive_wrenches`].
-fn wrench_leaves(contacts: &[SpatialContact]) -> Vec<WrenchLeaves> {
-    let count = contacts
-        .iter()
-        .map(|c| {
-            let forces = match c.forces() {
-                ContactForces::Pyramid { tangents, .. } => tangents.len(),
-                ContactForces::Given(forces) => forces.len(),
-            };
-            forces + if c.torsion() > 0.0 { 2 } else { 0 }
-        })
-        .sum();
-    let mut out = Vec::with_capacity(count);
+/// The leaves of every primitive wrench, in the order of [`primitive_wrenches`], in `out`
+/// (cleared first).
+fn wrench_leaves_into(contacts: &[SpatialContact], out: &mut Vec<WrenchLeaves>) {
+    out.clear();
     for c in contacts {
         let (p, n) = (c.point(), c.normal());
         match c.forces() {
@@ -279,5 +270,4 @@ fn wrench_leaves(contacts: &[SpatialContact]) -> Vec<WrenchLeaves> {
             });
         }
     }
-    out
 }
