@@ -9,6 +9,12 @@ machine weighs on both; the ratios are the medians of the rounds' own ratios.
 ``forceclosure bench --json`` (its own grasps of the same distribution, another process)
 is printed beside them as a check. scipy's ConvexHull test runs on the first 5,000.
 
+Then the same for spatial grasps (``forceclosure.spatial.is_force_closure`` against
+``spatial::is_force_closure_all`` / ``par_is_force_closure_all``): ``--spatial`` grasps
+(100,000) of 4 contacts x 8 sides from ``forceclosure sample --spatial``, the package
+building the contacts (and their tangents) from the array inside the timing, the Rust
+batch on contacts built beforehand.
+
 Run by hand (not by CI), with the package and scipy installed:
     pip install ./crates/forceclosure-py scipy
     python bench/python/bench.py [--grasps 1000000] [--bin target/release/forceclosure]
@@ -48,6 +54,7 @@ def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--grasps", type=int, default=1_000_000)
+    ap.add_argument("--spatial", type=int, default=100_000)
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
     mu, p, n = random_grasps(a.grasps, 1)
@@ -95,6 +102,52 @@ def main() -> None:
     print(f"  forceclosure.is_force_closure, threads=1   {one:8.1f}   Rust batch API, one thread {in_one:8.1f}   ratio {ratio_one:5.2f}x   (forceclosure bench: {batch_ns:.1f})")
     print(f"  forceclosure.is_force_closure, all cores   {every:8.1f}   Rust batch API, all cores  {in_every:8.1f}   ratio {ratio_every:5.2f}x   (forceclosure bench: {par_ns:.1f})")
     print(f"  scipy ConvexHull (qhull), first {sub}      {qhull_ns:8.0f}   qhull / package (all cores) {qhull_ns / every:7.0f}x, one thread {qhull_ns / one:7.0f}x; agree on {agree} of {sub}")
+    if a.spatial > 0:
+        spatial(a)
+
+
+def spatial(a: argparse.Namespace) -> None:
+    import tempfile
+
+    import forceclosure.spatial as fs
+    from forceclosure import _native
+
+    path = tempfile.mktemp(suffix=".csv")
+    subprocess.run([a.bin, "sample", "--spatial", "--grasps", str(a.spatial), "--seed", "2",
+                    "-o", path], check=True)
+    table = np.loadtxt(path, delimiter=",", skiprows=1, usecols=range(1, 26))
+    os.unlink(path)
+    mu = np.ascontiguousarray(table[:, 0])
+    c = np.ascontiguousarray(table[:, 1:].reshape(-1, 4, 6))
+    mu2 = np.ascontiguousarray(mu.reshape(-1, 1))
+    g2 = np.zeros((1, 1))
+    warm = min(a.spatial, 2_000)
+    rounds = {1: ([], [], []), None: ([], [], [])}
+
+    def package(threads: Optional[int]) -> float:
+        fs.is_force_closure(c[:warm], mu[:warm], threads=threads)
+        return median_ns(1, a.spatial, lambda: fs.is_force_closure(c, mu, threads=threads))
+
+    def rust(threads: Optional[int]) -> float:
+        _native._rust_spatial_batch_ns(c[:warm], mu2[:warm], g2, 8, threads)
+        return float(_native._rust_spatial_batch_ns(c, mu2, g2, 8, threads))
+
+    for k in range(5):
+        for threads, (ours, rusts, ratios) in rounds.items():
+            if k % 2 == 0:
+                o = package(threads)
+                r = rust(threads)
+            else:
+                r = rust(threads)
+                o = package(threads)
+            ours.append(o)
+            rusts.append(r)
+            ratios.append(o / r)
+    one, in_one, ratio_one = (statistics.median(x) for x in rounds[1])
+    every, in_every, ratio_every = (statistics.median(x) for x in rounds[None])
+    print(f"{a.spatial} random spatial grasps (4 contacts x 8 sides) from one NumPy array, ns per grasp (medians of 5 alternating rounds)")
+    print(f"  forceclosure.spatial.is_force_closure, threads=1   {one:9.1f}   Rust batch API, one thread {in_one:9.1f}   ratio {ratio_one:5.2f}x")
+    print(f"  forceclosure.spatial.is_force_closure, all cores   {every:9.1f}   Rust batch API, all cores  {in_every:9.1f}   ratio {ratio_every:5.2f}x")
 
 
 if __name__ == "__main__":

@@ -10,10 +10,11 @@ use forceclosure::friction::{
     min_friction, minimal_friction, FrictionQuestion, MinFriction, NoFrictionSuffices,
 };
 use forceclosure::quality::{quality, QualityFrame};
+use forceclosure::spatial::{SpatialContact, SpatialInputError};
 use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
 use forceclosure::{analyze_cones, cones_from_values, Friction, FrictionCone, InputError};
 use numpy::{
-    IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3,
+    IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, PyReadonlyArray4,
     PyUntypedArrayMethods,
 };
 use pyo3::create_exception;
@@ -39,6 +40,9 @@ create_exception!(
 const CHUNK: usize = 1 << 16;
 /// The same for the slow per-grasp functions (minimal friction, quality): tens of ms.
 const SLOW_CHUNK: usize = 1 << 10;
+/// The same for spatial grasps (a few microseconds each): about 25 ms on one thread, in
+/// eight slices for the threads.
+const SPATIAL_CHUNK: usize = 1 << 13;
 /// Grasps a thread takes at a time.
 const SLICE: usize = 1024;
 
@@ -98,11 +102,43 @@ fn invalid(InvalidGrasp { index, error: e }: InvalidGrasp) -> PyErr {
     NativeInvalidGrasp::new_err((e.to_string(), Some(index), contact, field))
 }
 
+/// An error a batch's worker returns: turned into the Python exception on the caller's
+/// thread.
+trait BatchError: Send {
+    fn into_py(self) -> PyErr;
+}
+
+impl BatchError for InvalidGrasp {
+    fn into_py(self) -> PyErr {
+        invalid(self)
+    }
+}
+
+/// The spatial grasp of a batch that is not valid: its index and the library's error.
+struct InvalidSpatialGrasp {
+    index: usize,
+    error: SpatialInputError,
+}
+
+impl BatchError for InvalidSpatialGrasp {
+    /// The message, the flat index, the 0-based contact and the field (`p`, `n`, `mu`,
+    /// `tangents`, `sides`, `torsion`).
+    fn into_py(self) -> PyErr {
+        let e = self.error;
+        NativeInvalidGrasp::new_err((
+            e.to_string(),
+            Some(self.index),
+            e.contact().map(|c| c - 1),
+            Some(e.field().name()),
+        ))
+    }
+}
+
 /// Runs `fill` over the batch's grasps in chunks of `chunk`, each with the GIL released
 /// and split into slices on the threads (all cores for `None`, a pool of `threads`
 /// otherwise, none for one), checking for Ctrl-C between chunks; the first invalid grasp
 /// (lowest index) is the error.
-fn run_batch<T, F>(
+fn run_batch<T, E, F>(
     py: Python<'_>,
     n: usize,
     threads: Option<usize>,
@@ -111,7 +147,8 @@ fn run_batch<T, F>(
 ) -> PyResult<Vec<T>>
 where
     T: Send + Clone + Default,
-    F: Fn(usize, &mut [T]) -> Result<(), InvalidGrasp> + Sync,
+    E: BatchError,
+    F: Fn(usize, &mut [T]) -> Result<(), E> + Sync,
 {
     let pool = match threads {
         Some(0) => return Err(PyValueError::new_err("threads: must be at least 1")),
@@ -128,11 +165,11 @@ where
     for (k, part) in out.chunks_mut(chunk).enumerate() {
         let start = k * chunk;
         let result = py.detach(|| {
-            let run = |chunk: &mut [T]| -> Result<(), InvalidGrasp> {
+            let run = |chunk: &mut [T]| -> Result<(), E> {
                 if one_thread {
                     return fill(start, chunk);
                 }
-                let results: Vec<Result<(), InvalidGrasp>> = chunk
+                let results: Vec<Result<(), E>> = chunk
                     .par_chunks_mut(SLICE)
                     .enumerate()
                     .map(|(j, slice)| fill(start + j * SLICE, slice))
@@ -144,7 +181,7 @@ where
                 None => run(part),
             }
         });
-        result.map_err(invalid)?;
+        result.map_err(E::into_py)?;
         py.check_signals()?;
     }
     Ok(out)
@@ -193,6 +230,186 @@ fn _rust_batch_ns(
             forceclosure::batch::is_force_closure_all(std::hint::black_box(&grasps))
         } else {
             forceclosure::batch::par_is_force_closure_all(std::hint::black_box(&grasps))
+        };
+        std::hint::black_box(v);
+        t.elapsed().as_secs_f64() * 1e9 / grasps.len().max(1) as f64
+    });
+    Ok(ns)
+}
+
+/// A `(1 or n, 1 or d)` array of per-grasp, per-contact values, broadcast.
+struct PerContact<'a> {
+    values: &'a [f64],
+    rows: usize,
+    cols: usize,
+}
+
+impl<'a> PerContact<'a> {
+    fn new(a: &'a PyReadonlyArray2<'_, f64>, n: usize, d: usize, what: &str) -> PyResult<Self> {
+        let s = a.shape();
+        if !((s[0] == 1 || s[0] == n) && (s[1] == 1 || s[1] == d)) {
+            return Err(PyValueError::new_err(format!(
+                "{what}: shape {s:?} does not fit {n} grasps of {d} contacts"
+            )));
+        }
+        let values = a.as_slice().map_err(|_| {
+            PyValueError::new_err(format!("{what}: a C-contiguous float64 array is required"))
+        })?;
+        Ok(PerContact {
+            values,
+            rows: s[0],
+            cols: s[1],
+        })
+    }
+
+    fn get(&self, grasp: usize, contact: usize) -> f64 {
+        let i = if self.rows == 1 { 0 } else { grasp };
+        let j = if self.cols == 1 { 0 } else { contact };
+        self.values[i * self.cols + j]
+    }
+}
+
+/// The spatial grasps of a batch: `contacts` `(n, d, 6)` (x, y, z, nx, ny, nz), `mu` and
+/// `torsion` `(1 or n, 1 or d)`, pyramids of `sides` sides or the given `tangents`
+/// `(n, d, k, 3)`.
+struct SpatialBatch<'a> {
+    contacts: &'a [f64],
+    n: usize,
+    d: usize,
+    mu: PerContact<'a>,
+    torsion: PerContact<'a>,
+    sides: usize,
+    tangents: Option<(&'a [f64], usize)>,
+}
+
+impl<'a> SpatialBatch<'a> {
+    fn new(
+        contacts: &'a PyReadonlyArray3<'_, f64>,
+        mu: &'a PyReadonlyArray2<'_, f64>,
+        torsion: &'a PyReadonlyArray2<'_, f64>,
+        sides: usize,
+        tangents: Option<&'a PyReadonlyArray4<'_, f64>>,
+    ) -> PyResult<Self> {
+        let shape = contacts.shape();
+        if shape[2] != 6 {
+            return Err(PyValueError::new_err(
+                "contacts: the last axis must hold x, y, z, nx, ny, nz",
+            ));
+        }
+        let (n, d) = (shape[0], shape[1]);
+        let slice = contacts.as_slice().map_err(|_| {
+            PyValueError::new_err("contacts: a C-contiguous float64 array is required")
+        })?;
+        let tangents = match tangents {
+            None => None,
+            Some(t) => {
+                let s = t.shape();
+                if s[0] != n || s[1] != d || s[3] != 3 {
+                    return Err(PyValueError::new_err(format!(
+                        "tangents: shape {s:?} does not fit {n} grasps of {d} contacts (expected ({n}, {d}, k, 3))"
+                    )));
+                }
+                let v = t.as_slice().map_err(|_| {
+                    PyValueError::new_err("tangents: a C-contiguous float64 array is required")
+                })?;
+                Some((v, s[2]))
+            }
+        };
+        Ok(SpatialBatch {
+            contacts: slice,
+            n,
+            d,
+            mu: PerContact::new(mu, n, d, "mu")?,
+            torsion: PerContact::new(torsion, n, d, "torsion")?,
+            sides,
+            tangents,
+        })
+    }
+
+    /// Grasp `i`'s contacts, validated by the library.
+    fn grasp(&self, i: usize) -> Result<Vec<SpatialContact>, InvalidSpatialGrasp> {
+        let d = self.d;
+        let mut out = Vec::with_capacity(d);
+        for j in 0..d {
+            let v = &self.contacts[(i * d + j) * 6..(i * d + j) * 6 + 6];
+            let (p, n) = ([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
+            let mu = self.mu.get(i, j);
+            let contact = match self.tangents {
+                None => SpatialContact::with_sides(p, n, mu, self.sides),
+                Some((t, k)) => {
+                    let start = (i * d + j) * k * 3;
+                    let ts = t[start..start + 3 * k]
+                        .chunks_exact(3)
+                        .map(|c| [c[0], c[1], c[2]])
+                        .collect();
+                    SpatialContact::pyramid(p, n, mu, ts)
+                }
+            };
+            let g = self.torsion.get(i, j);
+            let contact = contact.and_then(|c| if g == 0.0 { Ok(c) } else { c.with_torsion(g) });
+            out.push(contact.map_err(|e| InvalidSpatialGrasp {
+                index: i,
+                error: e.for_contact(j + 1),
+            })?);
+        }
+        Ok(out)
+    }
+}
+
+/// Verdicts of `n` spatial grasps (`forceclosure::spatial::is_force_closure`), from
+/// `contacts` `(n, d, 6)`, `mu` and `torsion` `(1 or n, 1 or d)`, `sides` or `tangents`
+/// `(n, d, k, 3)`.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, sides, tangents=None, threads=None))]
+fn spatial_is_force_closure<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    sides: usize,
+    tangents: Option<PyReadonlyArray4<'py, f64>>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
+    let out = run_batch(
+        py,
+        b.n,
+        threads,
+        SPATIAL_CHUNK,
+        |start, out: &mut [bool]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                *slot = forceclosure::spatial::is_force_closure(&b.grasp(start + k)?);
+            }
+            Ok::<(), InvalidSpatialGrasp>(())
+        },
+    )?;
+    Ok(out.into_pyarray(py))
+}
+
+/// For `bench/python/bench.py`: the Rust spatial batch API's time a grasp, in ns, on the
+/// batch's grasps built beforehand (`spatial::is_force_closure_all` on one thread,
+/// `spatial::par_is_force_closure_all` on all cores). Not part of the API.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, sides, threads=None))]
+fn _rust_spatial_batch_ns(
+    py: Python<'_>,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: PyReadonlyArray2<'_, f64>,
+    torsion: PyReadonlyArray2<'_, f64>,
+    sides: usize,
+    threads: Option<usize>,
+) -> PyResult<f64> {
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, None)?;
+    let grasps: Vec<Vec<SpatialContact>> = (0..b.n)
+        .map(|i| b.grasp(i))
+        .collect::<Result<_, _>>()
+        .map_err(BatchError::into_py)?;
+    let ns = py.detach(|| {
+        let t = std::time::Instant::now();
+        let v = if threads == Some(1) {
+            forceclosure::spatial::is_force_closure_all(std::hint::black_box(&grasps))
+        } else {
+            forceclosure::spatial::par_is_force_closure_all(std::hint::black_box(&grasps))
         };
         std::hint::black_box(v);
         t.elapsed().as_secs_f64() * 1e9 / grasps.len().max(1) as f64
@@ -250,7 +467,7 @@ fn min_friction_batch<'py>(
                 };
                 *slot = (lower, upper, code, scale);
             }
-            Ok(())
+            Ok::<(), InvalidGrasp>(())
         },
     )?;
     let lower: Vec<f64> = out.iter().map(|o| o.0).collect();
@@ -291,7 +508,7 @@ fn quality_batch<'py>(
                 let q = quality(&cones, QualityFrame::default());
                 *slot = (q.epsilon_l1, q.epsilon_linf, q.l1_volume);
             }
-            Ok(())
+            Ok::<(), InvalidGrasp>(())
         },
     )?;
     let pick = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<f64> { out.iter().map(f).collect() };
@@ -445,6 +662,8 @@ fn gait(
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(is_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_batch_ns, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_is_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;

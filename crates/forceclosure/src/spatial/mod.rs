@@ -222,6 +222,38 @@ pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
     fast::decide(contacts).unwrap_or_else(|| explain(contacts).force_closure)
 }
 
+/// [`is_force_closure`] of each grasp, in order, on this thread.
+///
+/// ```
+/// use forceclosure::spatial::{is_force_closure, is_force_closure_all};
+/// let grasps = forceclosure::sampling::random_spatial_grasps(50, 4, 8, 1);
+/// let verdicts = is_force_closure_all(&grasps);
+/// assert!(verdicts.iter().zip(&grasps).all(|(&v, g)| v == is_force_closure(g)));
+/// ```
+pub fn is_force_closure_all<G: AsRef<[SpatialContact]>>(grasps: &[G]) -> Vec<bool> {
+    grasps
+        .iter()
+        .map(|g| is_force_closure(g.as_ref()))
+        .collect()
+}
+
+/// [`is_force_closure_all`] on all cores (rayon's global pool), results in input order.
+///
+/// ```
+/// use forceclosure::spatial::{is_force_closure_all, par_is_force_closure_all};
+/// let grasps = forceclosure::sampling::random_spatial_grasps(200, 4, 8, 2);
+/// assert_eq!(par_is_force_closure_all(&grasps), is_force_closure_all(&grasps));
+/// ```
+#[cfg(feature = "parallel")]
+pub fn par_is_force_closure_all<G: AsRef<[SpatialContact]> + Sync>(grasps: &[G]) -> Vec<bool> {
+    use rayon::prelude::*;
+    grasps
+        .par_iter()
+        .with_min_len(256)
+        .map(|g| is_force_closure(g.as_ref()))
+        .collect()
+}
+
 /// The verdict of [`is_force_closure`]'s floating-point stage alone, when it certifies
 /// one (`None`: the exact simplex decides): exact like every verdict here, for a benchmark
 /// that counts how often the stage declines.

@@ -1,0 +1,110 @@
+"""Spatial grasps: contacts in R^3 with friction pyramids and soft-finger torsion, force
+closure in wrench space R^6, decided exactly by the Rust library
+(``forceclosure::spatial``) with the GIL released.
+
+>>> import numpy as np
+>>> import forceclosure.spatial as fs
+>>> squeeze = np.array([[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]], dtype=float)
+>>> bool(fs.is_force_closure(squeeze, 0.5, sides=4, torsion=0.1))
+True
+>>> bool(fs.is_force_closure(squeeze, 0.5, sides=4))
+False
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Tuple, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import InvalidGraspError, _float64, _native, _raise_from
+
+__all__ = ["is_force_closure"]
+
+
+def _per_contact(
+    value: ArrayLike, batch: Tuple[int, ...], n: int, d: int, field: str
+) -> NDArray[np.float64]:
+    """A scalar, one value a grasp (shape ``batch``) or one a contact (``batch + (d,)``),
+    as the native ``(1 or n, 1 or d)`` layout."""
+    m = _float64(value, field)
+    if m.ndim == 0:
+        m2 = m.reshape(1, 1)
+    elif m.shape == batch:
+        m2 = m.reshape(n, 1)
+    elif m.shape == batch + (d,):
+        m2 = m.reshape(n, d)
+    else:
+        raise InvalidGraspError(
+            f"{field}: expected a scalar, shape {batch} (one per grasp) or {batch + (d,)} (one"
+            f" per contact), got {m.shape}",
+            field=field,
+        )
+    return np.ascontiguousarray(m2)
+
+
+def is_force_closure(
+    contacts: ArrayLike,
+    mu: ArrayLike,
+    *,
+    sides: int = 8,
+    tangents: Optional[ArrayLike] = None,
+    torsion: ArrayLike = 0.0,
+    threads: Optional[int] = None,
+) -> Union[bool, NDArray[np.bool_]]:
+    """Whether each spatial grasp is force closure, exactly.
+
+    ``contacts``: shape ``(..., d, 6)``, each contact ``x, y, z, nx, ny, nz`` (the inward
+    normal, any length). ``mu`` and ``torsion`` (a soft finger's ``g``; 0: a hard one): a
+    scalar, shape ``(...)`` or ``(..., d)``. The pyramid of each contact has ``sides``
+    rays ``n + mu t_j`` about the normal (the library's portable tangents, as
+    ``forceclosure check`` computes them), or the given ``tangents`` of shape
+    ``(..., d, k, 3)``. Returns a ``bool`` array of shape ``(...)``, or a Python ``bool``
+    for one grasp of shape ``(d, 6)``. ``threads``: all cores when ``None``.
+
+    Raises :class:`forceclosure.InvalidGraspError` for a wrong shape or dtype, NaN,
+    infinities, a zero normal, a negative ``mu`` or ``torsion``, fewer than 3 sides, with
+    the grasp's ``index``, the 0-based ``contact`` and the ``field`` (``"p"``, ``"n"``,
+    ``"mu"``, ``"tangents"``, ``"sides"``, ``"torsion"``).
+    """
+    c = _float64(contacts, "contacts")
+    if c.ndim < 2 or c.shape[-1] != 6:
+        raise InvalidGraspError(
+            "contacts: expected shape (..., d, 6) holding x, y, z, nx, ny, nz per contact,"
+            f" got {c.shape}",
+            field="contacts",
+        )
+    d = c.shape[-2]
+    if d < 1:
+        raise InvalidGraspError("contacts: a grasp needs at least one contact", field="contacts")
+    batch = tuple(c.shape[:-2])
+    n = int(np.prod(batch, dtype=np.int64)) if batch else 1
+    flat = np.ascontiguousarray(c.reshape(n, d, 6))
+    m = _per_contact(mu, batch, n, d, "mu")
+    g = _per_contact(torsion, batch, n, d, "torsion")
+    if isinstance(sides, bool) or not isinstance(sides, (int, np.integer)) or sides < 0:
+        raise InvalidGraspError(f"sides: expected a whole number, got {sides!r}", field="sides")
+    t = None
+    if tangents is not None:
+        t = _float64(tangents, "tangents")
+        if t.ndim < 2 or t.shape[-1] != 3:
+            raise InvalidGraspError(
+                f"tangents: expected shape (..., d, k, 3), got {t.shape}", field="tangents"
+            )
+        try:
+            t = np.broadcast_to(t, batch + (d,) + t.shape[-2:])
+        except ValueError:
+            raise InvalidGraspError(
+                f"tangents: shape {t.shape} does not fit contacts of shape {c.shape}",
+                field="tangents",
+            ) from None
+        t = np.ascontiguousarray(t.reshape(n, d, t.shape[-2], 3))
+    try:
+        out = _native.spatial_is_force_closure(flat, m, g, int(sides), t, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    if not batch:
+        return bool(out[0])
+    return out.reshape(batch)

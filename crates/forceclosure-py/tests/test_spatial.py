@@ -1,0 +1,136 @@
+"""Spatial grasps through Python: the verdicts of `forceclosure check` on the same grasps
+(the library by another path), the public spatial set's labels, the layouts of mu, torsion
+and tangents, and bad input named by grasp, contact and field."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import ROOT, run
+
+import forceclosure as fc
+import forceclosure.spatial as fs
+
+PUBLIC_SPATIAL = ROOT.parent / "shared" / "data" / "spatial-public.jsonl"
+
+
+def _sampled(cli: str, tmp_path: Path, n: int):
+    path = tmp_path / "s.csv"
+    run(cli, "sample", "--spatial", "--grasps", str(n), "--seed", "4", "-o", str(path))
+    rows = list(csv.DictReader(open(path)))
+    contacts = np.array(
+        [
+            [[float(r[f"{a}{i}{x}"]) for a in "pn" for x in "xyz"] for i in range(1, 5)]
+            for r in rows
+        ]
+    )
+    mu = np.array([float(r["mu"]) for r in rows])
+    return path, contacts, mu
+
+
+def _check(cli: str, path: Path):
+    out = run(cli, "check", str(path), "--format", "csv")
+    return np.array([line.split(",")[1] == "true" for line in out.splitlines()[1:]])
+
+
+def test_sampled_grasps_equal_the_command(cli: str, tmp_path: Path) -> None:
+    path, contacts, mu = _sampled(cli, tmp_path, 2000)
+    expected = _check(cli, path)
+    ours = fs.is_force_closure(contacts, mu)
+    assert ours.shape == (2000,) and 200 < expected.sum() < 1900
+    assert np.array_equal(ours, expected)
+    assert np.array_equal(fs.is_force_closure(contacts, mu, threads=1), expected)
+    # Torsion, per contact, and sides: the same grasps as spatial CSV with those columns.
+    g = np.where(np.arange(4) % 2 == 0, 0.05, 0.0)
+    # (The CSV's torsion is one column for every contact: the shared case.)
+    lines = ["id,mu,sides,torsion," + ",".join(
+        f"p{i}x,p{i}y,p{i}z,n{i}x,n{i}y,n{i}z" for i in range(1, 5)
+    )]
+    for k in range(200):
+        values = ",".join(repr(float(x)) for x in contacts[k].ravel())
+        lines.append(f"s{k},{float(mu[k])!r},6,0.05,{values}")
+    soft = tmp_path / "soft.csv"
+    soft.write_text("\n".join(lines) + "\n")
+    expected_soft = _check(cli, soft)
+    assert 0 < expected_soft.sum() < 200
+    assert np.array_equal(fs.is_force_closure(contacts[:200], mu[:200], sides=6, torsion=0.05), expected_soft)
+    # Per-contact torsion: contact by contact the same as giving it grasp by grasp.
+    per = fs.is_force_closure(contacts[:50], mu[:50], torsion=np.broadcast_to(g, (50, 4)))
+    one = [fs.is_force_closure(contacts[k], mu[k], torsion=g) for k in range(50)]
+    assert list(per) == one
+
+
+def test_tangents_given_equal_sides_computed(cli: str, tmp_path: Path) -> None:
+    # The JSON Lines of `bench/peers/spatial.py`: explicit tangents, read by the command.
+    rng = np.random.default_rng(3)
+    n, d, k = 300, 3, 5
+    p = rng.uniform(-1, 1, (n, d, 3))
+    nrm = -p * rng.uniform(0.5, 2.0, (n, d, 1))
+    t = rng.uniform(-1, 1, (n, d, k, 3))
+    mu = rng.uniform(0.2, 1.0, n)
+    path = tmp_path / "t.jsonl"
+    with open(path, "w") as f:
+        for i in range(n):
+            cs = [{"p": p[i, j].tolist(), "n": nrm[i, j].tolist(), "tangents": t[i, j].tolist()} for j in range(d)]
+            f.write(json.dumps({"id": f"t{i}", "mu": float(mu[i]), "contacts": cs}) + "\n")
+    expected = _check(cli, path)
+    ours = fs.is_force_closure(np.concatenate([p, nrm], axis=2), mu, tangents=t)
+    assert np.array_equal(ours, expected) and 0 < expected.sum() < n
+
+
+def test_public_spatial_set_equals_its_labels() -> None:
+    if not PUBLIC_SPATIAL.exists():
+        pytest.skip(f"{PUBLIC_SPATIAL} is not present (it exists only beside the project's CI)")
+    labels = {}
+    for line in (PUBLIC_SPATIAL.parent / "spatial-public-labels.csv").read_text().splitlines()[1:]:
+        i, v = line.split(",")
+        labels[i] = v == "true"
+    checked = 0
+    for line in PUBLIC_SPATIAL.read_text().splitlines():
+        g = json.loads(line)
+        cs = g["contacts"]
+        # Pyramids given by their tangents, all contacts with the same number of them.
+        if any("edges" in c for c in cs) or len({len(c["tangents"]) for c in cs}) != 1:
+            continue
+        contacts = np.array([c["p"] + c["n"] for c in cs], dtype=float)
+        mu = np.array([c.get("mu", g["mu"]) for c in cs], dtype=float)
+        torsion = np.array([c.get("torsion", 0.0) for c in cs], dtype=float)
+        tangents = np.array([c["tangents"] for c in cs], dtype=float)
+        ours = fs.is_force_closure(contacts, mu, tangents=tangents, torsion=torsion)
+        assert ours == labels[g["id"]], g["id"]
+        checked += 1
+    assert checked > 1000
+
+
+def test_bad_spatial_input_names_grasp_contact_and_field() -> None:
+    good = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]]
+    zero = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, 0]]
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(np.array([good, zero, good], dtype=float), 0.5)
+    assert (e.value.index, e.value.contact, e.value.field) == ((1,), 1, "n")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(np.array([good, good]), np.array([[0.5, 0.5], [0.5, -1.0]]))
+    assert (e.value.index, e.value.contact, e.value.field) == ((1,), 1, "mu")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(good, 0.5, torsion=[0.0, float("nan")])
+    assert (e.value.index, e.value.contact, e.value.field) == (None, 1, "torsion")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(good, 0.5, sides=2)
+    assert e.value.field == "sides"
+    for bad, field in [
+        (np.zeros((2, 4)), "contacts"),
+        (np.array([good], dtype=complex), "contacts"),
+    ]:
+        with pytest.raises(fc.InvalidGraspError) as e:
+            fs.is_force_closure(bad, 0.5)
+        assert e.value.field == field
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(good, [0.5, 0.5, 0.5])
+    assert e.value.field == "mu"
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure(good, 0.5, tangents=np.ones((3, 4, 3)))
+    assert e.value.field == "tangents"
