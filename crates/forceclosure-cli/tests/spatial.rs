@@ -267,3 +267,76 @@ fn bad_spatial_csv_rows_name_the_line_and_the_field() {
         assert!(err.contains(says), "{header}: {err}");
     }
 }
+
+/// `explain` on a spatial row: the library's verdict and certificate kind, the tangents
+/// the verdict used (the library's, reusable as input), every primitive wrench, the exact
+/// certificate as the library gives it; text and JSON.
+#[test]
+fn explain_shows_the_rays_and_the_exact_certificate() {
+    let dir = tempfile::tempdir().unwrap();
+    let lines = [
+        r#"{"id":"soft","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4,"torsion":0.1},{"p":[0,0,1],"n":[0,0,-1],"sides":4,"torsion":0.1}]}"#,
+        r#"{"id":"hard","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":5},{"p":[0,0,1],"n":[0,0,-1],"sides":5}]}"#,
+    ];
+    let path = write(&dir, "e.jsonl", &(lines.join("\n") + "\n"));
+    for (id, holds, kind, wrenches) in [("soft", true, "weights", 12), ("hard", false, "twist", 10)]
+    {
+        let (code, out, err) = common::run("explain", &[&path, "--id", id, "--json"]);
+        assert_eq!(code, Some(0), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["kind"], "spatial");
+        assert_eq!(v["force_closure"], holds, "{id}");
+        assert_eq!(v["certificate"]["kind"], kind);
+        assert_eq!(v["wrenches"].as_array().unwrap().len(), wrenches);
+        let sides = if id == "soft" { 4 } else { 5 };
+        let library = SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], 0.5, sides).unwrap();
+        let shown: Vec<[f64; 3]> =
+            serde_json::from_value(v["contacts"][0]["tangents"].clone()).unwrap();
+        assert_eq!(shown, library.tangents());
+        // The exact certificate is the library's.
+        let contacts = {
+            let c = |z: f64, nz: f64| {
+                let c =
+                    SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.5, sides).unwrap();
+                if holds {
+                    c.with_torsion(0.1).unwrap()
+                } else {
+                    c
+                }
+            };
+            vec![c(0.0, 1.0), c(1.0, -1.0)]
+        };
+        let e = forceclosure::spatial::explain(&contacts);
+        let exact: Vec<String> = match &e.certificate {
+            forceclosure::spatial::SpatialCertificate::Weights(w) => {
+                w.iter().map(|x| x.to_string()).collect()
+            }
+            forceclosure::spatial::SpatialCertificate::Twist(c) => {
+                c.iter().map(|x| x.to_string()).collect()
+            }
+            _ => unreachable!(),
+        };
+        let key = if holds {
+            "exact_weights"
+        } else {
+            "exact_twist"
+        };
+        let shown: Vec<String> = serde_json::from_value(v["certificate"][key].clone()).unwrap();
+        assert_eq!(shown, exact);
+        let (code, text, _) = common::run("explain", &[&path, "--id", id]);
+        assert_eq!(code, Some(0));
+        assert!(
+            text.starts_with(if holds {
+                "FORCE CLOSURE"
+            } else {
+                "NOT FORCE CLOSURE"
+            }),
+            "{text}"
+        );
+        assert!(text.contains("t1 = "), "{text}");
+    }
+    // plot draws planar grasps only, and says so.
+    let (code, _, err) = common::run("plot", &[&path, "--id", "soft", "-o", "/dev/null"]);
+    assert_ne!(code, Some(0));
+    assert!(err.contains("spatial"), "{err}");
+}

@@ -31,3 +31,4 @@ pub mod gait;
 pub mod number;
 pub mod plan;
 pub mod plot;
+pub mod spatial;

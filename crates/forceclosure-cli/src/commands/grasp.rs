@@ -59,13 +59,40 @@ pub fn one_grasp(
     g: &GraspArgs,
     fmt: Option<Format>,
 ) -> Result<(Option<String>, input::Cones)> {
+    match one_record(file, g, fmt)? {
+        (id, OneGrasp::Planar(cones)) => Ok((id, cones)),
+        (id, OneGrasp::Spatial(_)) => bail!(
+            "grasp {}: a spatial grasp; this command draws planar grasps (explain takes both)",
+            id.unwrap_or_default()
+        ),
+    }
+}
+
+/// One grasp, planar or spatial.
+pub enum OneGrasp {
+    /// Validated planar cones.
+    Planar(input::Cones),
+    /// Validated spatial contacts.
+    Spatial(Vec<forceclosure::spatial::SpatialContact>),
+}
+
+/// The grasp `--id` names in the file (planar or spatial), or the flags' planar grasp.
+pub fn one_record(
+    file: Option<&str>,
+    g: &GraspArgs,
+    fmt: Option<Format>,
+) -> Result<(Option<String>, OneGrasp)> {
     if let Some(id) = &g.id {
         let (reader, _) = open_input(file)?;
         let mut records = input::Records::new(reader, input_format(file, fmt, None))?;
         while let Some(r) = records.next_record()? {
             if r.id == id {
                 let cones = r.cones.map_err(|e| anyhow!("grasp {id}: {e}"))?;
-                return Ok((Some(id.clone()), cones));
+                let grasp = match r.spatial {
+                    Some(contacts) => OneGrasp::Spatial(contacts),
+                    None => OneGrasp::Planar(cones),
+                };
+                return Ok((Some(id.clone()), grasp));
             }
         }
         bail!("no grasp with id {id:?} in {}", file.unwrap_or("stdin"));
@@ -73,5 +100,5 @@ pub fn one_grasp(
     if file.is_some() {
         bail!("give --id to pick a grasp from the file");
     }
-    Ok((None, flag_grasp(g)?))
+    Ok((None, OneGrasp::Planar(flag_grasp(g)?)))
 }

@@ -35,9 +35,23 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Plan(a) => plan::command(a),
         Command::Gait(a) => gait::command(a),
         Command::Explain(a) => {
-            let (id, cones) = grasp::one_grasp(a.file.as_deref(), &a.grasp, a.input_format)?;
-            let analysis = forceclosure::analyze_cones(&cones);
+            let (id, grasp) = grasp::one_record(a.file.as_deref(), &a.grasp, a.input_format)?;
             let mut out = io::stdout().lock();
+            let cones = match grasp {
+                grasp::OneGrasp::Planar(cones) => cones,
+                grasp::OneGrasp::Spatial(contacts) => {
+                    let e = forceclosure::spatial::explain(&contacts);
+                    if a.json {
+                        let v = forceclosure_report::spatial::json(id.as_deref(), &contacts, &e);
+                        serde_json::to_writer_pretty(&mut out, &v)?;
+                        writeln!(out)?;
+                    } else {
+                        write!(out, "{}", forceclosure_report::spatial::text(&contacts, &e))?;
+                    }
+                    return Ok(());
+                }
+            };
+            let analysis = forceclosure::analyze_cones(&cones);
             if a.json {
                 serde_json::to_writer_pretty(
                     &mut out,

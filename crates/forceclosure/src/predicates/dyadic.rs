@@ -97,6 +97,27 @@ impl Dyadic {
         }
     }
 
+    /// `floor(log2 |x|)`, or `None` for zero: the scale of the value, for showing values
+    /// of any size side by side ([`Dyadic::times_power_of_two`]).
+    ///
+    /// ```
+    /// use forceclosure::predicates::Dyadic;
+    /// let x = Dyadic::from_f64(-12.0).unwrap();
+    /// assert_eq!(x.binary_exponent(), Some(3));
+    /// assert_eq!(x.times_power_of_two(-3).to_f64(), -1.5);
+    /// ```
+    pub fn binary_exponent(&self) -> Option<i64> {
+        (self.mantissa != IBig::ZERO).then(|| bit_len(&self.mantissa) as i64 - 1 + self.exponent)
+    }
+
+    /// `x 2^k`, exactly.
+    pub fn times_power_of_two(&self, k: i64) -> Dyadic {
+        Dyadic {
+            mantissa: self.mantissa.clone(),
+            exponent: self.exponent + k,
+        }
+    }
+
     /// The value rounded to the nearest `f64` (overflowing to an infinity, underflowing to
     /// zero): for display only, never for a decision.
     pub fn to_f64(&self) -> f64 {
