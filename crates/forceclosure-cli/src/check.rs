@@ -96,13 +96,22 @@ pub fn evaluate(record: Record) -> Verdict {
 /// The verdict for one record whose force-closure verdict is already known, with the
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
-    if record.spatial.is_some() && (extras.min_mu || extras.quality) {
-        // Said on the row, not dropped: the spatial engine has no minimal friction or
-        // quality yet.
+    if let Some(contacts) = &record.spatial {
+        if extras.quality {
+            // Said on the row, not dropped: the spatial engine has no quality measure yet.
+            return Verdict {
+                id: record.id,
+                outcome: Err("--quality is not available for spatial grasps yet".into()),
+                min_mu: None,
+                quality: None,
+            };
+        }
         return Verdict {
             id: record.id,
-            outcome: Err("--min-mu and --quality are not available for spatial grasps yet".into()),
-            min_mu: None,
+            outcome: Ok(force_closure),
+            min_mu: extras
+                .min_mu
+                .then(|| forceclosure::spatial::minimal_friction(contacts)),
             quality: None,
         };
     }

@@ -121,13 +121,56 @@ fn bad_spatial_rows_name_the_line_contact_and_field() {
     }
     assert_eq!(got[0]["force_closure"], true);
     assert_eq!(got[8]["force_closure"], true);
-    // Extras the spatial engine does not have yet are said on the row.
-    let (_, out, _) = common::run("check", &[&path, "--min-mu", "--format", "csv"]);
+    // An extra the spatial engine does not have yet is said on the row.
+    let (_, out, _) = common::run("check", &[&path, "--quality", "--format", "csv"]);
     assert!(
         out.lines()
             .nth(1)
             .unwrap()
-            .contains("not available for spatial grasps yet"),
+            .contains("--quality is not available for spatial grasps yet"),
+        "{out}"
+    );
+}
+
+/// `--min-mu` on spatial rows: the library's bracket (`spatial::minimal_friction`): the
+/// soft pair's `mu* = r` exactly, the scale question for coefficients that differ, and no
+/// finite coefficient for two hard fingers.
+#[test]
+fn min_mu_on_spatial_rows_is_the_librarys() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = 0.3;
+    let lines = [
+        soft_pair("pair", r, 0.9),
+        r#"{"id":"own","contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4,"mu":0.2,"torsion":0.1},{"p":[0.3,0,1],"n":[0,0,-1],"sides":4,"mu":0.4,"torsion":0.1}]}"#.to_string(),
+        r#"{"id":"hard","mu":0.5,"contacts":[{"p":[0,0,0],"n":[0,0,1],"sides":4},{"p":[0,0,1],"n":[0,0,-1],"sides":4}]}"#.to_string(),
+    ];
+    let path = write(&dir, "m.jsonl", &(lines.join("\n") + "\n"));
+    let (code, out, err) = common::run("check", &[&path, "--min-mu", "--format", "jsonl"]);
+    assert_eq!(code, Some(0), "{err}");
+    let got = rows(&out);
+    assert_eq!(got[0]["mu_star_lower"], r);
+    assert_eq!(got[0]["mu_star_upper"], r.next_up());
+    let own = |mu: f64| {
+        SpatialContact::with_sides([0.0; 3], [0.0, 0.0, 1.0], mu, 4)
+            .unwrap()
+            .with_torsion(0.1)
+            .unwrap()
+    };
+    let other = |mu: f64| {
+        SpatialContact::with_sides([0.3, 0.0, 1.0], [0.0, 0.0, -1.0], mu, 4)
+            .unwrap()
+            .with_torsion(0.1)
+            .unwrap()
+    };
+    let (lo, hi) = (
+        got[1]["mu_scale_lower"].as_f64().unwrap(),
+        got[1]["mu_scale_upper"].as_f64().unwrap(),
+    );
+    assert_eq!(lo.next_up(), hi);
+    assert!(!is_force_closure(&[own(lo * 0.2), other(lo * 0.4)]));
+    assert!(is_force_closure(&[own(hi * 0.2), other(hi * 0.4)]));
+    assert!(
+        got[2]["mu_star_lower"].is_null() && got[2]["note"].is_string(),
         "{out}"
     );
 }

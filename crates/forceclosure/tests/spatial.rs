@@ -336,3 +336,101 @@ fn normals_of_any_length_get_finite_tangents() {
     assert_eq!(base, check(&grasp(2f64.powi(-1060))));
     assert_eq!(base, check(&grasp(2f64.powi(1000))));
 }
+
+/// The grasp with every pyramid's coefficient `lambda w_i`, as the reference's wrenches.
+fn reference_at(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> reference::Spanning {
+    let scaled: Vec<SpatialContact> = contacts
+        .iter()
+        .zip(weights)
+        .map(|(c, &w)| {
+            let p =
+                SpatialContact::pyramid(c.point(), c.normal(), lambda * w, c.tangents().to_vec())
+                    .unwrap();
+            if c.torsion() > 0.0 {
+                p.with_torsion(c.torsion()).unwrap()
+            } else {
+                p
+            }
+        })
+        .collect();
+    reference::positively_span(&reference_wrenches(&scaled))
+}
+
+/// Minimal friction: the hand-derived `mu* = r` of two soft fingers, and on random grasps
+/// (shared and per-contact coefficients) brackets the reference confirms: not force
+/// closure at `lower`, force closure at `upper`, adjacent `f64` values.
+#[test]
+fn minimal_friction_brackets_are_confirmed_by_the_reference() {
+    use forceclosure::friction::{FrictionQuestion, MinFriction};
+    for r in [0.5, 0.3, 1.0 / 3.0, 2.0] {
+        let finger = |p: [f64; 3], nz: f64| {
+            SpatialContact::pyramid(p, [0.0, 0.0, nz], 0.7, axis_tangents())
+                .unwrap()
+                .with_torsion(0.25)
+                .unwrap()
+        };
+        let pair = [finger([0.0; 3], 1.0), finger([r, 0.0, 1.0], -1.0)];
+        assert_eq!(
+            forceclosure::spatial::minimal_friction(&pair),
+            (
+                FrictionQuestion::SharedMu,
+                MinFriction::Bracket {
+                    lower: r,
+                    upper: r.next_up()
+                }
+            )
+        );
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    let (mut brackets, mut scales) = (0, 0);
+    for k in 0..18 {
+        let mut g = random_grasp(&mut rng, 3);
+        if k % 3 == 0 {
+            // Coefficients of their own: the scale question.
+            g = g
+                .iter()
+                .map(|c| {
+                    let mu = rng.random_range(0.1..1.0);
+                    let p =
+                        SpatialContact::pyramid(c.point(), c.normal(), mu, c.tangents().to_vec())
+                            .unwrap();
+                    if c.torsion() > 0.0 {
+                        p.with_torsion(c.torsion()).unwrap()
+                    } else {
+                        p
+                    }
+                })
+                .collect();
+        }
+        let (question, answer) = forceclosure::spatial::minimal_friction(&g);
+        let weights: Vec<f64> = match question {
+            FrictionQuestion::SharedMu => vec![1.0; g.len()],
+            _ => g
+                .iter()
+                .map(|c| match c.forces() {
+                    forceclosure::spatial::ContactForces::Pyramid { mu, .. } => *mu,
+                    _ => 1.0,
+                })
+                .collect(),
+        };
+        if let MinFriction::Bracket { lower, upper } = answer {
+            assert_eq!(lower.next_up(), upper);
+            assert_ne!(
+                reference_at(&g, &weights, lower),
+                reference::Spanning::Spans,
+                "{g:?}"
+            );
+            assert_eq!(
+                reference_at(&g, &weights, upper),
+                reference::Spanning::Spans,
+                "{g:?}"
+            );
+            brackets += 1;
+            scales += usize::from(question == FrictionQuestion::ScaleOfEachContactsMu);
+        }
+    }
+    assert!(
+        brackets >= 5 && scales >= 2,
+        "{brackets} brackets, {scales} scales"
+    );
+}

@@ -44,10 +44,12 @@
 mod contact;
 mod exact;
 mod fast;
+mod friction;
 
 pub use contact::{
     pyramid_tangents, ContactForces, SpatialContact, SpatialField, SpatialInputError,
 };
+pub use friction::minimal_friction;
 
 use crate::predicates::spatial::WrenchLeaves;
 use crate::predicates::Dyadic;

@@ -1,0 +1,153 @@
+//! The minimal friction of a spatial grasp with pyramids: where the verdict changes as the
+//! coefficient of every contact with tangents grows, as two adjacent `f64` values, each
+//! side decided exactly by [`super::is_force_closure`].
+//!
+//! The contract is the planar one (`crate::friction`): the rule of
+//! [`crate::friction::minimal_friction`] picks the question (one coefficient shared by
+//! every pyramid, or the scale `lambda` of coefficients that differ, each product
+//! `lambda mu_i` rounded to `f64`), and the answer is a [`MinFriction`]. Contacts given by
+//! their forces do not take part.
+//!
+//! That the bracket is the *smallest* coefficient rests on more friction never losing
+//! force closure, which holds when each pyramid contains its normal for every `mu`: the
+//! ray `n + mu t` at `mu` is then a positive combination of `n` and the ray at a larger
+//! `mu'`. It does when the origin is in the convex hull of the tangents, as it is (up to
+//! the rounding of the tangents, which tilts it by about `1e-16`) for pyramids of `sides`
+//! sides. The bracket itself, not force closure at `lower` and force closure at `upper`,
+//! is exact for any tangents.
+
+use super::{is_force_closure, ContactForces, SpatialContact};
+use crate::friction::{FrictionQuestion, MinFriction, NoFrictionSuffices};
+
+/// The grasp with each pyramid's coefficient `lambda w_i` (rounded to `f64`), or `None`
+/// when a product overflows.
+fn at(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<Vec<SpatialContact>> {
+    contacts
+        .iter()
+        .zip(weights)
+        .map(|(c, &w)| match c.forces() {
+            ContactForces::Pyramid { tangents, .. } => {
+                let mu = lambda * w;
+                let pyramid =
+                    SpatialContact::pyramid(c.point(), c.normal(), mu, tangents.clone()).ok()?;
+                if c.torsion() > 0.0 {
+                    pyramid.with_torsion(c.torsion()).ok()
+                } else {
+                    Some(pyramid)
+                }
+            }
+            ContactForces::Given(_) => Some(c.clone()),
+        })
+        .collect()
+}
+
+fn holds(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bool> {
+    at(contacts, weights, lambda).map(|g| is_force_closure(&g))
+}
+
+/// The limit of every coefficient: each pyramid replaced by the forces `n` and `t_j`
+/// (the cone every pyramid of those tangents lies in).
+fn limit_holds(contacts: &[SpatialContact]) -> bool {
+    let limit: Option<Vec<SpatialContact>> = contacts
+        .iter()
+        .map(|c| match c.forces() {
+            ContactForces::Pyramid { tangents, .. } => {
+                let forces = std::iter::once(c.normal())
+                    .chain(tangents.iter().copied())
+                    .collect();
+                let given = SpatialContact::with_forces(c.point(), forces).ok()?;
+                if c.torsion() > 0.0 {
+                    given.with_torsion(c.torsion()).ok()
+                } else {
+                    Some(given)
+                }
+            }
+            ContactForces::Given(_) => Some(c.clone()),
+        })
+        .collect();
+    limit.is_some_and(|g| is_force_closure(&g))
+}
+
+/// Which question the grasp asks and its answer: with every pyramid's coefficient equal
+/// (or one pyramid, or none), the shared `mu*`; else the scale `lambda*` of the
+/// coefficients as given.
+///
+/// ```
+/// use forceclosure::friction::{FrictionQuestion, MinFriction};
+/// use forceclosure::spatial::{minimal_friction, SpatialContact};
+/// // Two soft fingers at (0, 0, 0) and (r, 0, 1) along z: mu* = r exactly.
+/// let r = 0.3;
+/// let t = vec![[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+/// let finger = |p: [f64; 3], nz: f64| {
+///     SpatialContact::pyramid(p, [0.0, 0.0, nz], 0.5, t.clone())?.with_torsion(0.25)
+/// };
+/// let pair = [finger([0.0; 3], 1.0)?, finger([r, 0.0, 1.0], -1.0)?];
+/// let (question, answer) = minimal_friction(&pair);
+/// assert_eq!(question, FrictionQuestion::SharedMu);
+/// assert_eq!(answer, MinFriction::Bracket { lower: r, upper: r.next_up() });
+/// # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+/// ```
+pub fn minimal_friction(contacts: &[SpatialContact]) -> (FrictionQuestion, MinFriction) {
+    let mus: Vec<f64> = contacts
+        .iter()
+        .filter_map(|c| match c.forces() {
+            ContactForces::Pyramid { mu, .. } => Some(*mu),
+            ContactForces::Given(_) => None,
+        })
+        .collect();
+    let shared = mus.windows(2).all(|w| w[0] == w[1]);
+    let weights: Vec<f64> = contacts
+        .iter()
+        .map(|c| match c.forces() {
+            ContactForces::Pyramid { mu, .. } if !shared => *mu,
+            _ => 1.0,
+        })
+        .collect();
+    let question = if shared {
+        FrictionQuestion::SharedMu
+    } else {
+        FrictionQuestion::ScaleOfEachContactsMu
+    };
+    if holds(contacts, &weights, 0.0) == Some(true) {
+        return (question, MinFriction::Frictionless);
+    }
+    // The largest scale whose products are all finite.
+    let heaviest = weights.iter().copied().fold(0.0f64, f64::max);
+    let mut top = if heaviest > 0.0 {
+        f64::MAX / heaviest
+    } else {
+        f64::MAX
+    };
+    while top > 0.0 && weights.iter().any(|&w| !(top * w).is_finite()) {
+        top = top.next_down();
+    }
+    if holds(contacts, &weights, top) != Some(true) {
+        let never = if !limit_holds(contacts) {
+            NoFrictionSuffices::HalfPlanesInsufficient
+        } else if shared {
+            NoFrictionSuffices::BeyondF64
+        } else {
+            let contact = weights.iter().position(|&w| w == heaviest).unwrap_or(0);
+            NoFrictionSuffices::ScaleBeyondF64 { contact }
+        };
+        return (question, MinFriction::Never(never));
+    }
+    // Bisection on the bit patterns (ordered as the non-negative values they encode):
+    // not force closure at `lo`, force closure at `hi`.
+    let (mut lo, mut hi) = (0u64, top.to_bits());
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if holds(contacts, &weights, f64::from_bits(mid)) == Some(true) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (
+        question,
+        MinFriction::Bracket {
+            lower: f64::from_bits(lo),
+            upper: f64::from_bits(hi),
+        },
+    )
+}
