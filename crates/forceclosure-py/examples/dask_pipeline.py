@@ -3,10 +3,13 @@
     python dask_pipeline.py 'parts/*.csv' OUT_DIR [--scheduler tcp://HOST:8786] [--workers 2]
 
 The input is CSV in the public data set's layout (``id,mu,p1x,...,n3y``; other columns
-are ignored), one file or a glob of parts; numbers are parsed with round-trip precision
+are ignored), or spatial CSV as ``forceclosure check`` reads it (``id,mu,p1x,p1y,p1z,
+n1x,n1y,n1z,...`` for any number of contacts, optional ``sides`` and ``torsion``
+columns), one file or a glob of parts; numbers are parsed with round-trip precision
 (pandas' default from version 3 on; ``float_precision="round_trip"`` before), so every
 float64 comes back exactly. Each partition is
-decided by ``forceclosure.is_force_closure`` (one thread per worker; the workers are the
+decided by ``forceclosure.is_force_closure`` (``forceclosure.spatial.is_force_closure``
+for spatial rows) (one thread per worker; the workers are the
 parallelism) and written as ``OUT_DIR/part-*.csv`` with ``id,force_closure``, where
 ``force_closure`` is ``true``, ``false`` or ``error`` (an invalid row, reported and
 passed over, as ``forceclosure check`` does).
@@ -21,33 +24,77 @@ forceclosure`` and the input path readable, e.g. on shared storage), and pass
 from __future__ import annotations
 
 import argparse
-from typing import Optional
+import glob
+from typing import Any, Callable, List, Optional
 
 import numpy as np
 import pandas as pd
 
 import forceclosure as fc
+import forceclosure.spatial as fs
 
 COLUMNS = [f"{k}{i}{a}" for i in (1, 2, 3) for k, a in (("p", "x"), ("p", "y"), ("n", "x"), ("n", "y"))]
 
 
-def label(frame: pd.DataFrame) -> pd.DataFrame:
-    """``id,force_closure`` for one partition; invalid rows are marked ``error`` and the
-    rest decided in one call."""
-    contacts = frame[COLUMNS].to_numpy(dtype=np.float64).reshape(-1, 3, 4)
-    mu = frame["mu"].to_numpy(dtype=np.float64)
-    verdict = np.full(len(frame), "error", dtype=object)
-    ok = np.ones(len(frame), dtype=bool)
+def spatial_columns(names: List[str]) -> List[str]:
+    """The contact columns of a spatial header: ``p{i}x .. n{i}z`` while ``p{i}z`` is there."""
+    out = []
+    i = 1
+    while f"p{i}z" in names:
+        out += [f"{k}{i}{a}" for k in "pn" for a in "xyz"]
+        i += 1
+    return out
+
+
+def decide(ok: "np.ndarray[Any, Any]", verdict: "np.ndarray[Any, Any]",
+           call: "Callable[[np.ndarray[Any, Any]], Any]") -> None:
+    """Verdicts of the rows still ``ok``, in one call; an invalid row is marked ``error``
+    (left out) and the call repeated on the rest."""
     while True:
         rows = np.flatnonzero(ok)
+        if len(rows) == 0:
+            return
         try:
-            result = fc.is_force_closure(contacts[rows], mu[rows], threads=1)
+            result = call(rows)
         except fc.InvalidGraspError as e:
             assert e.index is not None
             ok[rows[e.index[0]]] = False
             continue
         verdict[rows] = np.where(np.asarray(result), "true", "false")
-        break
+        return
+
+
+def label(frame: pd.DataFrame) -> pd.DataFrame:
+    """``id,force_closure`` for one partition; invalid rows are marked ``error`` and the
+    rest decided in one call (one per number of sides, for spatial rows)."""
+    verdict = np.full(len(frame), "error", dtype=object)
+    names = list(frame.columns)
+    if "p1z" in names:
+        cols = spatial_columns(names)
+        contacts = frame[cols].to_numpy(dtype=np.float64).reshape(len(frame), -1, 6)
+        d = contacts.shape[1]
+        own = [f"mu{i}" for i in range(1, d + 1)]
+        mu = (frame[own] if all(m in names for m in own) and "mu" not in names
+              else frame[["mu"]]).to_numpy(dtype=np.float64)
+        torsion = (frame["torsion"].to_numpy(dtype=np.float64) if "torsion" in names
+                   else np.zeros(len(frame)))
+        sides = (frame["sides"].to_numpy(dtype=np.float64) if "sides" in names
+                 else np.full(len(frame), 8.0))
+        # A number of sides that is not a whole number is an error of its row.
+        whole = np.isfinite(sides) & (sides == np.floor(sides)) & (sides >= 0) & (sides <= 65536)
+        for k in np.unique(sides[whole]):
+            ok = whole & (sides == k)
+
+            def call(rows: "np.ndarray[Any, Any]", k: float = float(k)) -> Any:
+                m = mu[rows] if mu.shape[1] > 1 else mu[rows, 0]
+                return fs.is_force_closure(contacts[rows], m, sides=int(k), torsion=torsion[rows], threads=1)
+
+            decide(ok, verdict, call)
+        return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict})
+    planar = frame[COLUMNS].to_numpy(dtype=np.float64).reshape(-1, 3, 4)
+    shared = frame["mu"].to_numpy(dtype=np.float64)
+    ok = np.ones(len(frame), dtype=bool)
+    decide(ok, verdict, lambda rows: fc.is_force_closure(planar[rows], shared[rows], threads=1))
     return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict})
 
 
@@ -64,8 +111,12 @@ def run(source: str, out_dir: str, scheduler: Optional[str] = None, workers: int
     with Client(scheduler or cluster) as client:  # type: ignore[no-untyped-call]
         # pandas 3 parses round trip by default and deprecates the argument.
         exact = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
-        frame = dd.read_csv(source, dtype={"id": str}, keep_default_na=False,
-                            na_values={c: ["nan"] for c in ["mu", *COLUMNS]}, **exact)
+        # "nan" is NaN in the number columns (the library reports it), text in the ids.
+        first = sorted(glob.glob(source))[0]
+        with open(first) as f:
+            header = [c.strip() for c in f.readline().rstrip("\r\n").split(",")]
+        frame = dd.read_csv(source, dtype={"id": str}, keep_default_na=False, assume_missing=True,
+                            na_values={c: ["nan"] for c in header if c != "id"}, **exact)
         meta = pd.DataFrame({"id": pd.Series(dtype=str), "force_closure": pd.Series(dtype=object)})
         labelled = frame.map_partitions(label, meta=meta)
         labelled.to_csv(f"{out_dir}/part-*.csv", index=False)

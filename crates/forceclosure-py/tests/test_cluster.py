@@ -83,3 +83,36 @@ def test_the_dask_pipeline_equals_check_row_for_row(cli: str, tmp_path: Path) ->
     assert len(ours) == len(rows) == len(expected)
     assert ours == expected
     assert {"true", "false", "error"} <= set(ours.values())
+
+
+def _spatial_source(cli: str, tmp_path: Path) -> Path:
+    """Spatial CSV: `sample --spatial` rows with sides and torsion, and bad rows (a zero
+    normal, a non-integer and a too small number of sides, an infinity)."""
+    sampled = tmp_path / "sampled.csv"
+    import subprocess
+
+    subprocess.run([cli, "sample", "--spatial", "--grasps", "600", "--seed", "8", "-o", str(sampled)], check=True)
+    with open(sampled, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader) + ["sides", "torsion"]
+        rows = [r + [str(4 + k % 3), ["0", "0.05"][k % 2]] for k, r in enumerate(reader)]
+    rows[3][5] = rows[3][6] = rows[3][7] = "0"
+    rows[10][-2] = "4.5"
+    rows[11][-2] = "2"
+    rows[12][4] = "inf"
+    source = tmp_path / "spatial.csv"
+    with open(source, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(header)
+        w.writerows(rows)
+    return source
+
+
+def test_both_pipelines_label_spatial_files_as_check(cli: str, tmp_path: Path) -> None:
+    source = _spatial_source(cli, tmp_path)
+    expected = _expected(cli, [source])
+    assert {"true", "false", "error"} <= set(expected.values())
+    dask_pipeline.run(str(source), str(tmp_path / "dask"), workers=2)
+    assert _labels(list((tmp_path / "dask").glob("part-*.csv"))) == expected
+    ray_pipeline.run(str(source), str(tmp_path / "ray"), cpus=2)
+    assert _labels(list((tmp_path / "ray").glob("*.csv"))) == expected

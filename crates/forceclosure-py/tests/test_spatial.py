@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import json
 from pathlib import Path
+from typing import Any, Tuple
 
 import numpy as np
 import pytest
@@ -18,7 +19,7 @@ import forceclosure.spatial as fs
 PUBLIC_SPATIAL = ROOT.parent / "shared" / "data" / "spatial-public.jsonl"
 
 
-def _sampled(cli: str, tmp_path: Path, n: int):
+def _sampled(cli: str, tmp_path: Path, n: int) -> Tuple[Path, Any, Any]:
     path = tmp_path / "s.csv"
     run(cli, "sample", "--spatial", "--grasps", str(n), "--seed", "4", "-o", str(path))
     rows = list(csv.DictReader(open(path)))
@@ -32,7 +33,7 @@ def _sampled(cli: str, tmp_path: Path, n: int):
     return path, contacts, mu
 
 
-def _check(cli: str, path: Path):
+def _check(cli: str, path: Path) -> Any:
     out = run(cli, "check", str(path), "--format", "csv")
     return np.array([line.split(",")[1] == "true" for line in out.splitlines()[1:]])
 
@@ -40,7 +41,7 @@ def _check(cli: str, path: Path):
 def test_sampled_grasps_equal_the_command(cli: str, tmp_path: Path) -> None:
     path, contacts, mu = _sampled(cli, tmp_path, 2000)
     expected = _check(cli, path)
-    ours = fs.is_force_closure(contacts, mu)
+    ours = np.asarray(fs.is_force_closure(contacts, mu))
     assert ours.shape == (2000,) and 200 < expected.sum() < 1900
     assert np.array_equal(ours, expected)
     assert np.array_equal(fs.is_force_closure(contacts, mu, threads=1), expected)
@@ -59,7 +60,7 @@ def test_sampled_grasps_equal_the_command(cli: str, tmp_path: Path) -> None:
     assert 0 < expected_soft.sum() < 200
     assert np.array_equal(fs.is_force_closure(contacts[:200], mu[:200], sides=6, torsion=0.05), expected_soft)
     # Per-contact torsion: contact by contact the same as giving it grasp by grasp.
-    per = fs.is_force_closure(contacts[:50], mu[:50], torsion=np.broadcast_to(g, (50, 4)))
+    per = np.asarray(fs.is_force_closure(contacts[:50], mu[:50], torsion=np.broadcast_to(g, (50, 4))))
     one = [fs.is_force_closure(contacts[k], mu[k], torsion=g) for k in range(50)]
     assert list(per) == one
 

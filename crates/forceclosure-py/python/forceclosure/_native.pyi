@@ -10,6 +10,7 @@ __all__ = [
     "NativeInvalidGrasp",
     "NativeInvalidPolygon",
     "_rust_batch_ns",
+    "_rust_spatial_batch_ns",
     "analyze",
     "gait",
     "is_force_closure",
@@ -18,6 +19,7 @@ __all__ = [
     "plan_all",
     "plan_edges",
     "quality_batch",
+    "spatial_is_force_closure",
     "__version__",
 ]
 __version__: str
@@ -30,6 +32,21 @@ def is_force_closure(
 ) -> NDArray[np.bool_]: ...
 def _rust_batch_ns(
     contacts: NDArray[np.float64], mu: NDArray[np.float64], threads: Optional[int] = None
+) -> float: ...
+def spatial_is_force_closure(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    sides: int,
+    tangents: Optional[NDArray[np.float64]] = None,
+    threads: Optional[int] = None,
+) -> NDArray[np.bool_]: ...
+def _rust_spatial_batch_ns(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    sides: int,
+    threads: Optional[int] = None,
 ) -> float: ...
 def min_friction_batch(
     contacts: NDArray[np.float64],
