@@ -366,6 +366,81 @@ pub(crate) fn certify_nonnegative_products(c: &[f64; 6], ws: &[[Bounded; 6]]) ->
     })
 }
 
+/// The magnitudes of a wrench's trees as [`bounded_wrench`] evaluates them (the trees on
+/// the leaves' absolute values, every `-` a `+`), without its range check: for
+/// [`certify_positive_products`], whose caller has checked the leaves.
+#[inline]
+pub(crate) fn wrench_magnitudes(w: &WrenchLeaves) -> [f64; 6] {
+    let with_moment = |p: &[f64; 3], me: [f64; 3]| {
+        let mp = p.map(f64::abs);
+        [
+            me[0],
+            me[1],
+            me[2],
+            mp[1] * me[2] + mp[2] * me[1],
+            mp[2] * me[0] + mp[0] * me[2],
+            mp[0] * me[1] + mp[1] * me[0],
+        ]
+    };
+    match w {
+        WrenchLeaves::Ray { p, n, mu, t } => with_moment(
+            p,
+            std::array::from_fn(|i| n[i].abs() + mu.abs() * t[i].abs()),
+        ),
+        WrenchLeaves::Force { p, f } => with_moment(p, f.map(f64::abs)),
+        WrenchLeaves::Torsion { n, g, .. } => [
+            0.0,
+            0.0,
+            0.0,
+            g.abs() * n[0].abs(),
+            g.abs() * n[1].abs(),
+            g.abs() * n[2].abs(),
+        ],
+    }
+}
+
+/// Whether `c . w > 0` for every wrench, certified in plain `f64` from the wrenches'
+/// computed values `values` ([`rounded_wrench`]) and `magnitudes` ([`wrench_magnitudes`]),
+/// for wrenches whose leaves are all zero or in the filter's range (the caller checks);
+/// `c` is scaled and flushed as in [`certify_nonnegative_products`].
+///
+/// The filter's bound on each entry is `|w^ - w| <= (k + 1) u m^` with `k <= 4`, and
+/// `|w^| <= m^` (rounding is monotone), so with `D^ = fl(sum c_i w^_i)` (no product
+/// underflows: `|c_i| >= 2^-64` or zero, a nonzero entry at least `2^-296`) Higham's
+/// inner-product bound gives `|D^ - c . w| <= (gamma_6 + 5 u (1 + u)) sum |c_i| m^_i
+/// < 12 u sum |c_i| m^_i`, and the sum computed in `f64` is below the exact one by at most
+/// `(1 - u)^-11 < 2`: `D^ > 2^-48 M^` (`M^` the computed sum, `2^-48 = 32 u`) certifies
+/// `c . w > 0`. A product the bound cannot certify (an exact zero among them) fails, and
+/// the caller's exact path decides.
+pub(crate) fn certify_positive_products(
+    c: &[f64; 6],
+    values: &[[f64; 6]],
+    magnitudes: &[[f64; 6]],
+) -> bool {
+    let largest = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let Some(scale) = super::filter::inverse_power_of_two(largest).filter(|_| largest > 0.0) else {
+        return false;
+    };
+    let c = c.map(|x| {
+        let x = x * scale;
+        if x.abs() < LEAF_MIN {
+            0.0
+        } else {
+            x
+        }
+    });
+    if c.iter().any(|x| !x.is_finite()) {
+        return false;
+    }
+    let a = c.map(f64::abs);
+    const TWO_TO_MINUS_48: f64 = f64::from_bits((1023 - 48) << 52);
+    values.iter().zip(magnitudes).all(|(w, m)| {
+        let d = (0..6).fold(0.0, |s, i| s + c[i] * w[i]);
+        let bound = (0..6).fold(0.0, |s, i| s + a[i] * m[i]);
+        d > TWO_TO_MINUS_48 * bound
+    })
+}
+
 /// Minus the sum of the wrenches, in [`Bounded`]: added in runs of sixteen and the runs'
 /// sums in a balanced tree, so the rounding count grows with the logarithm of the number
 /// of wrenches, not with their number.
@@ -547,6 +622,47 @@ mod tests {
                 assert!(kept.iter().all(|x| !x.is_certifiable()), "{leaves:?}");
             }
         }
+    }
+
+    /// The plain certificate of positive products: never a product that is not exactly
+    /// positive, on integer wrenches (in range) and random twists.
+    #[test]
+    fn positive_products_are_certified_only_when_exactly_so() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15);
+        let mut certified = 0;
+        for _ in 0..3000 {
+            let c: [f64; 6] = std::array::from_fn(|_| f64::from(rng.random_range(-3i32..=3)));
+            let leaves: Vec<WrenchLeaves> = (0..3)
+                .map(|_| {
+                    let v = |rng: &mut rand_chacha::ChaCha8Rng| -> [f64; 3] {
+                        std::array::from_fn(|_| f64::from(rng.random_range(-2i32..=2)))
+                    };
+                    WrenchLeaves::Ray {
+                        p: v(&mut rng),
+                        n: v(&mut rng),
+                        mu: 0.5,
+                        t: v(&mut rng),
+                    }
+                })
+                .collect();
+            let exact = leaves.iter().all(|w| {
+                let e = wrench_entries::<Dyadic>(w);
+                let cd = c.map(|x| Dyadic::from_f64(x).unwrap());
+                dot6(&cd, &e).sign() == Sign::Positive
+            });
+            let values: Vec<[f64; 6]> = leaves.iter().map(rounded_wrench).collect();
+            let mags: Vec<[f64; 6]> = leaves.iter().map(wrench_magnitudes).collect();
+            for (w, m) in leaves.iter().zip(&mags) {
+                let b = bounded_wrench(w);
+                for (x, y) in b.iter().zip(m) {
+                    assert_eq!(x.magnitude().to_bits(), y.to_bits());
+                }
+            }
+            let ok = certify_positive_products(&c, &values, &mags);
+            assert!(!ok || exact, "{c:?} {leaves:?}");
+            certified += usize::from(ok);
+        }
+        assert!(certified > 20, "{certified}");
     }
 
     /// A twist certified against exact products: never a negative one.

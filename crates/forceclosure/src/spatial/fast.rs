@@ -26,8 +26,9 @@
 
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
-    bounded_wrench, certify_nonnegative_products, certify_positive_solution, cofactors, dot6,
-    negated_sum, rounded_wrench, wrench_entries, WrenchLeaves,
+    bounded_wrench, certify_nonnegative_products, certify_positive_products,
+    certify_positive_solution, cofactors, dot6, negated_sum, rounded_wrench, wrench_entries,
+    wrench_magnitudes, WrenchLeaves,
 };
 use crate::predicates::{Dyadic, Sign};
 
@@ -54,15 +55,33 @@ pub(super) fn decide(contacts: &[super::SpatialContact]) -> Option<bool> {
         // Fewer than seven vectors never positively span R^6.
         (Some(false), table)
     } else {
-        decide_with(&leaves, &mut rounded, table)
+        let in_range = contacts.iter().all(leaves_in_range);
+        decide_with(&leaves, in_range, &mut rounded, table)
     };
     BUFFERS.with(|b| b.set((leaves, rounded, table)));
     verdict
 }
 
+/// Whether every number of a contact is zero or in the filter's range: checked once a
+/// contact instead of once a wrench, for the certificate in plain `f64`.
+fn leaves_in_range(c: &super::SpatialContact) -> bool {
+    use crate::predicates::filter::in_range;
+    let three = |v: &[f64; 3]| v.iter().all(|&x| in_range(x));
+    three(&c.point())
+        && three(&c.normal())
+        && in_range(c.torsion())
+        && match c.forces() {
+            super::ContactForces::Pyramid { mu, tangents } => {
+                in_range(*mu) && tangents.iter().all(three)
+            }
+            super::ContactForces::Given(forces) => forces.iter().all(three),
+        }
+}
+
 /// [`decide`] on the caller's buffers, which it gives back.
 fn decide_with(
     leaves: &[WrenchLeaves],
+    in_range: bool,
     rounded: &mut Vec<[f64; 6]>,
     table: Vec<f64>,
 ) -> (Option<bool>, Vec<f64>) {
@@ -76,23 +95,30 @@ fn decide_with(
     let Some(mut tableau) = Tableau::new(rounded, table) else {
         return (None, Vec::new());
     };
-    let verdict = verdict_of(leaves, rounded, &mut tableau);
+    let verdict = verdict_of(leaves, in_range, rounded, &mut tableau);
     (verdict, tableau.t)
 }
 
 fn verdict_of(
     leaves: &[WrenchLeaves],
+    in_range: bool,
     rounded: &[[f64; 6]],
     tableau: &mut Tableau,
 ) -> Option<bool> {
     if tableau.phase_one()? {
         return tableau.certify_closure(leaves).then_some(true);
     }
+    let interior = tableau.interior_twist(rounded);
+    if in_range {
+        if let Some(c) = &interior {
+            let magnitudes: Vec<[f64; 6]> = leaves.iter().map(wrench_magnitudes).collect();
+            if certify_positive_products(c, rounded, &magnitudes) {
+                return Some(false);
+            }
+        }
+    }
     let w: Vec<[Bounded; 6]> = leaves.iter().map(bounded_wrench).collect();
-    if tableau
-        .interior_twist(&w)
-        .is_some_and(|c| certify_nonnegative_products(&c, &w))
-    {
+    if interior.is_some_and(|c| certify_nonnegative_products(&c, &w)) {
         return Some(false);
     }
     let five = tight_five(rounded, &tableau.twist())?;
@@ -316,7 +342,7 @@ impl Tableau {
     /// separating twists, when the floating-point margins say it can be: `c + eps d` with
     /// `d` the sum of the basis inverse's rows of wrench columns (`d . w = scale` on each
     /// of them) and `eps` half the largest step every other margin allows.
-    fn interior_twist(&self, w: &[[Bounded; 6]]) -> Option<[f64; 6]> {
+    fn interior_twist(&self, w: &[[f64; 6]]) -> Option<[f64; 6]> {
         let c = self.twist();
         let mut d = [0.0; 6];
         for r in (0..6).filter(|&r| self.basis[r] < self.m) {
@@ -324,9 +350,7 @@ impl Tableau {
                 *x += y;
             }
         }
-        let dot = |a: &[f64; 6], v: &[Bounded; 6]| {
-            a.iter().zip(v).map(|(x, y)| x * y.value()).sum::<f64>()
-        };
+        let dot = |a: &[f64; 6], v: &[f64; 6]| a.iter().zip(v).map(|(x, y)| x * y).sum::<f64>();
         let (mut upper, mut lower) = (f64::INFINITY, 0.0f64);
         for v in w {
             let (mc, md) = (dot(&c, v), dot(&d, v));
