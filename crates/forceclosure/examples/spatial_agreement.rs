@@ -3,7 +3,9 @@
 //! verdict (`spatial::is_force_closure`) equals the exact simplex's (`spatial::explain`),
 //! the wrenches equal the reference's (computed its own way), and the certificate passes
 //! the reference's exact checker; on every eighth grasp of at most 14 wrenches the
-//! reference's brute force (seconds for a grasp of 32) decides too. Prints the counts per family; exits non-zero on any disagreement.
+//! reference's brute force (seconds for a grasp of 32) decides too. Prints the counts per
+//! family; exits non-zero on any disagreement. The last family (12 to 48 contacts) gets a
+//! fiftieth of the others' count; a second argument picks families (`0,9`).
 //!
 //! ```text
 //! cargo run --release -p forceclosure --features sampling --example spatial_agreement -- 1000000
@@ -22,7 +24,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
-const FAMILIES: [&str; 9] = [
+const FAMILIES: [&str; 10] = [
     "random 4x8",
     "small random",
     "integer grid",
@@ -32,6 +34,7 @@ const FAMILIES: [&str; 9] = [
     "normals through one line",
     "soft pair at mu* and one ulp off",
     "subnormal mu",
+    "many contacts (1 in 50)",
 ];
 
 fn axis_tangents() -> Vec<[f64; 3]> {
@@ -140,6 +143,31 @@ fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
             };
             vec![finger([0.0; 3], 1.0), finger([r, 0.0, 1.0], -1.0)]
         }
+        9 => {
+            // Many contacts, some of them on a few shared points and normals; in half the
+            // grasps all on the upper half (z >= 0) and nearly frictionless, where they
+            // cannot hold the object from below.
+            let upper = rng.random_bool(0.5);
+            (0..rng.random_range(12..=48))
+                .map(|_| {
+                    let mut v = if rng.random_bool(0.3) {
+                        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]][rng.random_range(0..3)]
+                    } else {
+                        unit(rng)
+                    };
+                    if upper {
+                        v[2] = v[2].abs();
+                    }
+                    let mu = if upper {
+                        rng.random_range(0.0..0.05)
+                    } else {
+                        rng.random_range(0.0..0.6)
+                    };
+                    let c = SpatialContact::with_sides(v, v.map(|x| -x), mu, 3).unwrap();
+                    soft(c, rng, 0.1, 0.05)
+                })
+                .collect()
+        }
         _ => (0..rng.random_range(3..=4))
             .map(|_| {
                 let v = unit(rng);
@@ -239,11 +267,20 @@ fn main() {
         .and_then(|a| a.parse().ok())
         .unwrap_or(10_000);
     let start = std::time::Instant::now();
-    let per = n.div_ceil(FAMILIES.len() as u64);
+    // The second argument: the families to run (their numbers, comma-separated; all by
+    // default).
+    let only: Option<Vec<usize>> = std::env::args()
+        .nth(2)
+        .map(|a| a.split(',').filter_map(|x| x.parse().ok()).collect());
+    let per_family = n.div_ceil(FAMILIES.len() as u64 - 1);
     let mut failed = false;
     let mut total = 0;
     println!("family                              grasps   force closure   brute force   disagreements   seconds");
     for (f, name) in FAMILIES.iter().enumerate() {
+        if only.as_ref().is_some_and(|o| !o.contains(&f)) {
+            continue;
+        }
+        let per = if f == 9 { per_family / 50 } else { per_family };
         let t = std::time::Instant::now();
         let results: Vec<Result<(bool, bool), String>> = (0..per)
             .into_par_iter()

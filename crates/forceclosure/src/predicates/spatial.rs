@@ -266,8 +266,10 @@ fn magnitude_bound(x: Bounded) -> Option<f64> {
 /// Nothing underflows: a nonzero `R` entry is at least `2^-64` (smaller ones are zeroed
 /// first: `R` is the caller's choice) and below `2^64` (else `false`), and a nonzero
 /// entry of `B^` or of its magnitudes is at least `2^-300` (checked; `bounded_wrench`'s
-/// are at least `2^-296`), so every product exceeds `2^-420`. `z` is evaluated in the filter, whose bound gives
-/// `|v| <= |v_computed| + bound`. The norms are sums of at most a few dozen nonnegative
+/// are at least `2^-296`), so every product exceeds `2^-420`. The residual `b - B y` is
+/// evaluated in the filter, whose bound gives `|v| <= |v_computed| + bound`, and
+/// `|z| <= |R| |b - B y|` entrywise (a nonzero residual's magnitude is at least
+/// `2^-360`, its bound at least `2^-413`, so these products are above `2^-500`). The norms are sums of at most a few dozen nonnegative
 /// terms computed in `f64`, below the exact sums by at most `(1 - u)^-40 < 2`, so the
 /// computed norms are doubled. Asking `2 ||C|| <= 1/2` computed makes
 /// `1 / (1 - ||C||) <= 2`, and `y_i > 4 max |z|` computed (again doubled) puts every
@@ -326,22 +328,24 @@ pub(crate) fn certify_positive_solution(
     if 2.0 * norm_c > 0.5 {
         return false;
     }
-    let r = r.map(|row| row.map(Bounded::leaf));
     let y = y.map(chosen_leaf);
-    let zero = Bounded::leaf(0.0);
-    let residual: [Bounded; 6] = std::array::from_fn(|i| {
-        b_cols
+    // The residual in the filter; then |z| <= |R| (|r^| + bound) entrywise, in f64 (the
+    // products are above 2^-500: nothing underflows).
+    let mut residual = [0.0f64; 6];
+    for (i, slot) in residual.iter_mut().enumerate() {
+        let r_i = b_cols
             .iter()
             .zip(&y)
-            .fold(b[i], |s, (col, yk)| s.sub(&col[i].mul(yk)))
-    });
-    let mut norm_z = 0.0f64;
-    for r_row in &r {
-        let z = (0..6).fold(zero, |s, i| s.add(&r_row[i].mul(&residual[i])));
-        let Some(m) = magnitude_bound(z) else {
+            .fold(b[i], |s, (col, yk)| s.sub(&col[i].mul(yk)));
+        let Some(m) = magnitude_bound(r_i) else {
             return false;
         };
-        norm_z = norm_z.max(m);
+        *slot = m;
+    }
+    let mut norm_z = 0.0f64;
+    for r_row in &r {
+        let z: f64 = (0..6).map(|i| r_row[i].abs() * residual[i]).sum();
+        norm_z = norm_z.max(z);
     }
     let error = 4.0 * (2.0 * norm_z);
     y.iter().all(|yi| yi.value() > error)
