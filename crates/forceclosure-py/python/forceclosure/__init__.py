@@ -111,11 +111,17 @@ class _Prepared(NamedTuple):
     batch: Tuple[int, ...]
 
 
-def _prepare(contacts: ArrayLike, mu: Optional[ArrayLike], with_mu: bool = True) -> _Prepared:
+def _contacts(
+    contacts: ArrayLike, holding: Tuple[str, ...]
+) -> Tuple[NDArray[np.float64], Tuple[int, ...], int, int]:
+    """``contacts`` of shape ``(..., d, len(holding))`` as a C-contiguous ``(n, d, k)``
+    float64 array, with the batch shape, ``n`` and ``d``."""
     c = _float64(contacts, "contacts")
-    if c.ndim < 2 or c.shape[-1] != 4:
+    k = len(holding)
+    if c.ndim < 2 or c.shape[-1] != k:
         raise InvalidGraspError(
-            f"contacts: expected shape (..., d, 4) holding x, y, nx, ny per contact, got {c.shape}",
+            f"contacts: expected shape (..., d, {k}) holding {', '.join(holding)} per contact,"
+            f" got {c.shape}",
             field="contacts",
         )
     d = c.shape[-2]
@@ -123,10 +129,15 @@ def _prepare(contacts: ArrayLike, mu: Optional[ArrayLike], with_mu: bool = True)
         raise InvalidGraspError("contacts: a grasp needs at least one contact", field="contacts")
     batch = tuple(c.shape[:-2])
     n = int(np.prod(batch, dtype=np.int64)) if batch else 1
-    flat = np.ascontiguousarray(c.reshape(n, d, 4))
-    if not with_mu:
-        return _Prepared(flat, None, batch)
-    m = _float64(mu, "mu")
+    return np.ascontiguousarray(c.reshape(n, d, k)), batch, n, d
+
+
+def _per_contact(
+    value: Any, batch: Tuple[int, ...], n: int, d: int, field: str
+) -> NDArray[np.float64]:
+    """A scalar, one value a grasp (shape ``batch``) or one a contact (``batch + (d,)``),
+    as the native ``(1 or n, 1 or d)`` layout (anything else, ``None`` too, refused)."""
+    m = _float64(value, field)
     if m.ndim == 0:
         m2 = m.reshape(1, 1)
     elif m.shape == batch:
@@ -135,11 +146,18 @@ def _prepare(contacts: ArrayLike, mu: Optional[ArrayLike], with_mu: bool = True)
         m2 = m.reshape(n, d)
     else:
         raise InvalidGraspError(
-            f"mu: expected a scalar, shape {batch} (one per grasp) or {batch + (d,)} (one per"
-            f" contact), got {m.shape}",
-            field="mu",
+            f"{field}: expected a scalar, shape {batch} (one per grasp) or {batch + (d,)} (one"
+            f" per contact), got {m.shape}",
+            field=field,
         )
-    return _Prepared(flat, np.ascontiguousarray(m2), batch)
+    return np.ascontiguousarray(m2)
+
+
+def _prepare(contacts: ArrayLike, mu: Optional[ArrayLike], with_mu: bool = True) -> _Prepared:
+    flat, batch, n, d = _contacts(contacts, ("x", "y", "nx", "ny"))
+    if not with_mu:
+        return _Prepared(flat, None, batch)
+    return _Prepared(flat, _per_contact(mu, batch, n, d, "mu"), batch)
 
 
 def _raise_from(e: Exception, batch: Tuple[int, ...]) -> None:

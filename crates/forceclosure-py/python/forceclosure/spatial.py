@@ -13,35 +13,14 @@ False
 
 from __future__ import annotations
 
-from typing import Optional, Tuple, Union
+from typing import Optional, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import InvalidGraspError, _float64, _native, _raise_from
+from . import InvalidGraspError, _contacts, _float64, _native, _per_contact, _raise_from
 
 __all__ = ["is_force_closure"]
-
-
-def _per_contact(
-    value: ArrayLike, batch: Tuple[int, ...], n: int, d: int, field: str
-) -> NDArray[np.float64]:
-    """A scalar, one value a grasp (shape ``batch``) or one a contact (``batch + (d,)``),
-    as the native ``(1 or n, 1 or d)`` layout."""
-    m = _float64(value, field)
-    if m.ndim == 0:
-        m2 = m.reshape(1, 1)
-    elif m.shape == batch:
-        m2 = m.reshape(n, 1)
-    elif m.shape == batch + (d,):
-        m2 = m.reshape(n, d)
-    else:
-        raise InvalidGraspError(
-            f"{field}: expected a scalar, shape {batch} (one per grasp) or {batch + (d,)} (one"
-            f" per contact), got {m.shape}",
-            field=field,
-        )
-    return np.ascontiguousarray(m2)
 
 
 def is_force_closure(
@@ -68,19 +47,7 @@ def is_force_closure(
     the grasp's ``index``, the 0-based ``contact`` and the ``field`` (``"p"``, ``"n"``,
     ``"mu"``, ``"tangents"``, ``"sides"``, ``"torsion"``).
     """
-    c = _float64(contacts, "contacts")
-    if c.ndim < 2 or c.shape[-1] != 6:
-        raise InvalidGraspError(
-            "contacts: expected shape (..., d, 6) holding x, y, z, nx, ny, nz per contact,"
-            f" got {c.shape}",
-            field="contacts",
-        )
-    d = c.shape[-2]
-    if d < 1:
-        raise InvalidGraspError("contacts: a grasp needs at least one contact", field="contacts")
-    batch = tuple(c.shape[:-2])
-    n = int(np.prod(batch, dtype=np.int64)) if batch else 1
-    flat = np.ascontiguousarray(c.reshape(n, d, 6))
+    flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
     m = _per_contact(mu, batch, n, d, "mu")
     g = _per_contact(torsion, batch, n, d, "torsion")
     if isinstance(sides, bool) or not isinstance(sides, (int, np.integer)) or sides < 0:
@@ -96,7 +63,7 @@ def is_force_closure(
             t = np.broadcast_to(t, batch + (d,) + t.shape[-2:])
         except ValueError:
             raise InvalidGraspError(
-                f"tangents: shape {t.shape} does not fit contacts of shape {c.shape}",
+                f"tangents: shape {t.shape} does not fit contacts of shape {batch + (d, 6)}",
                 field="tangents",
             ) from None
         t = np.ascontiguousarray(t.reshape(n, d, t.shape[-2], 3))
