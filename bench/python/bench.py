@@ -29,7 +29,7 @@ import statistics
 import subprocess
 import sys
 import time
-from typing import Callable, List, Optional
+from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -51,29 +51,19 @@ def median_ns(rounds: int, n: int, f: Callable[[], object]) -> float:
     return statistics.median(times)
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--grasps", type=int, default=1_000_000)
-    ap.add_argument("--spatial", type=int, default=100_000)
-    ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
-    a = ap.parse_args()
-    mu, p, n = random_grasps(a.grasps, 1)
-    c = np.concatenate([p, n], axis=-1)
-    from forceclosure import _native
+Medians = Tuple[float, float, float]
 
-    mu2 = np.ascontiguousarray(np.asarray(mu, dtype=np.float64).reshape(-1, 1))
-    rounds = {1: ([], [], []), None: ([], [], [])}
-    warm = min(a.grasps, 20_000)
 
-    def package(threads: Optional[int]) -> float:
-        fc.is_force_closure(c[:warm], mu[:warm], threads=threads)
-        return median_ns(1, a.grasps, lambda: fc.is_force_closure(c, mu, threads=threads))
-
-    def rust(threads: Optional[int]) -> float:
-        _native._rust_batch_ns(c[:warm], mu2[:warm], threads)
-        return float(_native._rust_batch_ns(c, mu2, threads))
-
-    for k in range(7):
+def alternating(
+    count: int, package: Callable[[Optional[int]], float], rust: Callable[[Optional[int]], float]
+) -> Tuple[Medians, Medians]:
+    """``count`` rounds of the package against the Rust batch, one thread then all cores:
+    the medians of the package's ns, the batch's and the rounds' own ratios, per kind."""
+    rounds: Dict[Optional[int], Tuple[List[float], List[float], List[float]]] = {
+        1: ([], [], []),
+        None: ([], [], []),
+    }
+    for k in range(count):
         for threads, (ours, rusts, ratios) in rounds.items():
             # Each timing after a short call of its own kind, and the two in turn first
             # (a timing right after a one-thread round finds the other core cold: the
@@ -87,8 +77,36 @@ def main() -> None:
             ours.append(o)
             rusts.append(r)
             ratios.append(o / r)
-    one, in_one, ratio_one = (statistics.median(x) for x in rounds[1])
-    every, in_every, ratio_every = (statistics.median(x) for x in rounds[None])
+
+    def medians(t: Optional[int]) -> Medians:
+        ours, rusts, ratios = rounds[t]
+        return statistics.median(ours), statistics.median(rusts), statistics.median(ratios)
+
+    return medians(1), medians(None)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--grasps", type=int, default=1_000_000)
+    ap.add_argument("--spatial", type=int, default=100_000)
+    ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
+    a = ap.parse_args()
+    mu, p, n = random_grasps(a.grasps, 1)
+    c = np.concatenate([p, n], axis=-1)
+    from forceclosure import _native
+
+    mu2 = np.ascontiguousarray(np.asarray(mu, dtype=np.float64).reshape(-1, 1))
+    warm = min(a.grasps, 20_000)
+
+    def package(threads: Optional[int]) -> float:
+        fc.is_force_closure(c[:warm], mu[:warm], threads=threads)
+        return median_ns(1, a.grasps, lambda: fc.is_force_closure(c, mu, threads=threads))
+
+    def rust(threads: Optional[int]) -> float:
+        _native._rust_batch_ns(c[:warm], mu2[:warm], threads)
+        return float(_native._rust_batch_ns(c, mu2, threads))
+
+    (one, in_one, ratio_one), (every, in_every, ratio_every) = alternating(7, package, rust)
     rust = json.loads(subprocess.run([a.bin, "bench", "--grasps", str(a.grasps), "--json"],
                                      capture_output=True, text=True, check=True).stdout)
     sub = 5000
@@ -122,7 +140,6 @@ def spatial(a: argparse.Namespace) -> None:
     mu2 = np.ascontiguousarray(mu.reshape(-1, 1))
     g2 = np.zeros((1, 1))
     warm = min(a.spatial, 2_000)
-    rounds = {1: ([], [], []), None: ([], [], [])}
 
     def package(threads: Optional[int]) -> float:
         fs.is_force_closure(c[:warm], mu[:warm], threads=threads)
@@ -132,19 +149,7 @@ def spatial(a: argparse.Namespace) -> None:
         _native._rust_spatial_batch_ns(c[:warm], mu2[:warm], g2, 8, threads)
         return float(_native._rust_spatial_batch_ns(c, mu2, g2, 8, threads))
 
-    for k in range(5):
-        for threads, (ours, rusts, ratios) in rounds.items():
-            if k % 2 == 0:
-                o = package(threads)
-                r = rust(threads)
-            else:
-                r = rust(threads)
-                o = package(threads)
-            ours.append(o)
-            rusts.append(r)
-            ratios.append(o / r)
-    one, in_one, ratio_one = (statistics.median(x) for x in rounds[1])
-    every, in_every, ratio_every = (statistics.median(x) for x in rounds[None])
+    (one, in_one, ratio_one), (every, in_every, ratio_every) = alternating(5, package, rust)
     print(f"{a.spatial} random spatial grasps (4 contacts x 8 sides) from one NumPy array, ns per grasp (medians of 5 alternating rounds)")
     print(f"  forceclosure.spatial.is_force_closure, threads=1   {one:9.1f}   Rust batch API, one thread {in_one:9.1f}   ratio {ratio_one:5.2f}x")
     print(f"  forceclosure.spatial.is_force_closure, all cores   {every:9.1f}   Rust batch API, all cores  {in_every:9.1f}   ratio {ratio_every:5.2f}x")
