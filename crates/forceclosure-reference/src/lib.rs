@@ -40,6 +40,27 @@ pub struct Exact {
 }
 
 impl Exact {
+    /// The same number as the library's `Dyadic` (its mantissa read through its decimal
+    /// digits, so that no big-number code is shared): for comparing the library's exact
+    /// values and certificates with the reference's.
+    ///
+    /// ```
+    /// use forceclosure::predicates::Dyadic;
+    /// use forceclosure_reference::Exact;
+    /// let x = Dyadic::from_f64(-0.375).unwrap();
+    /// assert_eq!((&Exact::from_dyadic(&x) - &Exact::from_f64(-0.375)).signum(), 0);
+    /// ```
+    pub fn from_dyadic(x: &forceclosure::predicates::Dyadic) -> Exact {
+        Exact {
+            mantissa: x
+                .mantissa()
+                .to_string()
+                .parse::<BigInt>()
+                .expect("an integer's decimal digits"),
+            exponent: x.exponent(),
+        }
+    }
+
     /// The exact value of a finite `f64` (zero for a non-finite one, which validated input
     /// never holds).
     pub fn from_f64(x: f64) -> Exact {

@@ -60,6 +60,27 @@ pub fn force_wrenches(p: [f64; 3], forces: &[[f64; 3]]) -> Vec<Wrench> {
     forces.iter().map(|f| force_wrench(p, f.map(q))).collect()
 }
 
+/// Every primitive wrench of the library's validated contacts, computed here from their
+/// numbers, in the library's order (each contact's rays or given forces, then its two
+/// torsion torques when `g > 0`).
+pub fn contact_wrenches(contacts: &[forceclosure::spatial::SpatialContact]) -> Vec<Wrench> {
+    use forceclosure::spatial::ContactForces;
+    let mut out = Vec::new();
+    for c in contacts {
+        match c.forces() {
+            ContactForces::Pyramid { mu, tangents } => {
+                out.extend(pyramid_wrenches(c.point(), c.normal(), *mu, tangents));
+            }
+            ContactForces::Given(forces) => out.extend(force_wrenches(c.point(), forces)),
+            other => unreachable!("a contact the reference does not know: {other:?}"),
+        }
+        if c.torsion() > 0.0 {
+            out.extend(torsion_wrenches(c.normal(), c.torsion()));
+        }
+    }
+    out
+}
+
 /// A soft finger's torsion: the pure torques `(0, +g n)` and `(0, -g n)`.
 pub fn torsion_wrenches(n: [f64; 3], g: f64) -> [Wrench; 2] {
     let g = q(g);

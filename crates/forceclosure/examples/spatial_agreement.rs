@@ -13,13 +13,9 @@
 //!
 //! `.ci/run` runs it on a smaller number.
 
-use forceclosure::spatial::{
-    explain, is_force_closure, ContactForces, SpatialCertificate, SpatialContact,
-};
-use forceclosure::Dyadic;
+use forceclosure::spatial::{explain, is_force_closure, SpatialCertificate, SpatialContact};
 use forceclosure_reference::spatial as reference;
 use forceclosure_reference::Exact;
-use num_bigint::BigInt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -179,37 +175,6 @@ fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
     }
 }
 
-fn exact(x: &Dyadic) -> Exact {
-    Exact {
-        mantissa: x.mantissa().to_string().parse::<BigInt>().unwrap(),
-        exponent: x.exponent(),
-    }
-}
-
-fn reference_wrenches(contacts: &[SpatialContact]) -> Vec<reference::Wrench> {
-    let mut out = Vec::new();
-    for c in contacts {
-        match c.forces() {
-            ContactForces::Pyramid { mu, tangents } => {
-                out.extend(reference::pyramid_wrenches(
-                    c.point(),
-                    c.normal(),
-                    *mu,
-                    tangents,
-                ));
-            }
-            ContactForces::Given(forces) => {
-                out.extend(reference::force_wrenches(c.point(), forces))
-            }
-            _ => unreachable!(),
-        }
-        if c.torsion() > 0.0 {
-            out.extend(reference::torsion_wrenches(c.normal(), c.torsion()));
-        }
-    }
-    out
-}
-
 /// `Ok((verdict, brute force ran))`, or what disagreed; the brute force when `brute` and
 /// the grasp has at most 14 wrenches.
 fn agree(contacts: &[SpatialContact], brute: bool) -> Result<(bool, bool), String> {
@@ -218,11 +183,11 @@ fn agree(contacts: &[SpatialContact], brute: bool) -> Result<(bool, bool), Strin
     if fast != e.force_closure {
         return Err(format!("fast {fast} != exact simplex {}", e.force_closure));
     }
-    let theirs = reference_wrenches(contacts);
+    let theirs = reference::contact_wrenches(contacts);
     let ours: Vec<reference::Wrench> = e
         .wrenches
         .iter()
-        .map(|w| w.wrench.each_ref().map(exact))
+        .map(|w| w.wrench.each_ref().map(Exact::from_dyadic))
         .collect();
     if ours.len() != theirs.len()
         || ours
@@ -237,11 +202,12 @@ fn agree(contacts: &[SpatialContact], brute: bool) -> Result<(bool, bool), Strin
             e.force_closure
                 && reference::is_positive_dependence(
                     &theirs,
-                    &w.iter().map(exact).collect::<Vec<_>>(),
+                    &w.iter().map(Exact::from_dyadic).collect::<Vec<_>>(),
                 )
         }
         SpatialCertificate::Twist(c) => {
-            !e.force_closure && reference::is_separating_twist(&theirs, &c.each_ref().map(exact))
+            !e.force_closure
+                && reference::is_separating_twist(&theirs, &c.each_ref().map(Exact::from_dyadic))
         }
         _ => false,
     };

@@ -7,44 +7,10 @@ use forceclosure::spatial::{
     explain, is_force_closure, primitive_wrenches, SpatialCertificate, SpatialContact,
     SpatialField, SpatialInputError,
 };
-use forceclosure::Dyadic;
 use forceclosure_reference::spatial as reference;
 use forceclosure_reference::Exact;
-use num_bigint::BigInt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-fn exact(x: &Dyadic) -> Exact {
-    Exact {
-        mantissa: x.mantissa().to_string().parse::<BigInt>().unwrap(),
-        exponent: x.exponent(),
-    }
-}
-
-/// The reference's wrenches of the same contacts, computed its own way.
-fn reference_wrenches(contacts: &[SpatialContact]) -> Vec<reference::Wrench> {
-    let mut out = Vec::new();
-    for c in contacts {
-        match c.forces() {
-            forceclosure::spatial::ContactForces::Pyramid { mu, tangents } => {
-                out.extend(reference::pyramid_wrenches(
-                    c.point(),
-                    c.normal(),
-                    *mu,
-                    tangents,
-                ));
-            }
-            forceclosure::spatial::ContactForces::Given(forces) => {
-                out.extend(reference::force_wrenches(c.point(), forces));
-            }
-            _ => unreachable!(),
-        }
-        if c.torsion() > 0.0 {
-            out.extend(reference::torsion_wrenches(c.normal(), c.torsion()));
-        }
-    }
-    out
-}
 
 /// Holds the library to the reference on one grasp; returns the verdict.
 fn check(contacts: &[SpatialContact]) -> bool {
@@ -52,9 +18,9 @@ fn check(contacts: &[SpatialContact]) -> bool {
     let ours: Vec<reference::Wrench> = e
         .wrenches
         .iter()
-        .map(|w| w.wrench.each_ref().map(exact))
+        .map(|w| w.wrench.each_ref().map(Exact::from_dyadic))
         .collect();
-    let theirs = reference_wrenches(contacts);
+    let theirs = reference::contact_wrenches(contacts);
     assert_eq!(ours.len(), theirs.len());
     for (a, b) in ours.iter().zip(&theirs) {
         for (x, y) in a.iter().zip(b) {
@@ -69,7 +35,7 @@ fn check(contacts: &[SpatialContact]) -> bool {
     assert_eq!(is_force_closure(contacts), verdict);
     match &e.certificate {
         SpatialCertificate::Weights(w) => {
-            let w: Vec<Exact> = w.iter().map(exact).collect();
+            let w: Vec<Exact> = w.iter().map(Exact::from_dyadic).collect();
             assert!(e.force_closure);
             assert!(
                 reference::is_positive_dependence(&theirs, &w),
@@ -79,7 +45,7 @@ fn check(contacts: &[SpatialContact]) -> bool {
         SpatialCertificate::Twist(c) => {
             assert!(!e.force_closure);
             assert!(
-                reference::is_separating_twist(&theirs, &c.each_ref().map(exact)),
+                reference::is_separating_twist(&theirs, &c.each_ref().map(Exact::from_dyadic)),
                 "twist fails the checker"
             );
         }
@@ -353,7 +319,7 @@ fn reference_at(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> re
             }
         })
         .collect();
-    reference::positively_span(&reference_wrenches(&scaled))
+    reference::positively_span(&reference::contact_wrenches(&scaled))
 }
 
 /// Minimal friction: the hand-derived `mu* = r` of two soft fingers, and on random grasps
