@@ -234,7 +234,28 @@ fn add_column<T: Ring + Clone>(minors: &Level<T>, k: usize, col: &[T; 6]) -> Lev
 /// that it stays in the filter's range; the caller's value is then that, exactly.
 #[inline]
 fn chosen_leaf(x: f64) -> Bounded {
-    Bounded::leaf(if x.abs() < LEAF_MIN { 0.0 } else { x })
+    Bounded::leaf(flushed(x))
+}
+
+/// `x`, or zero when its magnitude is below `2^-64` (a value the caller chose freely, kept
+/// in the filter's range).
+#[inline]
+fn flushed(x: f64) -> f64 {
+    if x.abs() < LEAF_MIN {
+        0.0
+    } else {
+        x
+    }
+}
+
+/// A twist the caller chose, scaled by a power of two so that its largest entry lies in
+/// `[1, 2)`, entries then below `2^-64` flushed to zero; `None` for a zero or non-finite
+/// twist. The twist the certificates below check is this one, exactly.
+fn scaled_twist(c: &[f64; 6]) -> Option<[f64; 6]> {
+    let largest = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let scale = super::filter::inverse_power_of_two(largest).filter(|_| largest > 0.0)?;
+    let c = c.map(|x| flushed(x * scale));
+    c.iter().all(|x| x.is_finite()).then_some(c)
 }
 
 /// An upper bound of `|v|` for the exact value `v` that `x` evaluates, or `None` when the
@@ -282,7 +303,6 @@ pub(crate) fn certify_positive_solution(
 ) -> bool {
     const GAMMA_7: f64 = 8.0 * f64::EPSILON / 2.0;
     const TWO_TO_MINUS_300: f64 = f64::from_bits((1023 - 300) << 52);
-    let flushed = |x: f64| if x.abs() < LEAF_MIN { 0.0 } else { x };
     let r = r.map(|row| row.map(flushed));
     if r.iter()
         .flatten()
@@ -357,11 +377,10 @@ pub(crate) fn certify_positive_solution(
 /// its direction is the caller's up to those entries). `false` when `c` is zero, a sign is
 /// uncertain or negative.
 pub(crate) fn certify_nonnegative_products(c: &[f64; 6], ws: &[[Bounded; 6]]) -> bool {
-    let largest = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let Some(scale) = super::filter::inverse_power_of_two(largest).filter(|_| largest > 0.0) else {
+    let Some(c) = scaled_twist(c) else {
         return false;
     };
-    let c = c.map(|x| chosen_leaf(x * scale));
+    let c = c.map(Bounded::leaf);
     ws.iter().all(|w| {
         matches!(
             dot6(&c, w).certified_sign(),
@@ -421,21 +440,9 @@ pub(crate) fn certify_positive_products(
     values: &[[f64; 6]],
     magnitudes: &[[f64; 6]],
 ) -> bool {
-    let largest = c.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let Some(scale) = super::filter::inverse_power_of_two(largest).filter(|_| largest > 0.0) else {
+    let Some(c) = scaled_twist(c) else {
         return false;
     };
-    let c = c.map(|x| {
-        let x = x * scale;
-        if x.abs() < LEAF_MIN {
-            0.0
-        } else {
-            x
-        }
-    });
-    if c.iter().any(|x| !x.is_finite()) {
-        return false;
-    }
     let a = c.map(f64::abs);
     const TWO_TO_MINUS_48: f64 = f64::from_bits((1023 - 48) << 52);
     values.iter().zip(magnitudes).all(|(w, m)| {
