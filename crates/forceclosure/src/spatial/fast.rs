@@ -89,10 +89,10 @@ fn decide_with(
     // them (for force closure, those of the basis and of a few more).
     rounded.clear();
     rounded.extend(leaves.iter().map(rounded_wrench));
-    if rounded.iter().flatten().any(|x| !x.is_finite()) {
+    let Some(scale) = finite_scale(rounded) else {
         return (None, table);
-    }
-    let Some(mut tableau) = Tableau::new(rounded, table) else {
+    };
+    let Some(mut tableau) = Tableau::new(rounded, scale, table) else {
         return (None, Vec::new());
     };
     let verdict = verdict_of(leaves, in_range, rounded, &mut tableau);
@@ -125,6 +125,20 @@ fn verdict_of(
     certify_twist(leaves, &w, &five).then_some(false)
 }
 
+/// The largest magnitude of the entries, `None` when one is not finite. On the bits: the
+/// magnitudes of non-negative floats order as their bit patterns do, and every infinity
+/// or NaN lies above the finite ones, so one integer maximum (which vectorises, where
+/// `f64::max` chained 192 dependent comparisons) answers both.
+fn finite_scale(w: &[[f64; 6]]) -> Option<f64> {
+    const MAGNITUDE: u64 = !(1 << 63);
+    let top = w
+        .iter()
+        .flatten()
+        .fold(0u64, |a, x| a.max(x.to_bits() & MAGNITUDE));
+    let top = f64::from_bits(top);
+    top.is_finite().then_some(top)
+}
+
 /// The phase-1 tableau in `f64`: six constraint rows `S W / scale` (rows flipped by `S` so
 /// that the right-hand side is `>= 0`), the artificial columns (whose entries become the
 /// basis inverse), the right-hand side, and the row of reduced costs.
@@ -145,10 +159,9 @@ struct Tableau {
 
 impl Tableau {
     /// The tableau of `w`, in `t` (a buffer of any contents: every entry is written).
-    fn new(w: &[[f64; 6]], mut t: Vec<f64>) -> Option<Tableau> {
+    fn new(w: &[[f64; 6]], scale: f64, mut t: Vec<f64>) -> Option<Tableau> {
         let m = w.len();
         let width = m + 7;
-        let scale = w.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
         if scale == 0.0 {
             return None;
         }
