@@ -130,6 +130,10 @@ pub struct PlanArgs {
     /// tuple order as they are decided.
     #[arg(long)]
     pub rank: bool,
+    /// Only the K widest regions: the first K rows of --rank, found without planning
+    /// every tuple (a bound on each tuple's width, largest first).
+    #[arg(long, value_name = "K", conflicts_with_all = ["edges", "rank"])]
+    pub top: Option<usize>,
 }
 
 /// `forceclosure sample`.

@@ -28,6 +28,8 @@ pub struct Outcome {
     /// The plan whose region is widest (the first of equals), or the first tuple's when
     /// none holds.
     pub widest: Option<TuplePlan>,
+    /// Tuples planned (all of them, but with [`Order::Top`]).
+    pub planned: u64,
 }
 
 /// How `run` orders its rows.
@@ -37,6 +39,9 @@ pub enum Order {
     Tuples,
     /// Widest region first (all tuples decided before the first row).
     Widest,
+    /// The first this many rows of `Widest`, by the library's branch and bound
+    /// (`forceclosure::synthesis::plan_top`).
+    Top(usize),
 }
 
 fn csv_row(plan: &TuplePlan) -> String {
@@ -77,6 +82,9 @@ pub fn run(
     order: Order,
     mut out: impl Write,
 ) -> Result<Outcome> {
+    if let Order::Top(k) = order {
+        return run_top(polygon, friction, fingers, bits, k, format, out);
+    }
     let all: Vec<Vec<usize>> = match only {
         Some(edges) => vec![edges],
         None => edge_tuples(polygon.len(), fingers).collect(),
@@ -131,5 +139,60 @@ pub fn run(
         write(plan, &mut out)?;
     }
     out.flush()?;
-    Ok(Outcome { counts, widest })
+    let planned = counts.iter().sum();
+    Ok(Outcome {
+        counts,
+        widest,
+        planned,
+    })
+}
+
+/// [`run`] with [`Order::Top`]: the library's first `k` rows, a spinner counting the
+/// tuples planned while it searches.
+fn run_top(
+    polygon: &Polygon,
+    friction: &[Friction],
+    fingers: usize,
+    bits: u32,
+    k: usize,
+    format: PlanFormat,
+    mut out: impl Write,
+) -> Result<Outcome> {
+    let progress = std::io::IsTerminal::is_terminal(&std::io::stderr()).then(|| {
+        let bar = indicatif::ProgressBar::new_spinner();
+        bar.set_message("edge tuples planned");
+        bar
+    });
+    let mut planned = 0;
+    let rows =
+        forceclosure::synthesis::plan_top_reporting(polygon, fingers, friction, bits, k, |n| {
+            planned = n;
+            if let Some(bar) = &progress {
+                bar.set_position(n);
+            }
+        })?;
+    if let Some(bar) = progress {
+        bar.finish_and_clear();
+    }
+    if format == PlanFormat::Csv {
+        writeln!(out, "edges,possible,proof,lower,upper,width,quality")?;
+    }
+    let mut counts = [0u64; 3];
+    for plan in &rows {
+        counts[match (&plan.feasibility, &plan.icr) {
+            (Feasibility::Impossible(_), _) => 1,
+            (_, Some(_)) => 0,
+            (_, None) => 2,
+        }] += 1;
+        match format {
+            PlanFormat::Jsonl => writeln!(out, "{}", plan_json(polygon, plan))?,
+            PlanFormat::Csv => writeln!(out, "{}", csv_row(plan))?,
+        }
+    }
+    out.flush()?;
+    Ok(Outcome {
+        counts,
+        widest: rows.into_iter().next(),
+        planned,
+    })
 }

@@ -63,10 +63,7 @@ fn geojson_and_wkt_give_the_plan_of_the_json_polygon() {
         err.contains("vertex 1 lies on the straight edge between its neighbours: merged"),
         "{err}"
     );
-    assert!(
-        err.contains("the file's vertices 0, 2, 3, 4, 5, 6"),
-        "{err}"
-    );
+    assert!(err.contains("the file's vertices 0, 2-6"), "{err}");
     // The project's own JSON, clean: nothing said.
     let (_, _, err) = plan(L_SHAPE, &[]);
     assert!(!err.contains("planning on"), "{err}");

@@ -180,6 +180,45 @@ fn bad_polygons_and_flags_are_named() {
     assert!(err.contains("--mu: not a number: \"x\""), "{err}");
 }
 
+/// `--top K` writes the first K rows of `--rank`, byte for byte, in both formats (the
+/// L-shape's widths tie: its arms are as long as each other), with the count planned on
+/// standard error; it refuses `--edges` and `--rank`.
+#[test]
+fn top_rows_are_the_first_ranked_rows() {
+    for format in ["jsonl", "csv"] {
+        let ranked = plan(&[
+            L_SHAPE, "--mu", "0.5", "--bits", "6", "--rank", "--format", format,
+        ])
+        .1;
+        let lines: Vec<&str> = ranked.lines().collect();
+        let header = usize::from(format == "csv");
+        for k in [1, 3, 10, 60] {
+            let (code, out, err) = plan(&[
+                L_SHAPE,
+                "--mu",
+                "0.5",
+                "--bits",
+                "6",
+                "--top",
+                &k.to_string(),
+                "--format",
+                format,
+            ]);
+            assert_eq!(code, Some(0), "{err}");
+            let want = &lines[..(k + header).min(lines.len())];
+            assert_eq!(out.lines().collect::<Vec<_>>(), want, "k {k}");
+            assert!(err.contains("of 56 edge tuples ("), "{err}");
+        }
+    }
+    for clash in [&["--edges", "0,2,4"][..], &["--rank"]] {
+        let mut args = vec![L_SHAPE, "--mu", "0.5", "--top", "3"];
+        args.extend(clash);
+        let (code, _, err) = plan(&args);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("cannot be used with"), "{err}");
+    }
+}
+
 /// `--rank` writes the same rows widest first; friction per finger equal to the shared
 /// value gives the same rows, and a different one is the library's answer for it.
 #[test]

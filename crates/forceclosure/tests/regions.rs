@@ -537,3 +537,75 @@ fn a_region_between_floats_on_every_edge_is_possible_between_floats() {
         other => panic!("a band of width 1e-3 holds floats: {other:?}"),
     }
 }
+
+/// A polygon whose edges come in equal lengths (ties in the ranking): a regular polygon
+/// of 3 to 8 sides, a rectangle, or an axis-aligned staircase of unit steps.
+fn tied_polygon(rng: &mut impl Rng) -> Polygon {
+    let v: Vec<[f64; 2]> = match rng.random_range(0..3) {
+        0 => {
+            let n = rng.random_range(3..=8);
+            (0..n)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * i as f64 / n as f64;
+                    [4.0 * a.cos(), 4.0 * a.sin()]
+                })
+                .collect()
+        }
+        1 => {
+            let (w, h) = (rng.random_range(1..5) as f64, rng.random_range(1..5) as f64);
+            vec![[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]]
+        }
+        _ => vec![
+            [0.0, 0.0],
+            [3.0, 0.0],
+            [3.0, 1.0],
+            [2.0, 1.0],
+            [2.0, 2.0],
+            [1.0, 2.0],
+            [1.0, 3.0],
+            [0.0, 3.0],
+        ],
+    };
+    Polygon::new(&v).unwrap()
+}
+
+/// `plan_top` gives the first `k` rows of the exhaustive ranking, row for row, on 200
+/// polygons (random, integer, and shapes of equal edges whose widths tie), 3 and 4
+/// fingers, `k` from 1 to past the number of tuples with a region.
+#[test]
+fn the_top_k_are_the_first_rows_of_the_ranking() {
+    use forceclosure::synthesis::{plan_polygon, plan_top};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(29);
+    let (mut stopped_early, mut ties) = (0, 0);
+    for round in 0..200 {
+        let p = if round % 3 == 0 {
+            tied_polygon(&mut rng)
+        } else {
+            polygon(&mut rng)
+        };
+        let d = 3 + round % 2;
+        let f = [Friction::new([0.2, 0.5, 1.0][round % 3]).unwrap()];
+        let bits = 3 + (round % 3) as u32;
+        let ranked = plan_polygon(&p, d, &f, bits).unwrap();
+        let held = ranked.iter().filter(|r| r.icr.is_some()).count();
+        let width = |i: usize| ranked[i].icr.as_ref().map(|r| r.width);
+        ties += (1..held).filter(|&i| width(i) == width(i - 1)).count();
+        for k in [1, 2, 5, held, held + 3] {
+            let mut planned = 0;
+            let top =
+                forceclosure::synthesis::plan_top_reporting(&p, d, &f, bits, k, |n| planned = n)
+                    .unwrap();
+            let want = &ranked[..k.min(ranked.len())];
+            assert_eq!(top, want, "round {round}, k {k}, {:?}", p.vertices());
+            if (planned as usize) < ranked.len() {
+                stopped_early += 1;
+            }
+            if k <= 2 {
+                assert_eq!(plan_top(&p, d, &f, bits, k).unwrap(), top);
+            }
+        }
+    }
+    // The bound did cut the search, and widths did tie.
+    assert!(stopped_early > 300, "{stopped_early}");
+    assert!(ties > 1000, "{ties}");
+}

@@ -73,12 +73,16 @@ pub fn command(a: PlanArgs) -> Result<()> {
             Box::new(File::create(path).with_context(|| format!("cannot create {path}"))?)
         }
     };
-    let order = if a.rank {
-        plan::Order::Widest
-    } else {
-        plan::Order::Tuples
+    let order = match (a.top, a.rank) {
+        (Some(k), _) => plan::Order::Top(k),
+        (None, true) => plan::Order::Widest,
+        (None, false) => plan::Order::Tuples,
     };
-    let plan::Outcome { counts, widest } = plan::run(
+    let plan::Outcome {
+        counts,
+        widest,
+        planned,
+    } = plan::run(
         &polygon,
         &friction,
         fingers,
@@ -92,6 +96,20 @@ pub fn command(a: PlanArgs) -> Result<()> {
         let doc = plot::plan_figure(&polygon, widest, &mus);
         svg::save(path, &doc).with_context(|| format!("cannot write {path}"))?;
     }
+    if let Some(k) = a.top {
+        let _ = writeln!(
+            io::stderr(),
+            "forceclosure: the {} widest of {} edge tuples ({} planned): {} with a region, {} impossible (proved), {} possible off the grid; {:.2} s",
+            k.min(counts.iter().sum::<u64>() as usize),
+            tuple_count(polygon.len(), fingers),
+            planned,
+            counts[0],
+            counts[1],
+            counts[2],
+            started.elapsed().as_secs_f64()
+        );
+        return Ok(());
+    }
     let _ = writeln!(
         io::stderr(),
         "forceclosure: {} edge tuples: {} with a region, {} impossible (proved), {} possible off the grid; {:.2} s",
@@ -102,4 +120,9 @@ pub fn command(a: PlanArgs) -> Result<()> {
         started.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// `C(n + d - 1, d)`, the number of tuples of `d` of `n` edges with repetition (saturated).
+fn tuple_count(n: usize, d: usize) -> u128 {
+    (0..d as u128).fold(1u128, |c, i| c.saturating_mul(n as u128 + i) / (i + 1))
 }

@@ -7,7 +7,7 @@
 //! repeated vertices and straight runs and says so.
 
 use anyhow::{anyhow, bail, Context, Result};
-use forceclosure::synthesis::{Outline, Polygon};
+use forceclosure::synthesis::{Outline, OutlineChange, Polygon};
 use serde_json::Value;
 
 /// The formats of a polygon file.
@@ -71,18 +71,30 @@ pub fn outline_for_planning(
     let outline = read_outline(text, path, flag)?;
     if !outline.changes().is_empty() {
         let mut note = String::new();
-        for change in outline.changes() {
+        // A traced contour merges hundreds of vertices: the first few, then a count.
+        const SHOWN: usize = 5;
+        let changes = outline.changes();
+        for change in changes.iter().take(SHOWN) {
             note.push_str(&format!("forceclosure: {path}: {change}\n"));
         }
-        let kept: Vec<String> = outline
-            .source_vertices()
-            .iter()
-            .map(ToString::to_string)
-            .collect();
+        if changes.len() > SHOWN {
+            let merged = changes
+                .iter()
+                .filter(|c| matches!(c, OutlineChange::CollinearVertexMerged { .. }))
+                .count();
+            note.push_str(&format!(
+                "forceclosure: {path}: and {} more ({} {} on straight edges merged, {} repeated or closing dropped)\n",
+                changes.len() - SHOWN,
+                merged,
+                if merged == 1 { "vertex" } else { "vertices" },
+                changes.len() - merged
+            ));
+        }
+        let kept = outline.source_vertices();
         note.push_str(&format!(
             "forceclosure: {path}: planning on {} vertices, the file's vertices {}; edge i starts at the i-th of them\n",
             kept.len(),
-            kept.join(", ")
+            ranges(kept)
         ));
         // A closed stderr must not stop the run.
         let _ = std::io::Write::write_all(&mut std::io::stderr(), note.as_bytes());
@@ -202,4 +214,23 @@ fn wkt_ring(text: &str, path: &str) -> Result<Vec<[f64; 2]>> {
         }
         _ => bail!("{path}: not a POLYGON"),
     }
+}
+
+/// Ascending numbers as runs: `0, 2-5, 9`.
+fn ranges(v: &[usize]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < v.len() {
+        let mut j = i;
+        while j + 1 < v.len() && v[j + 1] == v[j] + 1 {
+            j += 1;
+        }
+        out.push(if j == i {
+            v[i].to_string()
+        } else {
+            format!("{}-{}", v[i], v[j])
+        });
+        i = j + 1;
+    }
+    out.join(", ")
 }

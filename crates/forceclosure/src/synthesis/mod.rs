@@ -51,8 +51,8 @@ pub use gait::{
 };
 pub use outline::{Outline, OutlineChange};
 pub use plan::{
-    edge_tuples, finger_friction, friction_count, pave_edges, plan_polygon, plan_tuple, PlanError,
-    TuplePlan,
+    edge_tuples, finger_friction, friction_count, pave_edges, plan_polygon, plan_top,
+    plan_top_reporting, plan_tuple, PlanError, TuplePlan,
 };
 pub use polygon::{Polygon, PolygonError};
 pub use region::{

@@ -326,3 +326,263 @@ pub fn plan_polygon(
     plans.sort_by(|a, b| width(b).total_cmp(&width(a)));
     Ok(plans)
 }
+
+/// The first `k` rows of [`plan_polygon`]'s ranking (widest region first; equal widths,
+/// then the tuples without a region, in the order of [`edge_tuples`]), without planning
+/// every tuple: the same rows, planned by [`plan_tuple`], in the same order.
+///
+/// Branch and bound on the region's width. Every region's lower corner is at least one
+/// grid step `2^-bits` into its edge and its upper corner at most one step before the
+/// end, so along edge `i` a region spans at most `(2^bits - 2) / 2^bits` of the edge:
+/// its width is at most `b_i`, that fraction of the edge's length rounded as
+/// [`Icr::width`] is (rounding is monotone), and a tuple's at most its smallest `b_i`. The
+/// tuples are visited by that bound, largest first (one level per value, each in tuple
+/// order), and the search stops at the first tuple that cannot enter the first `k`: its
+/// bound below the `k`-th width found, or equal to it and the tuple after the `k`-th in
+/// tuple order (every later tuple of its level comes after it, every later level is
+/// lower). The bound is exact arithmetic's question only in the order it is met: a
+/// tuple is skipped only when no region of it could rank among the first `k`.
+///
+/// On a polygon whose longest edges hold wide regions the search plans a few levels of
+/// tuples; on one whose edges are all of one length and hold regions that reach the bound
+/// (a regular polygon with enough friction), the first `k` such tuples in tuple order. It
+/// plans every tuple when fewer than `k` tuples hold a region. Chunks of tuples on all
+/// cores with the `parallel` feature.
+///
+/// # Errors
+/// [`PlanError`] for no fingers or a friction list of the wrong length.
+///
+/// ```
+/// use forceclosure::synthesis::{plan_polygon, plan_top, Polygon};
+/// use forceclosure::Friction;
+/// let hexagon = Polygon::new(&[
+///     [2.0, 0.0], [1.0, 1.7], [-1.0, 1.7], [-2.0, 0.0], [-1.0, -1.7], [1.0, -1.7],
+/// ])?;
+/// let mu = [Friction::new(0.4)?];
+/// let top = plan_top(&hexagon, 3, &mu, 6, 4)?;
+/// assert_eq!(top, plan_polygon(&hexagon, 3, &mu, 6)?[..4]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn plan_top(
+    polygon: &Polygon,
+    fingers: usize,
+    friction: &[Friction],
+    bits: u32,
+    k: usize,
+) -> Result<Vec<TuplePlan>, PlanError> {
+    plan_top_reporting(polygon, fingers, friction, bits, k, |_| {})
+}
+
+/// [`plan_top`], calling `progress` with the number of tuples planned so far after each
+/// chunk of them.
+///
+/// # Errors
+/// As [`plan_top`].
+pub fn plan_top_reporting(
+    polygon: &Polygon,
+    fingers: usize,
+    friction: &[Friction],
+    bits: u32,
+    k: usize,
+    mut progress: impl FnMut(u64),
+) -> Result<Vec<TuplePlan>, PlanError> {
+    if fingers == 0 {
+        return Err(PlanError::NoFingers);
+    }
+    friction_count(friction.len(), fingers)?;
+    let mut top = Top::new(k);
+    if k == 0 || polygon.is_empty() {
+        return Ok(Vec::new());
+    }
+    let bounds = width_bounds(polygon, bits);
+    let mut levels: Vec<f64> = bounds.clone();
+    levels.sort_by(|a, b| b.total_cmp(a));
+    levels.dedup_by(|a, b| a.total_cmp(b).is_eq());
+    let mut chunk: Vec<Vec<usize>> = Vec::with_capacity(CHUNK);
+    let mut planned = 0u64;
+    let mut flush = |chunk: &mut Vec<Vec<usize>>, top: &mut Top| -> Result<(), PlanError> {
+        let one = |edges: &Vec<usize>| plan_tuple(polygon, edges, friction, bits);
+        #[cfg(feature = "parallel")]
+        let plans: Result<Vec<TuplePlan>, PlanError> = {
+            use rayon::prelude::*;
+            chunk.par_iter().map(one).collect()
+        };
+        #[cfg(not(feature = "parallel"))]
+        let plans: Result<Vec<TuplePlan>, PlanError> = chunk.iter().map(one).collect();
+        planned += chunk.len() as u64;
+        chunk.clear();
+        for plan in plans? {
+            top.offer(plan);
+        }
+        progress(planned);
+        Ok(())
+    };
+    for &level in &levels {
+        if top.excludes(level, None) {
+            break;
+        }
+        let allowed: Vec<usize> = (0..bounds.len())
+            .filter(|&e| bounds[e].total_cmp(&level).is_ge())
+            .collect();
+        let here: Vec<usize> = allowed
+            .iter()
+            .copied()
+            .filter(|&e| bounds[e].total_cmp(&level).is_eq())
+            .collect();
+        let mut stopped = false;
+        let mut failure = None;
+        level_tuples(&allowed, &here, fingers, &mut |edges: &[usize]| {
+            if top.excludes(level, Some(edges)) {
+                // Only the tuples planned so far can have made it so: plan the chunk
+                // first, then look again.
+                if let Err(e) = flush(&mut chunk, &mut top) {
+                    failure = Some(e);
+                    return std::ops::ControlFlow::Break(());
+                }
+                if top.excludes(level, Some(edges)) {
+                    stopped = true;
+                    return std::ops::ControlFlow::Break(());
+                }
+            }
+            chunk.push(edges.to_vec());
+            if chunk.len() == CHUNK {
+                if let Err(e) = flush(&mut chunk, &mut top) {
+                    failure = Some(e);
+                    return std::ops::ControlFlow::Break(());
+                }
+            }
+            std::ops::ControlFlow::Continue(())
+        });
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        flush(&mut chunk, &mut top)?;
+        if stopped {
+            break;
+        }
+    }
+    Ok(top.into_rows())
+}
+
+/// Tuples [`plan_top`] plans at a time (on all cores with the `parallel` feature).
+const CHUNK: usize = 64;
+
+/// Each edge's bound on the width of a region along it: `(2^bits - 2) / 2^bits` of its
+/// length, rounded as [`Icr::width`] rounds (the grid of [`optimal_icr`]: `bits` in
+/// `1..=52`, corners one step inside the edge at least).
+fn width_bounds(polygon: &Polygon, bits: u32) -> Vec<f64> {
+    let bits = bits.clamp(1, 52);
+    let scale = (1u64 << bits) as f64;
+    let most = ((1u64 << bits) - 2) as f64 / scale;
+    (0..polygon.len())
+        .map(|i| {
+            let (a, b) = polygon.edge(i);
+            crate::edge_contact::scaled_length(most, a, b)
+        })
+        .collect()
+}
+
+/// Calls `visit` on every nondecreasing tuple of `d` edges of `allowed` (ascending) that
+/// holds at least one edge of `here` (ascending, a subset), in tuple order, until it
+/// breaks.
+fn level_tuples(
+    allowed: &[usize],
+    here: &[usize],
+    d: usize,
+    visit: &mut dyn FnMut(&[usize]) -> std::ops::ControlFlow<()>,
+) {
+    fn extend(
+        prefix: &mut Vec<usize>,
+        allowed: &[usize],
+        here: &[usize],
+        d: usize,
+        has_here: bool,
+        visit: &mut dyn FnMut(&[usize]) -> std::ops::ControlFlow<()>,
+    ) -> std::ops::ControlFlow<()> {
+        if prefix.len() == d {
+            return visit(prefix);
+        }
+        let from = prefix.last().copied().unwrap_or(0);
+        // The last place must take an edge of `here` if none came before.
+        let last = prefix.len() + 1 == d && !has_here;
+        let choices = if last { here } else { allowed };
+        let start = choices.partition_point(|&e| e < from);
+        for &e in &choices[start..] {
+            // No edge of `here` at or after `e`: nothing below completes the tuple.
+            if !has_here && here.last().is_none_or(|&h| h < e) {
+                break;
+            }
+            prefix.push(e);
+            let inside = has_here || here.binary_search(&e).is_ok();
+            let flow = extend(prefix, allowed, here, d, inside, visit);
+            prefix.pop();
+            flow?;
+        }
+        std::ops::ControlFlow::Continue(())
+    }
+    let _ = extend(&mut Vec::with_capacity(d), allowed, here, d, false, visit);
+}
+
+/// The first `k` plans of the ranking so far: regions by width (widest first, equals in
+/// tuple order), and apart from them the first `k` tuples without a region in tuple
+/// order, which follow the regions when fewer than `k` tuples hold one.
+struct Top {
+    k: usize,
+    regions: Vec<TuplePlan>,
+    empty: Vec<TuplePlan>,
+}
+
+impl Top {
+    fn new(k: usize) -> Top {
+        Top {
+            k,
+            regions: Vec::new(),
+            empty: Vec::new(),
+        }
+    }
+
+    /// Whether `a` ranks before `b` (both with a region).
+    fn before(a: &TuplePlan, b: &TuplePlan) -> bool {
+        let width = |p: &TuplePlan| p.icr.as_ref().map_or(-1.0, |r| r.width);
+        match width(a).total_cmp(&width(b)) {
+            std::cmp::Ordering::Greater => true,
+            std::cmp::Ordering::Less => false,
+            std::cmp::Ordering::Equal => a.edges < b.edges,
+        }
+    }
+
+    fn offer(&mut self, plan: TuplePlan) {
+        let list = if plan.icr.is_some() {
+            &mut self.regions
+        } else {
+            &mut self.empty
+        };
+        let at = list.partition_point(|p| Top::before(p, &plan));
+        if at < self.k {
+            list.insert(at, plan);
+            list.truncate(self.k);
+        }
+    }
+
+    /// Whether no tuple of bound `bound` (and, when given, these edges or after them in
+    /// tuple order) can rank among the first `k`: there are `k` regions already, and the
+    /// `k`-th is wider than the bound, or as wide and before the tuple.
+    fn excludes(&self, bound: f64, edges: Option<&[usize]>) -> bool {
+        let Some(last) = self.regions.get(self.k.saturating_sub(1)) else {
+            return false;
+        };
+        let width = last.icr.as_ref().map_or(-1.0, |r| r.width);
+        match width.total_cmp(&bound) {
+            std::cmp::Ordering::Greater => true,
+            std::cmp::Ordering::Less => false,
+            std::cmp::Ordering::Equal => edges.is_some_and(|e| last.edges.as_slice() < e),
+        }
+    }
+
+    fn into_rows(self) -> Vec<TuplePlan> {
+        let mut rows = self.regions;
+        let room = self.k - rows.len();
+        rows.extend(self.empty.into_iter().take(room));
+        rows
+    }
+}
