@@ -5,8 +5,8 @@
 use super::{hulls, pair_search};
 use crate::contact::{FrictionCone, Point};
 use crate::predicates::{Axis, ConeEdge, EdgeSigns, Sign};
+use rustc_hash::FxHashMap as HashMap;
 use std::cmp::Ordering;
-use std::collections::HashMap;
 
 /// Up to this many dual points the configuration searches pairs for a separating line
 /// (see [`DualConfiguration::separating_line`]) and remembers every determinant sign.
@@ -39,7 +39,7 @@ impl DetCache {
 
     fn remember_all(&mut self) {
         if self.slots.is_empty() && self.map.is_none() {
-            self.map = Some(HashMap::new());
+            self.map = Some(HashMap::default());
         }
     }
 

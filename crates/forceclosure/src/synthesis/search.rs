@@ -12,8 +12,8 @@ use crate::edge_contact::scaled_length;
 use crate::predicates::on_edges::{crossing_order_sign, Circuit};
 use crate::predicates::plane::scaled_length_order;
 use crate::predicates::Sign;
+use rustc_hash::FxHashMap as HashMap;
 use std::cmp::Ordering;
-use std::collections::HashMap;
 
 /// The grid of one tuple, with the answers already known.
 pub(crate) struct Grid<'t, 'a> {
@@ -36,9 +36,9 @@ impl<'t, 'a> Grid<'t, 'a> {
             tuple,
             scale: (1u64 << bits) as f64,
             top: (1u64 << bits) - 1,
-            raised: HashMap::new(),
-            lowered: HashMap::new(),
-            signs: HashMap::new(),
+            raised: HashMap::default(),
+            lowered: HashMap::default(),
+            signs: HashMap::default(),
         }
     }
 

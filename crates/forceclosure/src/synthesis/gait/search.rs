@@ -8,8 +8,9 @@ use crate::edge_contact::EdgeContact;
 use crate::synthesis::polygon::Polygon;
 use crate::synthesis::tuple::{EdgeTuple, Standing};
 use arrayvec::ArrayVec;
+use rustc_hash::FxHashMap as HashMap;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::BinaryHeap;
 
 /// A held grasp: position codes `edge * 2^bits + m`, sorted.
 type Held = ArrayVec<u64, MAX_GAIT_FINGERS>;
@@ -355,7 +356,7 @@ pub fn plan_gait_reporting(
         r,
         lowest,
         highest,
-        tuples: HashMap::new(),
+        tuples: HashMap::default(),
     };
     let start = search.read(start, "start", hold)?;
     let goal = search.read(goal, "goal", hold)?;
@@ -386,7 +387,7 @@ pub fn plan_gait_reporting(
         goal.iter().filter(|c| !held.contains(c)).count() + usize::from(held.len() > hold)
     };
     // Per grasp: the fewest steps found so far, and the grasp and move it came from.
-    let mut best: HashMap<Held, (usize, Option<(Held, Move)>)> = HashMap::new();
+    let mut best: HashMap<Held, (usize, Option<(Held, Move)>)> = HashMap::default();
     best.insert(start.clone(), (0, None));
     // Smallest estimate of the total first; among equals the grasp farther along.
     let mut open: BinaryHeap<(Reverse<usize>, usize, Reverse<u64>, Held)> = BinaryHeap::new();
