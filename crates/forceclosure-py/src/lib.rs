@@ -11,7 +11,7 @@ use forceclosure::friction::{
 };
 use forceclosure::quality::{quality, QualityFrame};
 use forceclosure::spatial::{SpatialContact, SpatialInputError};
-use forceclosure::synthesis::{plan_polygon, plan_tuple, Polygon};
+use forceclosure::synthesis::{plan_polygon, plan_top, plan_tuple, Polygon};
 use forceclosure::{analyze_cones, cones_from_values, Friction, FrictionCone, InputError};
 use numpy::{
     IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, PyReadonlyArray4,
@@ -585,9 +585,10 @@ fn plan_edges(
 }
 
 /// Every tuple of `fingers` edges, ranked widest first, as a JSON array of `plan`'s
-/// objects; the GIL released, on all cores or `threads`.
+/// objects, or its first `top` rows (`plan_top`); the GIL released, on all cores or
+/// `threads`.
 #[pyfunction]
-#[pyo3(signature = (vertices, fingers, mu, bits, threads=None))]
+#[pyo3(signature = (vertices, fingers, mu, bits, threads=None, top=None))]
 fn plan_all(
     py: Python<'_>,
     vertices: Vec<[f64; 2]>,
@@ -595,6 +596,7 @@ fn plan_all(
     mu: Vec<f64>,
     bits: u32,
     threads: Option<usize>,
+    top: Option<usize>,
 ) -> PyResult<String> {
     let polygon = polygon_of(&vertices)?;
     let friction = frictions(&mu)?;
@@ -603,7 +605,12 @@ fn plan_all(
         .build()
         .map_err(|e| PyValueError::new_err(format!("threads: {e}")))?;
     let plans = py
-        .detach(|| pool.install(|| plan_polygon(&polygon, fingers, &friction, bits)))
+        .detach(|| {
+            pool.install(|| match top {
+                Some(k) => plan_top(&polygon, fingers, &friction, bits, k),
+                None => plan_polygon(&polygon, fingers, &friction, bits),
+            })
+        })
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let rows: Vec<serde_json::Value> = plans
         .iter()

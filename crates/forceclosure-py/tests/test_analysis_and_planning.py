@@ -55,6 +55,15 @@ def test_plan_equals_the_command(cli: str) -> None:
     theirs = [json.loads(line) for line in run(cli, "plan", str(L_SHAPE), "--mu", "0.3", "--bits", "6", "--rank").splitlines()]
     assert ranked == theirs
     assert fc.plan_polygon(shape, 3, 0.3, bits=6, threads=1) == ranked
+    # The first rows without planning every tuple: the same rows as the ranking's, and
+    # the command's `--top`.
+    for k in (0, 1, 4, 60):
+        top = fc.plan_polygon(shape, 3, 0.3, bits=6, top=k)
+        assert top == ranked[:k]
+    top_cli = run(cli, "plan", str(L_SHAPE), "--mu", "0.3", "--bits", "6", "--top", "4")
+    assert [json.loads(line) for line in top_cli.splitlines()] == ranked[:4]
+    with pytest.raises(ValueError, match="top"):
+        fc.plan_polygon(shape, 3, 0.3, top=-1)
     # Friction per finger, and a clockwise copy.
     per = fc.plan(shape, [0, 2, 4], [0.1, 0.3, 0.8], bits=8)
     assert per == json.loads(run(cli, "plan", str(L_SHAPE), "--mu", "0.1,0.3,0.8", "--bits", "8", "--edges", "0,2,4"))

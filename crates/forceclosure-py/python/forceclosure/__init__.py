@@ -415,15 +415,21 @@ def plan_polygon(
     *,
     bits: int = 10,
     threads: Optional[int] = None,
+    top: Optional[int] = None,
 ) -> List[Dict[str, Any]]:
     """Every tuple of ``fingers`` edges (repetition allowed), planned as :func:`plan` does,
-    widest region first; the GIL released, on all cores or ``threads``."""
+    widest region first; the GIL released, on all cores or ``threads``. With ``top``, only
+    the first ``top`` of those rows, the same rows, found without planning every tuple (a
+    bound on each tuple's width, largest first: ``plan --top``), so a contour of a thousand
+    edges answers in a moment."""
     if not 1 <= bits <= 30:
         raise ValueError(f"bits: expected 1 to 30, got {bits}")
     if fingers < 1:
         raise ValueError(f"fingers: expected at least 1, got {fingers}")
+    if top is not None and top < 0:
+        raise ValueError(f"top: expected a count of rows, got {top}")
     out: List[Dict[str, Any]] = json.loads(
-        _native.plan_all(polygon._list, fingers, _mu_list(mu), bits, threads)
+        _native.plan_all(polygon._list, fingers, _mu_list(mu), bits, threads, top)
     )
     return out
 

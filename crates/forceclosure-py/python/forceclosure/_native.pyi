@@ -69,6 +69,7 @@ def plan_all(
     mu: List[float],
     bits: int,
     threads: Optional[int] = None,
+    top: Optional[int] = None,
 ) -> str: ...
 def gait(
     vertices: List[List[float]],
