@@ -521,24 +521,79 @@ pub fn run_plan(seed: u64, json: bool) -> Result<()> {
     }
     let polygon = regular_polygon(100);
     let t = Instant::now();
-    let mut held = 0usize;
-    let mut count = 0usize;
+    let mut ranked = Vec::new();
     for e in edge_tuples(100, 3) {
-        held += usize::from(plan_tuple(&polygon, &e, &[f], bits)?.icr.is_some());
-        count += 1;
+        ranked.push(plan_tuple(&polygon, &e, &[f], bits)?);
     }
     let all_s = t.elapsed().as_secs_f64();
+    let count = ranked.len();
+    let held = ranked.iter().filter(|p| p.icr.is_some()).count();
     writeln!(
         out,
         "every triple of the 100-gon: {count} tuples in {all_s:.1} s on one thread ({held} with a region)"
     )?;
+    // `plan --top 10` against that exhaustive pass (the same rows, checked), and on
+    // outlines too big to plan whole: regular and wavy 200- and 1,000-gons.
+    let width = |p: &forceclosure::synthesis::TuplePlan| p.icr.as_ref().map_or(-1.0, |r| r.width);
+    ranked.sort_by(|a, b| width(b).total_cmp(&width(a)));
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let mut tops = Vec::new();
+    let wavy = |n: usize| {
+        let vertices: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                let r = 100.0 + 3.0 * (7.0 * a).sin() + 0.5 * (31.0 * a).cos();
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        forceclosure::synthesis::Polygon::new(&vertices)
+    };
+    let cases = [
+        ("regular 100-gon", regular_polygon(100), 3),
+        ("regular 200-gon", regular_polygon(200), 4),
+        ("wavy 200-gon", wavy(200)?, 4),
+        ("regular 1000-gon", regular_polygon(1000), 3),
+        ("wavy 1000-gon", wavy(1000)?, 3),
+    ];
+    for (name, polygon, fingers) in &cases {
+        let mut planned = 0;
+        let t = Instant::now();
+        let top = one_thread.install(|| {
+            forceclosure::synthesis::plan_top_reporting(polygon, *fingers, &[f], bits, 10, |n| {
+                planned = n
+            })
+        })?;
+        let top_s = t.elapsed().as_secs_f64();
+        let total =
+            (0..*fingers as u128).fold(1u128, |c, i| c * (polygon.len() as u128 + i) / (i + 1));
+        let same = (polygon.len() == 100).then(|| top == ranked[..10]);
+        if same == Some(false) {
+            bail!("plan_top and the exhaustive ranking disagree on the 100-gon");
+        }
+        let versus = match same {
+            Some(_) => format!(
+                ", the exhaustive ranking's first 10 rows ({:.0}x faster than planning every tuple)",
+                all_s / top_s
+            ),
+            None => String::new(),
+        };
+        writeln!(
+            out,
+            "--top 10 of the {name}, {fingers} fingers: {:.3} s on one thread, {planned} of {total} tuples planned{versus}",
+            top_s
+        )?;
+        tops.push(serde_json::json!({
+            "polygon": name, "fingers": fingers, "seconds": top_s, "planned": planned,
+            "tuples": total as f64, "equals_ranking": same,
+        }));
+    }
     let mut stdout = std::io::stdout().lock();
     if json {
         let all = serde_json::json!({"tuples": count, "seconds": all_s, "with_region": held});
         writeln!(
             stdout,
             "{}",
-            serde_json::json!({"plan": rows, "all_triples_100_gon": all})
+            serde_json::json!({"plan": rows, "all_triples_100_gon": all, "top_10": tops})
         )?;
     } else {
         write!(stdout, "{out}")?;
