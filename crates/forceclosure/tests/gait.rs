@@ -414,13 +414,13 @@ fn two_finger_gaits_have_the_brute_force_length() {
 #[test]
 fn three_finger_gaits_have_the_brute_force_length() {
     let three = |bits| GaitOptions::new(3, bits);
-    agree("square, 3 fingers, mu 0.3", &square(), 0.3, three(2), 2, 6);
+    agree("square, 3 fingers, mu 0.3", &square(), 0.3, three(2), 6, 6);
     agree(
         "hexagon, 3 fingers, mu 0.3",
         &hexagon(),
         0.3,
         three(2),
-        2,
+        6,
         7,
     );
     agree(
@@ -428,7 +428,7 @@ fn three_finger_gaits_have_the_brute_force_length() {
         &triangle(),
         0.3,
         three(3),
-        2,
+        6,
         8,
     );
     agree(
@@ -439,7 +439,7 @@ fn three_finger_gaits_have_the_brute_force_length() {
             tolerance: 1,
             ..three(3)
         },
-        2,
+        6,
         9,
     );
 }

@@ -377,14 +377,44 @@ pub fn plan_gait_reporting(
     let (mut start, mut goal) = (start, goal);
     start.sort_unstable();
     goal.sort_unstable();
-    // A* on steps. Each step puts at most one finger on a goal point, and a grasp of
-    // hold + 1 fingers must lift one (which puts none there) before it can be the goal:
-    // so the goal points not held, plus one for the extra finger, never overestimate the
-    // steps left, and change by at most one a step (consistent). The first time the goal
-    // leaves the queue its number of steps is the fewest, as breadth-first search would
-    // find (the tests hold it to one), with far fewer grasps explored.
+    // A* on steps, with a lower bound on the steps left. Every goal point not held needs
+    // a finger to arrive: by a slide along its edge (one step), which needs a finger on
+    // that edge that is not on a goal point (a finger leaving a goal point leaves one to
+    // fill), or by a place (one step) that some lift must balance (one more: the grasp
+    // ends with `hold` fingers, so lifts are places plus the extra finger now held). So
+    // per edge, with `m` goal points missing and `f` fingers off the goal on it, at least
+    // `min(m, f) + 2 (m - min(m, f))` steps, plus one for an extra finger held. A step
+    // lowers the bound by at most one (a slide onto the goal: one point filled; a place
+    // onto it: two less, one more for the extra finger; a place beside it: a slide made
+    // possible, one more for the extra finger; a lift: the extra finger gone), so it is
+    // consistent: the first time the goal leaves the queue its number of steps is the
+    // fewest, as breadth-first search would find (the tests hold it to one). At the start
+    // of a gait that moves every finger to another edge it is exact.
+    let scale = search.scale;
     let estimate = |held: &Held| -> usize {
-        goal.iter().filter(|c| !held.contains(c)).count() + usize::from(held.len() > hold)
+        let mut steps = usize::from(held.len() > hold);
+        for (k, &g) in goal.iter().enumerate() {
+            let e = g / scale;
+            // Each edge once, at its first goal point.
+            if held.contains(&g)
+                || goal[..k]
+                    .iter()
+                    .any(|&h| h / scale == e && !held.contains(&h))
+            {
+                continue;
+            }
+            let missing = goal
+                .iter()
+                .filter(|&&h| h / scale == e && !held.contains(&h))
+                .count();
+            let off_goal = held
+                .iter()
+                .filter(|&&c| c / scale == e && !goal.contains(&c))
+                .count();
+            let slides = missing.min(off_goal);
+            steps += slides + 2 * (missing - slides);
+        }
+        steps
     };
     // Per grasp: the fewest steps found so far, and the grasp and move it came from.
     let mut best: HashMap<Held, (usize, Option<(Held, Move)>)> = HashMap::default();
