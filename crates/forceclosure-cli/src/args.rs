@@ -52,6 +52,10 @@ pub struct GaitArgs {
     /// The polygon file's format, instead of its extension.
     #[arg(long, value_enum)]
     pub polygon_format: Option<crate::input::PolygonFormat>,
+    /// Simplify the outline first (Douglas-Peucker: no removed vertex farther than TOL
+    /// from the result, in the file's units); the vertices kept are said on stderr.
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
+    pub simplify: Option<f64>,
     /// Friction coefficient of every finger.
     #[arg(long, allow_hyphen_values = true, value_parser = mu_value)]
     pub mu: f64,
@@ -98,6 +102,10 @@ pub struct PlanArgs {
     /// The polygon file's format, instead of its extension.
     #[arg(long, value_enum)]
     pub polygon_format: Option<crate::input::PolygonFormat>,
+    /// Simplify the outline first (Douglas-Peucker: no removed vertex farther than TOL
+    /// from the result, in the file's units); the vertices kept are said on stderr.
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
+    pub simplify: Option<f64>,
     /// Friction coefficient of every finger, or one per finger, comma-separated.
     #[arg(long, value_name = "MU[,MU..]", allow_hyphen_values = true)]
     pub mu: String,

@@ -272,3 +272,65 @@ fn svg_files_that_are_no_polygon_are_refused_with_where_and_why() {
         assert!(err.contains(name), "{name} is not named: {err}");
     }
 }
+
+/// `--simplify TOL` plans on the polygon it names: the vertices the stderr note lists, in
+/// a file of their own, give the same rows; the note counts what it removed; a bad
+/// tolerance is refused naming the flag.
+#[test]
+fn simplify_plans_on_the_polygon_it_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 6 x 4 rectangle traced with a wobble of 0.01 along every side: 200 vertices.
+    let mut ring: Vec<[f64; 2]> = Vec::new();
+    let corners = [[0.0, 0.0], [6.0, 0.0], [6.0, 4.0], [0.0, 4.0]];
+    for side in 0..4 {
+        let (a, b): ([f64; 2], [f64; 2]) = (corners[side], corners[(side + 1) % 4]);
+        for k in 0..50 {
+            let t = f64::from(k) / 50.0;
+            let wobble = if k % 2 == 1 { 0.01 } else { 0.0 };
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let length = (dx * dx + dy * dy).sqrt();
+            // Inward, off the straight side.
+            let (nx, ny) = (-dy / length, dx / length);
+            ring.push([a[0] + t * dx + wobble * nx, a[1] + t * dy + wobble * ny]);
+        }
+    }
+    let traced = write(
+        &dir,
+        "traced.json",
+        &serde_json::json!({ "vertices": ring }).to_string(),
+    );
+    let (code, rows, err) = plan(
+        &traced,
+        &["--simplify", "0.05", "--top", "4", "--bits", "6"],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("removed by --simplify"), "{err}");
+    let listed = err
+        .lines()
+        .find_map(|l| l.split("the file's vertices ").nth(1))
+        .and_then(|rest| rest.split(';').next())
+        .expect("the note lists the vertices planned on");
+    let mut kept: Vec<usize> = Vec::new();
+    for run in listed.split(", ") {
+        match run.split_once('-') {
+            Some((a, b)) => kept.extend(a.parse::<usize>().unwrap()..=b.parse().unwrap()),
+            None => kept.push(run.parse().unwrap()),
+        }
+    }
+    assert_eq!(kept, [0, 50, 100, 150], "the four corners");
+    let corners_file = write(
+        &dir,
+        "corners.json",
+        &serde_json::json!({ "vertices": kept.iter().map(|&i| ring[i]).collect::<Vec<_>>() })
+            .to_string(),
+    );
+    let (code, expected, err) = plan(&corners_file, &["--top", "4", "--bits", "6"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(rows, expected);
+    let (code, _, err) = plan(&traced, &["--simplify", "-0.5"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("--simplify -0.5: the simplification tolerance must be finite and at least 0"),
+        "{err}"
+    );
+}

@@ -555,10 +555,20 @@ fn frictions(mu: &[f64]) -> PyResult<Vec<Friction>> {
 /// vertices, the outline's number of each, what was removed (in words), and the
 /// orientation (`true`: counter-clockwise).
 #[pyfunction]
+#[pyo3(signature = (vertices, simplify=None))]
 #[allow(clippy::type_complexity)]
-fn outline(vertices: Vec<[f64; 2]>) -> PyResult<(Vec<[f64; 2]>, Vec<usize>, Vec<String>, bool)> {
-    let outline = forceclosure::synthesis::Outline::new(&vertices)
-        .map_err(|e| NativeInvalidPolygon::new_err((e.to_string(),)))?;
+fn outline(
+    vertices: Vec<[f64; 2]>,
+    simplify: Option<f64>,
+) -> PyResult<(Vec<[f64; 2]>, Vec<usize>, Vec<String>, bool)> {
+    let invalid =
+        |e: forceclosure::synthesis::PolygonError| NativeInvalidPolygon::new_err((e.to_string(),));
+    let mut outline = forceclosure::synthesis::Outline::new(&vertices).map_err(invalid)?;
+    if let Some(tolerance) = simplify {
+        outline = outline
+            .simplified(tolerance)
+            .map_err(|e| NativeInvalidPolygon::new_err((format!("simplify {tolerance}: {e}"),)))?;
+    }
     let polygon = outline.polygon();
     let kept = polygon.vertices().iter().map(|p| [p.x, p.y]).collect();
     let changes = outline.changes().iter().map(ToString::to_string).collect();

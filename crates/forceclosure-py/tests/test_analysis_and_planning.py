@@ -131,3 +131,24 @@ def test_a_shapely_polygon_is_read_by_its_exterior_and_holes_are_refused() -> No
     # Errors name the given vertex numbers, after a dropped repeat.
     with pytest.raises(fc.InvalidPolygonError, match="edges 0 and 3 intersect"):
         fc.Polygon([[0, 0], [0, 0], [1, 1], [1, 0], [0, 1], [0, 0]])
+
+
+def test_simplify_plans_on_the_polygon_it_keeps() -> None:
+    """``Polygon(..., simplify=tol)``: a traced square's wobble removed, the corners kept
+    with their given numbers, the same plan as the corners' polygon; a bad tolerance is
+    refused."""
+    ring = []
+    for a, b in (([0, 0], [4, 0]), ([4, 0], [4, 4]), ([4, 4], [0, 4]), ([0, 4], [0, 0])):
+        for k in range(20):
+            t = k / 20
+            wobble = 0.01 if k % 2 else 0.0
+            dx, dy = b[0] - a[0], b[1] - a[1]
+            ring.append([a[0] + t * dx - wobble * dy / 4, a[1] + t * dy + wobble * dx / 4])
+    p = fc.Polygon(ring, simplify=0.05)
+    assert p.source_vertices == [0, 20, 40, 60]
+    assert sum("removed" in c for c in p.changes) == 76
+    corners = fc.Polygon([ring[i] for i in p.source_vertices])
+    assert fc.plan_polygon(p, 3, 0.5, bits=5, top=3) == fc.plan_polygon(corners, 3, 0.5, bits=5, top=3)
+    assert len(fc.Polygon(ring)) == 80
+    with pytest.raises(fc.InvalidPolygonError, match="simplify -1: the simplification tolerance"):
+        fc.Polygon(ring, simplify=-1.0)

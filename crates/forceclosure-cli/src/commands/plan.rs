@@ -11,7 +11,8 @@ use std::io::{self, BufWriter, Write};
 pub fn command(a: PlanArgs) -> Result<()> {
     let text = std::fs::read_to_string(&a.polygon)
         .with_context(|| format!("cannot read {}", a.polygon))?;
-    let polygon = crate::input::outline_for_planning(&text, &a.polygon, a.polygon_format)?;
+    let polygon =
+        crate::input::outline_for_planning(&text, &a.polygon, a.polygon_format, a.simplify)?;
     let friction: Vec<forceclosure::Friction> =
         a.mu.split(',')
             .map(|m| {

@@ -67,8 +67,14 @@ pub fn outline_for_planning(
     text: &str,
     path: &str,
     flag: Option<PolygonFormat>,
+    simplify: Option<f64>,
 ) -> Result<Polygon> {
-    let outline = read_outline(text, path, flag)?;
+    let mut outline = read_outline(text, path, flag)?;
+    if let Some(tolerance) = simplify {
+        outline = outline
+            .simplified(tolerance)
+            .map_err(|e| anyhow!("{path}: --simplify {tolerance}: {e}"))?;
+    }
     if !outline.changes().is_empty() {
         let mut note = String::new();
         // A traced contour merges hundreds of vertices: the first few, then a count.
@@ -82,12 +88,14 @@ pub fn outline_for_planning(
                 .iter()
                 .filter(|c| matches!(c, OutlineChange::CollinearVertexMerged { .. }))
                 .count();
+            let simplified = changes
+                .iter()
+                .filter(|c| matches!(c, OutlineChange::SimplifiedAway { .. }))
+                .count();
             note.push_str(&format!(
-                "forceclosure: {path}: and {} more ({} {} on straight edges merged, {} repeated or closing dropped)\n",
+                "forceclosure: {path}: and {} more ({merged} on straight edges merged, {simplified} removed by --simplify, {} repeated or closing dropped)\n",
                 changes.len() - SHOWN,
-                merged,
-                if merged == 1 { "vertex" } else { "vertices" },
-                changes.len() - merged
+                changes.len() - merged - simplified
             ));
         }
         let kept = outline.source_vertices();

@@ -340,7 +340,9 @@ class Polygon:
     Numbers convert exactly to float64. As drawing and GIS tools write outlines, a ring's
     closing vertex, repeated vertices and straight runs are removed: ``vertices`` holds
     the polygon planned on, ``source_vertices`` the given number of each of its vertices,
-    and ``changes`` says what was removed.
+    and ``changes`` says what was removed. ``simplify``: a tolerance for Douglas-Peucker
+    simplification first (no removed vertex farther than it from the result; the user's
+    choice for traced contours), its removals among the ``changes``.
 
     >>> import forceclosure as fc
     >>> ring = [[0, 0], [2, 0], [4, 0], [4, 1], [0, 1], [0, 0]]
@@ -351,7 +353,7 @@ class Polygon:
     'vertex 5 closes the ring (it repeats vertex 0): dropped'
     """
 
-    def __init__(self, vertices: Any) -> None:
+    def __init__(self, vertices: Any, *, simplify: Optional[float] = None) -> None:
         exterior = getattr(vertices, "exterior", None)
         if exterior is not None:
             holes = list(getattr(vertices, "interiors", []))
@@ -371,7 +373,9 @@ class Polygon:
             )
         given = _float64(v, "vertices")
         try:
-            kept, source, changes, ccw = _native.outline(given.tolist())
+            kept, source, changes, ccw = _native.outline(
+                given.tolist(), None if simplify is None else float(simplify)
+            )
         except _native.NativeInvalidPolygon as e:
             raise InvalidPolygonError(e.args[0]) from None
         self.vertices: NDArray[np.float64] = np.array(kept, dtype=np.float64).reshape(-1, 2)

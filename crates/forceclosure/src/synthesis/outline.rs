@@ -30,6 +30,12 @@ pub enum OutlineChange {
         /// The merged vertex.
         vertex: usize,
     },
+    /// A vertex within the tolerance of the simplified outline, removed by
+    /// [`Outline::simplified`] (Douglas-Peucker).
+    SimplifiedAway {
+        /// The removed vertex.
+        vertex: usize,
+    },
 }
 
 impl std::fmt::Display for OutlineChange {
@@ -47,6 +53,10 @@ impl std::fmt::Display for OutlineChange {
             OutlineChange::CollinearVertexMerged { vertex } => write!(
                 f,
                 "vertex {vertex} lies on the straight edge between its neighbours: merged"
+            ),
+            OutlineChange::SimplifiedAway { vertex } => write!(
+                f,
+                "vertex {vertex} is within the tolerance of the simplified outline: removed"
             ),
         }
     }
@@ -151,6 +161,64 @@ impl Outline {
     /// What was removed, in the order it was found.
     pub fn changes(&self) -> &[OutlineChange] {
         &self.changes
+    }
+
+    /// This outline simplified by Douglas-Peucker with `tolerance` (the largest distance a
+    /// removed vertex may lie from the simplified ring, in the outline's units; the `geo`
+    /// crate's `Simplify::simplify_idx` on the closed ring, which keeps vertex 0), the polygon then
+    /// checked again: the simplified ring may cross itself, and is refused naming the
+    /// edges. The user's choice for traced contours; every removed vertex is a change
+    /// ([`OutlineChange::SimplifiedAway`], numbered as given), and
+    /// [`Outline::source_vertices`] says which of the given vertices are planned on.
+    ///
+    /// ```
+    /// use forceclosure::synthesis::{Outline, OutlineChange};
+    /// // A square whose bottom edge wobbles by 0.01.
+    /// let ring = [[0.0, 0.0], [1.0, 0.01], [2.0, 0.0], [3.0, -0.01], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    /// let outline = Outline::new(&ring)?.simplified(0.05)?;
+    /// assert_eq!(outline.source_vertices(), &[0, 4, 5, 6]);
+    /// assert!(outline.changes().contains(&OutlineChange::SimplifiedAway { vertex: 1 }));
+    /// # Ok::<(), forceclosure::synthesis::PolygonError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`PolygonError::Tolerance`] for a negative or non-finite tolerance; the simplified
+    /// polygon's [`PolygonError`], numbered as given.
+    #[cfg(feature = "simplify")]
+    pub fn simplified(self, tolerance: f64) -> Result<Outline, PolygonError> {
+        use geo::Simplify;
+        if !(tolerance.is_finite() && tolerance >= 0.0) {
+            return Err(PolygonError::Tolerance { value: tolerance });
+        }
+        let vertices = self.polygon.vertices();
+        let mut ring: Vec<geo::Coord<f64>> = vertices
+            .iter()
+            .map(|p| geo::coord! { x: p.x, y: p.y })
+            .collect();
+        ring.push(ring[0]);
+        let kept = geo::LineString::new(ring).simplify_idx(tolerance);
+        // The closing point comes back as the last index: the ring's vertex 0 again.
+        let kept: Vec<usize> = kept.into_iter().filter(|&i| i < vertices.len()).collect();
+        let mut changes = self.changes;
+        let mut next = kept.iter().peekable();
+        for (i, &source) in self.source.iter().enumerate() {
+            if next.peek() == Some(&&i) {
+                next.next();
+            } else {
+                changes.push(OutlineChange::SimplifiedAway { vertex: source });
+            }
+        }
+        let source: Vec<usize> = kept.iter().map(|&i| self.source[i]).collect();
+        let points: Vec<[f64; 2]> = kept
+            .iter()
+            .map(|&i| [vertices[i].x, vertices[i].y])
+            .collect();
+        let polygon = Polygon::new(&points).map_err(|e| renumber(e, &source))?;
+        Ok(Outline {
+            polygon,
+            source,
+            changes,
+        })
     }
 }
 
@@ -258,6 +326,61 @@ mod tests {
         assert_eq!(
             Outline::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]]),
             Err(PolygonError::TooFewVertices { count: 2 })
+        );
+    }
+
+    /// Simplification keeps the given numbering (every kept vertex is the given one, every
+    /// removed one named once), keeps everything at tolerance 0, refuses a bad tolerance,
+    /// and refuses a simplified ring that crosses itself, naming edges as given.
+    #[cfg(feature = "simplify")]
+    #[test]
+    fn simplification_reports_what_it_removed() {
+        // A circle traced with a wobble: 400 vertices.
+        let ring: Vec<[f64; 2]> = (0..400)
+            .map(|i| {
+                let a = std::f64::consts::TAU * f64::from(i) / 400.0;
+                let r = 100.0 + 0.2 * (f64::from(i) * 1.7).sin();
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let outline = Outline::new(&ring).unwrap();
+        assert_eq!(outline.clone().simplified(0.0).unwrap(), outline);
+        let simple = outline.simplified(1.0).unwrap();
+        let kept = simple.source_vertices();
+        assert!(kept.len() < 100 && kept.len() >= 3, "{}", kept.len());
+        for (p, &i) in simple.polygon().vertices().iter().zip(kept) {
+            assert_eq!([p.x, p.y], ring[i]);
+        }
+        let removed: Vec<usize> = simple
+            .changes()
+            .iter()
+            .map(|c| match c {
+                OutlineChange::SimplifiedAway { vertex } => *vertex,
+                other => panic!("{other}"),
+            })
+            .collect();
+        assert_eq!(removed.len() + kept.len(), ring.len());
+        assert!(removed.iter().all(|v| !kept.contains(v)));
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                Outline::new(&ring).unwrap().simplified(bad),
+                Err(PolygonError::Tolerance { .. })
+            ));
+        }
+        // A sliver 0.1 high at tolerance 1: its apex goes, and two vertices are no
+        // polygon; the simplified ring is checked as any polygon is.
+        let sliver = [[0.0, 0.0], [10.0, 0.0], [5.0, 0.1]];
+        assert_eq!(
+            Outline::new(&sliver).unwrap().simplified(1.0),
+            Err(PolygonError::TooFewVertices { count: 2 })
+        );
+        assert_eq!(
+            Outline::new(&sliver)
+                .unwrap()
+                .simplified(0.05)
+                .unwrap()
+                .source_vertices(),
+            &[0, 1, 2]
         );
     }
 }

@@ -40,6 +40,12 @@ pub enum PolygonError {
     /// The vertices enclose no area (all on one line, say).
     #[error("the polygon has zero area")]
     ZeroArea,
+    /// A simplification tolerance that is negative or not finite.
+    #[error("the simplification tolerance must be finite and at least 0, got {value}")]
+    Tolerance {
+        /// The tolerance given.
+        value: f64,
+    },
     /// Two edges meet other than at the vertex they share, or an edge folds back over the
     /// previous one.
     #[error("edges {} and {} intersect: the polygon is not simple", .edges[0], .edges[1])]
