@@ -56,6 +56,10 @@ pub struct GaitArgs {
     /// from the result, in the file's units); the vertices kept are said on stderr.
     #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
     pub simplify: Option<f64>,
+    /// Flatten an SVG path's curves (C, S, Q, T, A) into straight segments no farther
+    /// than TOL from them, in the drawing's units (without it a curve is refused).
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
+    pub flatten: Option<f64>,
     /// Friction coefficient of every finger.
     #[arg(long, allow_hyphen_values = true, value_parser = mu_value)]
     pub mu: f64,
@@ -106,6 +110,10 @@ pub struct PlanArgs {
     /// from the result, in the file's units); the vertices kept are said on stderr.
     #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
     pub simplify: Option<f64>,
+    /// Flatten an SVG path's curves (C, S, Q, T, A) into straight segments no farther
+    /// than TOL from them, in the drawing's units (without it a curve is refused).
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = mu_value)]
+    pub flatten: Option<f64>,
     /// Friction coefficient of every finger, or one per finger, comma-separated.
     #[arg(long, value_name = "MU[,MU..]", allow_hyphen_values = true)]
     pub mu: String,

@@ -334,3 +334,63 @@ fn simplify_plans_on_the_polygon_it_reports() {
         "{err}"
     );
 }
+
+/// `--flatten TOL`: an SVG path of curves (a circle as two arcs, in a translated group)
+/// becomes a polygon whose vertices lie on the circle and whose edges stay within the
+/// tolerance of it; the note prints that polygon, and planning it as JSON gives the same
+/// rows; without the flag the curve is refused pointing at it; bad uses are refused.
+#[test]
+fn flatten_turns_curves_into_the_polygon_it_prints() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = write(
+        &dir,
+        "circle.svg",
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200">
+  <g transform="translate(100 100)">
+    <path d="M 50 0 A 50 50 0 0 1 -50 0 A 50 50 0 0 1 50 0 Z"/>
+  </g>
+</svg>"#,
+    );
+    let (code, _, err) = plan(&svg, &[]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("line 3: <path>: path segment 2 is an elliptical arc (A)")
+            && err.contains("--flatten TOL"),
+        "{err}"
+    );
+    let tolerance = 0.25;
+    let (code, rows, err) = plan(&svg, &["--flatten", "0.25", "--top", "3", "--bits", "6"]);
+    assert_eq!(code, Some(0), "{err}");
+    let json = err
+        .lines()
+        .find_map(|l| l.split("count this flattened outline: ").nth(1))
+        .expect("the note prints the flattened outline");
+    let outline: serde_json::Value = serde_json::from_str(json).unwrap();
+    let vertices: Vec<[f64; 2]> = serde_json::from_value(outline["vertices"].clone()).unwrap();
+    assert!(vertices.len() > 20, "{}", vertices.len());
+    let radius = |p: [f64; 2]| ((p[0] - 100.0).powi(2) + (p[1] - 100.0).powi(2)).sqrt();
+    // Arcs are cubic Beziers first (svgtypes: here within about 4e-4 of the radius),
+    // then flattened.
+    for (k, &p) in vertices.iter().enumerate() {
+        assert!((radius(p) - 50.0).abs() < 0.05, "vertex {k}: {}", radius(p));
+        let q = vertices[(k + 1) % vertices.len()];
+        let middle = [(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0];
+        assert!(50.0 - radius(middle) < tolerance + 0.05, "edge {k}");
+    }
+    let copy = write(&dir, "flattened.json", json);
+    let (code, expected, err) = plan(&copy, &["--top", "3", "--bits", "6"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(rows, expected);
+    let (code, _, err) = plan(L_SHAPE, &["--flatten", "0.25"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("--flatten: ") && err.contains("is not SVG"),
+        "{err}"
+    );
+    let (code, _, err) = plan(&svg, &["--flatten", "0"]);
+    assert_eq!(code, Some(1));
+    assert!(
+        err.contains("--flatten 0: the tolerance must be a positive distance"),
+        "{err}"
+    );
+}

@@ -13,8 +13,15 @@ pub fn command(a: GaitArgs) -> Result<()> {
     use forceclosure_report::gait::{gait_json, reason_name};
     let text = std::fs::read_to_string(&a.polygon)
         .with_context(|| format!("cannot read {}", a.polygon))?;
-    let polygon =
-        crate::input::outline_for_planning(&text, &a.polygon, a.polygon_format, a.simplify)?;
+    let polygon = crate::input::outline_for_planning(
+        &text,
+        &a.polygon,
+        &crate::input::OutlineOptions {
+            format: a.polygon_format,
+            flatten: a.flatten,
+            simplify: a.simplify,
+        },
+    )?;
     let friction = forceclosure::Friction::new(a.mu).map_err(|e| anyhow!("--mu: {e}"))?;
     let from = parse_grasp(&a.from).map_err(|e| anyhow!("--from: {e}"))?;
     let to = parse_grasp(&a.to).map_err(|e| anyhow!("--to: {e}"))?;

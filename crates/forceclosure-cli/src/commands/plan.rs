@@ -11,8 +11,15 @@ use std::io::{self, BufWriter, Write};
 pub fn command(a: PlanArgs) -> Result<()> {
     let text = std::fs::read_to_string(&a.polygon)
         .with_context(|| format!("cannot read {}", a.polygon))?;
-    let polygon =
-        crate::input::outline_for_planning(&text, &a.polygon, a.polygon_format, a.simplify)?;
+    let polygon = crate::input::outline_for_planning(
+        &text,
+        &a.polygon,
+        &crate::input::OutlineOptions {
+            format: a.polygon_format,
+            flatten: a.flatten,
+            simplify: a.simplify,
+        },
+    )?;
     let friction: Vec<forceclosure::Friction> =
         a.mu.split(',')
             .map(|m| {

@@ -31,7 +31,7 @@ pub use forceclosure_report::number::{
     number_message, parse_number, parse_number_prefix, quote_field, NumberError,
 };
 pub use jsonl::JsonlBlocks;
-pub use polygon::{outline_for_planning, read_outline, PolygonFormat};
+pub use polygon::{outline_for_planning, read_outline, OutlineOptions, PolygonFormat};
 pub use sequential::Records;
 
 use forceclosure::spatial::SpatialContact;

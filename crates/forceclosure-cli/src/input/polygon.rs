@@ -47,30 +47,45 @@ fn format_of(text: &str, path: &str, flag: Option<PolygonFormat>) -> PolygonForm
 
 /// Reads a polygon file in any of its formats; errors name the file and the vertex or
 /// the part of the file that is wrong.
-pub fn read_outline(text: &str, path: &str, flag: Option<PolygonFormat>) -> Result<Outline> {
+pub fn read_outline(
+    text: &str,
+    path: &str,
+    flag: Option<PolygonFormat>,
+    flatten: Option<f64>,
+) -> Result<Outline> {
     if text.trim().is_empty() {
         bail!("{path}: the file is empty");
     }
-    let vertices = match format_of(text, path, flag) {
+    let format = format_of(text, path, flag);
+    if flatten.is_some() && format != PolygonFormat::Svg {
+        bail!("--flatten: {path} is not SVG: only an SVG path has curves to flatten");
+    }
+    let vertices = match format {
         PolygonFormat::Json => json_vertices(text, path)?,
         PolygonFormat::Geojson => geojson_ring(text, path)?,
         PolygonFormat::Wkt => wkt_ring(text, path)?,
-        PolygonFormat::Svg => super::svg::svg_ring(text, path)?,
+        PolygonFormat::Svg => super::svg::svg_ring(text, path, flatten)?,
     };
     Outline::new(&vertices).map_err(|e| anyhow!("{path}: {e}"))
+}
+
+/// How `plan` and `gait` read their outline: the format (else by extension), the
+/// tolerances of curve flattening (SVG) and of simplification.
+pub struct OutlineOptions {
+    /// `--polygon-format`.
+    pub format: Option<PolygonFormat>,
+    /// `--flatten TOL`.
+    pub flatten: Option<f64>,
+    /// `--simplify TOL`.
+    pub simplify: Option<f64>,
 }
 
 /// [`read_outline`]'s polygon for `plan` and `gait`, with what was removed from the
 /// outline written to stderr, and which of the file's vertices the polygon's are (its
 /// edges, which the output numbers, start at them).
-pub fn outline_for_planning(
-    text: &str,
-    path: &str,
-    flag: Option<PolygonFormat>,
-    simplify: Option<f64>,
-) -> Result<Polygon> {
-    let mut outline = read_outline(text, path, flag)?;
-    if let Some(tolerance) = simplify {
+pub fn outline_for_planning(text: &str, path: &str, options: &OutlineOptions) -> Result<Polygon> {
+    let mut outline = read_outline(text, path, options.format, options.flatten)?;
+    if let Some(tolerance) = options.simplify {
         outline = outline
             .simplified(tolerance)
             .map_err(|e| anyhow!("{path}: --simplify {tolerance}: {e}"))?;

@@ -20,7 +20,7 @@ use svgtypes::{NumberListParser, PathParser, PathSegment, Transform};
 const SHAPES: [&str; 4] = ["polygon", "polyline", "path", "rect"];
 
 /// The outline's vertices, from the one shape of the SVG document `text`.
-pub fn svg_ring(text: &str, path: &str) -> Result<Vec<[f64; 2]>> {
+pub fn svg_ring(text: &str, path: &str, flatten: Option<f64>) -> Result<Vec<[f64; 2]>> {
     let doc =
         roxmltree::Document::parse(text).map_err(|e| anyhow!("{path}: not valid SVG: {e}"))?;
     let root = doc.root_element();
@@ -82,6 +82,7 @@ pub fn svg_ring(text: &str, path: &str) -> Result<Vec<[f64; 2]>> {
         }
         Ok(value.number)
     };
+    let mut flattened = None;
     let points = match name {
         "polygon" | "polyline" => {
             let text = shape
@@ -122,16 +123,34 @@ pub fn svg_ring(text: &str, path: &str) -> Result<Vec<[f64; 2]>> {
             );
             vec![[x, y], [x + w, y], [x + w, y + h], [x, y + h]]
         }
-        _ => path_points(shape.attribute("d").unwrap_or(""), &here)?,
+        _ => match flatten {
+            None => path_points(shape.attribute("d").unwrap_or(""), &here)?,
+            Some(tolerance) => {
+                let (points, counts) =
+                    flattened_path(shape.attribute("d").unwrap_or(""), &here, tolerance)?;
+                flattened = Some((tolerance, counts));
+                points
+            }
+        },
     };
-    Ok(points
+    let points: Vec<[f64; 2]> = points
         .into_iter()
         .map(|p| {
             transforms.iter().fold(p, |[x, y], t| {
                 [t.a * x + t.c * y + t.e, t.b * x + t.d * y + t.f]
             })
         })
-        .collect())
+        .collect();
+    if let Some((tolerance, [curves, added])) = flattened.filter(|f| f.1[0] > 0) {
+        // The polygon planned on, as a file a user can keep: the vertex numbers of the
+        // notes after this one count its vertices.
+        let note = format!(
+            "forceclosure: {here}: {curves} Bezier pieces (an arc is one to four) flattened within {tolerance} into {added} straight segments; the vertex numbers below count this flattened outline: {}\n",
+            serde_json::json!({ "vertices": points })
+        );
+        let _ = std::io::Write::write_all(&mut std::io::stderr(), note.as_bytes());
+    }
+    Ok(points)
 }
 
 /// The vertices of a path of straight segments, one closed subpath.
@@ -177,7 +196,7 @@ fn path_points(d: &str, here: &str) -> Result<Vec<[f64; 2]>> {
                     }
                     _ => "a cubic curve (C, S)",
                 };
-                bail!("{here}: path segment {} is {kind}: only straight segments (M, L, H, V, Z) make a polygon; flatten the curve in the drawing tool first", k + 1);
+                bail!("{here}: path segment {} is {kind}: only straight segments (M, L, H, V, Z) make a polygon; flatten it with --flatten TOL, or in the drawing tool", k + 1);
             }
         };
         current = next;
@@ -190,4 +209,79 @@ fn path_points(d: &str, here: &str) -> Result<Vec<[f64; 2]>> {
         bail!("{here}: an open path (no Z, and its last point is not its first): close it with Z");
     }
     Ok(points)
+}
+
+/// The points of a path whose curves are flattened (`--flatten TOL`): the path data made
+/// absolute with smooth curves and arcs as Beziers (svgtypes' simplifying parser), each
+/// curve replaced by kurbo's flattening, no farther than `tolerance` from the curve; the
+/// same single closed subpath as [`path_points`] asks for. A note on stderr says how
+/// many curves became how many vertices.
+fn flattened_path(d: &str, here: &str, tolerance: f64) -> Result<(Vec<[f64; 2]>, [usize; 2])> {
+    use kurbo::{PathEl, Point};
+    use svgtypes::{SimplePathSegment, SimplifyingPathParser};
+    if !(tolerance.is_finite() && tolerance > 0.0) {
+        bail!("--flatten {tolerance}: the tolerance must be a positive distance");
+    }
+    let mut points: Vec<[f64; 2]> = Vec::new();
+    let mut closed = false;
+    let (mut curves, mut added) = (0usize, 0usize);
+    for (k, segment) in SimplifyingPathParser::from(d).enumerate() {
+        let segment = segment.map_err(|e| anyhow!("{here}: path data, segment {}: {e}", k + 1))?;
+        if closed && !matches!(segment, SimplePathSegment::ClosePath) {
+            bail!("{here}: the path has more than one subpath (after segment {k}): give one outline, without holes");
+        }
+        let from = || {
+            points
+                .last()
+                .map(|&[x, y]| Point::new(x, y))
+                .ok_or_else(|| anyhow!("{here}: the path starts with a curve"))
+        };
+        let curve = match segment {
+            SimplePathSegment::MoveTo { x, y } => {
+                if !points.is_empty() {
+                    bail!("{here}: the path has more than one subpath (segment {} moves to a new one): give one outline, without holes", k + 1);
+                }
+                points.push([x, y]);
+                continue;
+            }
+            SimplePathSegment::LineTo { x, y } => {
+                points.push([x, y]);
+                continue;
+            }
+            SimplePathSegment::ClosePath => {
+                closed = true;
+                continue;
+            }
+            SimplePathSegment::CurveTo {
+                x1,
+                y1,
+                x2,
+                y2,
+                x,
+                y,
+            } => [
+                PathEl::MoveTo(from()?),
+                PathEl::CurveTo(Point::new(x1, y1), Point::new(x2, y2), Point::new(x, y)),
+            ],
+            SimplePathSegment::Quadratic { x1, y1, x, y } => [
+                PathEl::MoveTo(from()?),
+                PathEl::QuadTo(Point::new(x1, y1), Point::new(x, y)),
+            ],
+        };
+        curves += 1;
+        let before = points.len();
+        kurbo::flatten(curve, tolerance, |el| {
+            if let PathEl::LineTo(p) = el {
+                points.push([p.x, p.y]);
+            }
+        });
+        added += points.len() - before;
+    }
+    if points.is_empty() {
+        bail!("{here}: the path has no points");
+    }
+    if !closed && points.first() != points.last() {
+        bail!("{here}: an open path (no Z, and its last point is not its first): close it with Z");
+    }
+    Ok((points, [curves, added]))
 }
