@@ -29,6 +29,7 @@ pub mod explain;
 pub mod friction;
 pub mod gait;
 pub mod number;
+pub mod outline;
 pub mod plan;
 pub mod plot;
 pub mod spatial;

@@ -21,7 +21,6 @@ mod flags;
 mod jsonl;
 mod polygon;
 mod sequential;
-mod svg;
 
 pub use self::csv::CsvBlocks;
 pub(crate) use self::csv::CONTACT_FIELDS;

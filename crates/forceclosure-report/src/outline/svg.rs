@@ -7,8 +7,8 @@
 //! applied in `f64` arithmetic, rounded. SVG's `y` axis points down: a ring that looks
 //! counter-clockwise on screen is clockwise here, which the outline accepts either way.
 //!
-//! Refused, with the element's line and what to do: a curve or an arc in a path (flatten
-//! it in the drawing tool, or convert it to a polygon), a path of several subpaths (holes
+//! Refused, with the element's line and what to do: a curve or an arc in a path unless
+//! `flatten` is given (then flattened within it, by kurbo), a path of several subpaths (holes
 //! or several outlines), an open path or polyline, no shape or more than one, a shape
 //! inside `use`, a nested `svg` or a `clipPath`/`mask`/`defs` (where it is not drawn as
 //! itself).
@@ -20,7 +20,12 @@ use svgtypes::{NumberListParser, PathParser, PathSegment, Transform};
 const SHAPES: [&str; 4] = ["polygon", "polyline", "path", "rect"];
 
 /// The outline's vertices, from the one shape of the SVG document `text`.
-pub fn svg_ring(text: &str, path: &str, flatten: Option<f64>) -> Result<Vec<[f64; 2]>> {
+pub fn svg_ring(
+    text: &str,
+    path: &str,
+    flatten: Option<f64>,
+    notes: &mut Vec<String>,
+) -> Result<Vec<[f64; 2]>> {
     let doc =
         roxmltree::Document::parse(text).map_err(|e| anyhow!("{path}: not valid SVG: {e}"))?;
     let root = doc.root_element();
@@ -144,11 +149,11 @@ pub fn svg_ring(text: &str, path: &str, flatten: Option<f64>) -> Result<Vec<[f64
     if let Some((tolerance, [curves, added])) = flattened.filter(|f| f.1[0] > 0) {
         // The polygon planned on, as a file a user can keep: the vertex numbers of the
         // notes after this one count its vertices.
-        let note = format!(
-            "forceclosure: {here}: {curves} Bezier pieces (an arc is one to four) flattened within {tolerance} into {added} straight segments; the vertex numbers below count this flattened outline: {}\n",
+        notes.push(format!(
+            "line {}: <{name}>: {curves} Bezier pieces (an arc is one to four) flattened within {tolerance} into {added} straight segments; the vertex numbers below count this flattened outline: {}",
+            line(shape),
             serde_json::json!({ "vertices": points })
-        );
-        let _ = std::io::Write::write_all(&mut std::io::stderr(), note.as_bytes());
+        ));
     }
     Ok(points)
 }
@@ -214,8 +219,8 @@ fn path_points(d: &str, here: &str) -> Result<Vec<[f64; 2]>> {
 /// The points of a path whose curves are flattened (`--flatten TOL`): the path data made
 /// absolute with smooth curves and arcs as Beziers (svgtypes' simplifying parser), each
 /// curve replaced by kurbo's flattening, no farther than `tolerance` from the curve; the
-/// same single closed subpath as [`path_points`] asks for. A note on stderr says how
-/// many curves became how many vertices.
+/// same single closed subpath as [`path_points`] asks for, and how many curves became
+/// how many segments.
 fn flattened_path(d: &str, here: &str, tolerance: f64) -> Result<(Vec<[f64; 2]>, [usize; 2])> {
     use kurbo::{PathEl, Point};
     use svgtypes::{SimplePathSegment, SimplifyingPathParser};
