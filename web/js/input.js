@@ -167,14 +167,40 @@ export function wire() {
   $('gait-find').addEventListener('click', findGait);
   $('gait-prev').addEventListener('click', () => showGaitStep(state.gaitIndex - 1));
   $('gait-next').addEventListener('click', () => showGaitStep(state.gaitIndex + 1));
-  $('apply-polygon').addEventListener('click', () => {
-    try {
-      const v = JSON.parse($('polygon-json').value);
-      if (!Array.isArray(v) || !v.every((p) => Array.isArray(p) && p.length === 2)) throw new Error('expected a list of [x, y] pairs');
-      fc.checkPolygon(new Float64Array(v.flat()));
-      setPolygon(v);
-    } catch (e) {
-      $('error').textContent = `vertices: ${e.message || e}`;
+  $('apply-polygon').addEventListener('click', () => useOutline($('polygon-json').value, ''));
+  // A pasted outline is used at once; a dropped file, on the box or on the figure, too.
+  $('polygon-json').addEventListener('paste', () => setTimeout(() => useOutline($('polygon-json').value, ''), 0));
+  for (const target of [$('polygon-json'), $('primal')]) {
+    target.addEventListener('dragover', (e) => { if (state.mode === 'polygon') e.preventDefault(); });
+    target.addEventListener('drop', async (e) => {
+      const file = e.dataTransfer && e.dataTransfer.files[0];
+      if (state.mode !== 'polygon' || !file) return;
+      e.preventDefault();
+      useOutline(await file.text(), file.name);
+    });
+  }
+}
+
+// An outline typed, pasted or dropped: a JSON list of [x, y] pairs, or any polygon file
+// `forceclosure plan` reads (SVG, GeoJSON, WKT, `{"vertices": ...}`), by the same reader
+// (`forceclosure_report::outline`: the format by the file's extension, else by the
+// text); what it removed is said under the box.
+function useOutline(text, name) {
+  try {
+    let list = null;
+    try { list = JSON.parse(text); } catch (e) { list = null; }
+    let vertices; let notes = [];
+    if (Array.isArray(list)) {
+      if (!list.every((p) => Array.isArray(p) && p.length === 2)) throw new Error('expected a list of [x, y] pairs');
+      fc.checkPolygon(new Float64Array(list.flat()));
+      vertices = list;
+    } else {
+      ({ vertices, notes } = JSON.parse(fc.readOutline(text, name)));
     }
-  });
+    $('error').textContent = '';
+    $('outline-notes').textContent = notes.join('; ');
+    setPolygon(vertices);
+  } catch (e) {
+    $('error').textContent = `vertices: ${e.message || e}`;
+  }
 }

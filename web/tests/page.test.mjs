@@ -400,6 +400,57 @@ test("polygon mode finds finger gaits equal to `forceclosure gait`'s, and steps 
   assert.match(await page.$eval('#gait-summary', (e) => e.textContent), /No gait: the goal is not reachable/);
 });
 
+test('an outline dropped or pasted on the page is read as `forceclosure plan` reads the file', async () => {
+  await page.locator('input[name="mode"][value="polygon"]').check();
+  await page.locator('#finger-count').selectOption('3');
+  await page.locator('#mu').fill('0.5');
+  await page.locator('#mu').press('Enter');
+  const dir = join(tmpdir(), `fc-web-${process.pid}`);
+  mkdirSync(dir, { recursive: true });
+  const planOf = (file, s) => JSON.parse(runCommand(['plan', file, '--mu', String(s.mu), '--edges', s.edges.join(','), '--bits', String(s.bits)]));
+  const shown = () => page.evaluate(() => {
+    const st = window.forceclosurePage.state;
+    return { vertices: st.vertices, edges: st.fingers.map((f) => f.edge), plan: st.plan, bits: st.bits, mu: st.mu };
+  });
+  // The L-shape as a drawing tool writes it: a group's transform, relative commands, a
+  // straight run along the bottom; dropped as a file on the vertices box.
+  const svg = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10"><g transform="translate(1 2)"><path d="m 0 0 h 2 h 2 v 1 h -3 v 3 h -1 z"/></g></svg>';
+  const svgFile = join(dir, 'l.svg');
+  writeFileSync(svgFile, svg);
+  await page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'l.svg', { type: 'image/svg+xml' }));
+    document.getElementById('polygon-json').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, svg);
+  await page.waitForFunction(() => window.forceclosurePage.state.vertices.length === 6);
+  let s = await shown();
+  assert.deepEqual(s.vertices, [[1, 2], [5, 2], [5, 3], [2, 3], [2, 6], [1, 6]]);
+  assert.deepEqual(s.plan, planOf(svgFile, s), 'the dropped drawing plans as the command plans the file');
+  const notes = await page.$eval('#outline-notes', (e) => e.textContent);
+  assert.match(notes, /vertex 1 lies on the straight edge between its neighbours: merged/);
+  assert.match(notes, /planning on 6 vertices, the file's vertices 0, 2-6/);
+  // A triangle as shapely's to_geojson writes it, pasted.
+  const geojson = '{"type":"Polygon","coordinates":[[[0.0,0.0],[3.0,0.0],[0.0,4.0],[0.0,0.0]]]}';
+  const geoFile = join(dir, 'triangle.geojson');
+  writeFileSync(geoFile, geojson);
+  await page.locator('#polygon-json').fill(geojson);
+  await page.locator('#polygon-json').dispatchEvent('paste');
+  await page.waitForFunction(() => window.forceclosurePage.state.vertices.length === 3);
+  s = await shown();
+  assert.deepEqual(s.vertices, [[0, 0], [3, 0], [0, 4]]);
+  assert.deepEqual(s.plan, planOf(geoFile, s));
+  assert.equal(await page.$eval('#error', (e) => e.textContent), '');
+  // A curve and a self-intersecting ring are refused as the command refuses them.
+  const curve = '<svg xmlns="http://www.w3.org/2000/svg">\n<path d="M 0 0 L 4 0 C 5 1 5 3 4 4 L 0 4 Z"/></svg>';
+  await page.locator('#polygon-json').fill(curve);
+  await page.locator('#apply-polygon').click();
+  assert.match(await page.$eval('#error', (e) => e.textContent), /^vertices: pasted outline: line 2: <path>: path segment 3 is a cubic curve/);
+  await page.locator('#polygon-json').fill('POLYGON ((0 0, 1 1, 1 0, 0 1, 0 0))');
+  await page.locator('#apply-polygon').click();
+  assert.match(await page.$eval('#error', (e) => e.textContent), /edges 0 and 2 intersect/);
+  assert.deepEqual((await shown()).vertices, [[0, 0], [3, 0], [0, 4]], 'a refused outline changes nothing');
+});
+
 test('the page is readable on a phone-sized viewport', async () => {
   const phone = await open({ viewport: { width: 390, height: 844 } });
   try {

@@ -65,6 +65,13 @@ pub fn check_polygon(vertices: &[f64]) -> Result<bool, JsError> {
     js(native::check_polygon(vertices))
 }
 
+/// A dropped or pasted outline (JSON, GeoJSON, WKT, SVG; `name` the file's, or `""`), read
+/// as `forceclosure plan` reads a polygon file: `{"vertices", "source_vertices", "notes"}`.
+#[wasm_bindgen(js_name = readOutline)]
+pub fn read_outline(text: &str, name: &str) -> Result<String, JsError> {
+    js(native::read_outline(text, name))
+}
+
 /// `text` as an `f64`, correctly rounded by Rust's parser, as the command reads it.
 #[wasm_bindgen(js_name = parseF64)]
 pub fn parse_f64(text: &str) -> Result<f64, JsError> {

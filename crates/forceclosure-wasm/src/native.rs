@@ -124,6 +124,49 @@ pub fn check_command(contacts: &[f64], mu: f64) -> Result<String, String> {
     Ok(line)
 }
 
+/// A dropped or pasted outline (`name`: the file's name, or `""` for pasted text; the
+/// format by its extension, else by the text), read as the command reads a polygon
+/// file: `{"vertices": [[x, y], ...], "source_vertices": [...], "notes": [...]}`, the
+/// polygon planned on, the given number of each vertex, and what was removed.
+///
+/// ```
+/// use forceclosure_wasm::native::read_outline;
+/// let svg = r#"<svg xmlns="http://www.w3.org/2000/svg"><polygon points="0,0 2,0 4,0 4,3"/></svg>"#;
+/// let read: serde_json::Value = serde_json::from_str(&read_outline(svg, "")?).unwrap();
+/// assert_eq!(read["vertices"], serde_json::json!([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0]]));
+/// assert_eq!(read["source_vertices"], serde_json::json!([0, 2, 3]));
+/// assert!(read["notes"][0].as_str().unwrap().contains("vertex 1 lies on the straight edge"));
+/// assert!(read_outline("POLYGON ((0 0, 1 1, 1 0, 0 1))", "").unwrap_err().contains("intersect"));
+/// # Ok::<(), String>(())
+/// ```
+pub fn read_outline(text: &str, name: &str) -> Result<String, String> {
+    let shown = if name.is_empty() {
+        "pasted outline"
+    } else {
+        name
+    };
+    let read = forceclosure_report::outline::read_outline(text, shown, None, None)
+        .map_err(|e| e.to_string())?;
+    let vertices: Vec<[f64; 2]> = read
+        .outline
+        .polygon()
+        .vertices()
+        .iter()
+        .map(|p| [p.x, p.y])
+        .collect();
+    let notes: Vec<String> = read
+        .notes
+        .into_iter()
+        .chain(forceclosure_report::outline::notes(&read.outline))
+        .collect();
+    Ok(serde_json::json!({
+        "vertices": vertices,
+        "source_vertices": read.outline.source_vertices(),
+        "notes": notes,
+    })
+    .to_string())
+}
+
 /// The polygon of flat vertices `x0, y0, x1, y1, ...`, validated by the library.
 ///
 /// ```
