@@ -291,6 +291,7 @@ pub fn greedy_icr(edges: &[EdgeContact], seed: &[f64], bits: u32) -> Result<Icr,
     if !grid.holds(&m) {
         return Err(IcrError::NotForceClosure);
     }
+    let m = super::search::GridPoint::from_vec(m);
     let (lower, upper) = grid.grow(m.clone(), m);
     Ok(Icr {
         width: grid.width(&lower, &upper),

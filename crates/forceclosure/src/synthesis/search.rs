@@ -13,6 +13,11 @@ use crate::predicates::on_edges::{crossing_order_sign, Circuit};
 use crate::predicates::plane::scaled_length_order;
 use crate::predicates::Sign;
 use rustc_hash::FxHashMap as HashMap;
+use smallvec::SmallVec;
+
+/// A point of the grid, one index a finger: inline for up to four fingers (the memo
+/// tables' keys and the search's corners were a heap allocation each).
+pub(crate) type GridPoint = SmallVec<[u64; 4]>;
 use std::cmp::Ordering;
 
 /// The grid of one tuple, with the answers already known.
@@ -21,9 +26,9 @@ pub(crate) struct Grid<'t, 'a> {
     scale: f64,
     /// The largest grid index strictly inside an edge, `2^k - 1`.
     top: u64,
-    raised: HashMap<Vec<u64>, bool>,
-    lowered: HashMap<Vec<u64>, bool>,
-    signs: HashMap<Vec<u64>, Vec<Sign>>,
+    raised: HashMap<GridPoint, bool>,
+    lowered: HashMap<GridPoint, bool>,
+    signs: HashMap<GridPoint, SmallVec<[Sign; 8]>>,
 }
 
 impl<'t, 'a> Grid<'t, 'a> {
@@ -57,7 +62,7 @@ impl<'t, 'a> Grid<'t, 'a> {
         }
         let s: Vec<f64> = m.iter().map(|&m| m as f64 / self.scale).collect();
         let answer = self.tuple.escapes(&self.tuple.at(&s), want);
-        memo.insert(m.to_vec(), answer);
+        memo.insert(GridPoint::from_slice(m), answer);
         answer
     }
 
@@ -77,18 +82,18 @@ impl<'t, 'a> Grid<'t, 'a> {
     }
 
     /// The sign of every circuit at the grid point `m`.
-    fn signs(&mut self, m: &[u64]) -> Vec<Sign> {
+    fn signs(&mut self, m: &[u64]) -> SmallVec<[Sign; 8]> {
         if let Some(known) = self.signs.get(m) {
             return known.clone();
         }
         let grasp = self.tuple.at(&self.parameters(m));
-        let signs: Vec<Sign> = self
+        let signs: SmallVec<[Sign; 8]> = self
             .tuple
             .circuits()
             .iter()
             .map(|c| c.sign_at(&grasp))
             .collect();
-        self.signs.insert(m.to_vec(), signs.clone());
+        self.signs.insert(GridPoint::from_slice(m), signs.clone());
         signs
     }
 
@@ -99,8 +104,8 @@ impl<'t, 'a> Grid<'t, 'a> {
     fn box_meets(&mut self, lo: &[u64], hi: &[u64], n: &[u64]) -> Option<[Circuit; 2]> {
         let d = lo.len();
         let circuits = self.tuple.circuits().to_vec();
-        let shift = |x: &[u64]| -> Vec<u64> { x.iter().zip(n).map(|(x, n)| x + n).collect() };
-        let corner = |mask: usize| -> Vec<u64> {
+        let shift = |x: &[u64]| -> GridPoint { x.iter().zip(n).map(|(x, n)| x + n).collect() };
+        let corner = |mask: usize| -> GridPoint {
             (0..d)
                 .map(|i| if mask >> i & 1 == 1 { hi[i] } else { lo[i] })
                 .collect()
@@ -153,21 +158,23 @@ impl<'t, 'a> Grid<'t, 'a> {
     /// else the box is dropped when no real point of it is one ([`Self::box_meets`], exact)
     /// and halved otherwise. Complete: `None` proves that no grid box of these widths is
     /// certified.
-    pub(crate) fn find_lower_corner(&mut self, n: &[u64]) -> Option<Vec<u64>> {
+    pub(crate) fn find_lower_corner(&mut self, n: &[u64]) -> Option<GridPoint> {
         let d = n.len();
         if n.iter().any(|&n| n >= self.top) {
             return None;
         }
-        let shifted = |x: &[u64]| -> Vec<u64> { x.iter().zip(n).map(|(x, n)| x + n).collect() };
-        let mut stack: Vec<(Vec<u64>, Vec<u64>)> =
-            vec![(vec![1u64; d], n.iter().map(|n| self.top - n).collect())];
+        let shifted = |x: &[u64]| -> GridPoint { x.iter().zip(n).map(|(x, n)| x + n).collect() };
+        let mut stack: Vec<(GridPoint, GridPoint)> = vec![(
+            smallvec::smallvec![1u64; d],
+            n.iter().map(|n| self.top - n).collect(),
+        )];
         while let Some((lo, hi)) = stack.pop() {
             // Cheap first: the whole box in D, or its upper corners all in U.
             if !self.raised(&hi) || !self.lowered(&shifted(&lo)) {
                 continue;
             }
             for mask in 0..1usize << d {
-                let v: Vec<u64> = (0..d)
+                let v: GridPoint = (0..d)
                     .map(|i| if mask >> i & 1 == 1 { hi[i] } else { lo[i] })
                     .collect();
                 if self.raised(&v) && self.lowered(&shifted(&v)) {
@@ -203,9 +210,9 @@ impl<'t, 'a> Grid<'t, 'a> {
     /// succeed and halve when they fail.
     pub(crate) fn grow(
         &mut self,
-        mut lower: Vec<u64>,
-        mut upper: Vec<u64>,
-    ) -> (Vec<u64>, Vec<u64>) {
+        mut lower: GridPoint,
+        mut upper: GridPoint,
+    ) -> (GridPoint, GridPoint) {
         let d = lower.len();
         let mut stuck = vec![false; d];
         let mut step = vec![[1u64; 2]; d];
@@ -271,7 +278,7 @@ impl<'t, 'a> Grid<'t, 'a> {
 
     /// The smallest widths, in grid steps, whose lengths along every edge all exceed `w`
     /// steps along edge `j`; `None` when one of them leaves no room on its edge.
-    fn widths_exceeding(&self, w: u64, j: usize) -> Option<Vec<u64>> {
+    fn widths_exceeding(&self, w: u64, j: usize) -> Option<GridPoint> {
         let edges = self.tuple.edges();
         let length = |i: usize| scaled_length(0.5, edges[i].start(), edges[i].end());
         (0..edges.len())
@@ -302,7 +309,7 @@ impl<'t, 'a> Grid<'t, 'a> {
     /// each round asks [`Self::find_lower_corner`] for a box strictly wider than the best
     /// so far (grown greedily when found); the round that finds none proves the best
     /// optimal.
-    pub(crate) fn widest(&mut self) -> Option<(Vec<u64>, Vec<u64>)> {
+    pub(crate) fn widest(&mut self) -> Option<(GridPoint, GridPoint)> {
         let d = self.tuple.len();
         let seed = self.find_lower_corner(&vec![0; d])?;
         let (mut lower, mut upper) = self.grow(seed.clone(), seed);
@@ -314,7 +321,7 @@ impl<'t, 'a> Grid<'t, 'a> {
             let Some(x) = self.find_lower_corner(&n) else {
                 return Some((lower, upper));
             };
-            let y: Vec<u64> = x.iter().zip(&n).map(|(x, n)| x + n).collect();
+            let y: GridPoint = x.iter().zip(&n).map(|(x, n)| x + n).collect();
             (lower, upper) = self.grow(x, y);
         }
     }
