@@ -438,7 +438,7 @@ pub(crate) fn wrench_magnitudes(w: &WrenchLeaves) -> [f64; 6] {
 pub(crate) fn certify_positive_products(
     c: &[f64; 6],
     values: &[[f64; 6]],
-    magnitudes: &[[f64; 6]],
+    magnitudes: impl Iterator<Item = [f64; 6]>,
 ) -> bool {
     let Some(c) = scaled_twist(c) else {
         return false;
@@ -457,7 +457,8 @@ pub(crate) fn certify_positive_products(
 /// of wrenches, not with their number.
 pub(crate) fn negated_sum(ws: impl Iterator<Item = [Bounded; 6]>) -> [Bounded; 6] {
     let zero = [Bounded::leaf(0.0); 6];
-    let mut runs: Vec<[Bounded; 6]> = Vec::new();
+    // Inline for up to 64 wrenches: the force-closure certificate sums a few.
+    let mut runs: smallvec::SmallVec<[[Bounded; 6]; 4]> = smallvec::SmallVec::new();
     let (mut run, mut in_run) = (zero, 0);
     for w in ws {
         for (s, x) in run.iter_mut().zip(&w) {
@@ -662,14 +663,13 @@ mod tests {
                 dot6(&cd, &e).sign() == Sign::Positive
             });
             let values: Vec<[f64; 6]> = leaves.iter().map(rounded_wrench).collect();
-            let mags: Vec<[f64; 6]> = leaves.iter().map(wrench_magnitudes).collect();
-            for (w, m) in leaves.iter().zip(&mags) {
-                let b = bounded_wrench(w);
-                for (x, y) in b.iter().zip(m) {
+            for w in &leaves {
+                let (b, m) = (bounded_wrench(w), wrench_magnitudes(w));
+                for (x, y) in b.iter().zip(&m) {
                     assert_eq!(x.magnitude().to_bits(), y.to_bits());
                 }
             }
-            let ok = certify_positive_products(&c, &values, &mags);
+            let ok = certify_positive_products(&c, &values, leaves.iter().map(wrench_magnitudes));
             assert!(!ok || exact, "{c:?} {leaves:?}");
             certified += usize::from(ok);
         }

@@ -433,15 +433,15 @@ fn unit_range_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
     let (nu, nn) = (norm(u), norm(n));
     let v = cross(n, u).map(|x| x / nu);
     let u = u.map(|x| x * (nn / nu));
-    let kept = turns(k);
-    (0..k)
-        .map(|j| {
-            let (c, s) = kept.map_or_else(|| turn(j, k), |t| t[j]);
-            [
-                c * u[0] + s * v[0],
-                c * u[1] + s * v[1],
-                c * u[2] + s * v[2],
-            ]
-        })
-        .collect()
+    let tangent = |(c, s): (f64, f64)| {
+        [
+            c * u[0] + s * v[0],
+            c * u[1] + s * v[1],
+            c * u[2] + s * v[2],
+        ]
+    };
+    match turns(k) {
+        Some(table) => table.iter().map(|&cs| tangent(cs)).collect(),
+        None => (0..k).map(|j| tangent(turn(j, k))).collect(),
+    }
 }

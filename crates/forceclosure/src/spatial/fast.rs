@@ -111,8 +111,7 @@ fn verdict_of(
     let interior = tableau.interior_twist(rounded);
     if in_range {
         if let Some(c) = &interior {
-            let magnitudes: Vec<[f64; 6]> = leaves.iter().map(wrench_magnitudes).collect();
-            if certify_positive_products(c, rounded, &magnitudes) {
+            if certify_positive_products(c, rounded, leaves.iter().map(wrench_magnitudes)) {
                 return Some(false);
             }
         }
@@ -311,10 +310,10 @@ impl Tableau {
     /// `R^6` is enough), and the certificate needs the bounded values of those wrenches
     /// only. Greedy: the most negative entry in the row of the smallest `y_i`, at most
     /// twelve wrenches; `None` when that does not get there.
-    fn few_others(&self) -> Option<(Vec<usize>, [f64; 6])> {
+    fn few_others(&self) -> Option<(arrayvec::ArrayVec<usize, 12>, [f64; 6])> {
         let (m, width) = (self.m, self.width);
         let mut y = [0.0f64; 6];
-        let mut others: Vec<usize> = Vec::with_capacity(12);
+        let mut others = arrayvec::ArrayVec::<usize, 12>::new();
         for _ in 0..12 {
             let (worst, low) =
                 (0..6)
