@@ -296,6 +296,114 @@ pub fn is_positive_dependence(wrenches: &[Wrench], weights: &[Exact]) -> bool {
     zero && rank(&rows) == 6
 }
 
+/// The cross product of exact 3-vectors.
+fn cross(a: &[Exact; 3], b: &[Exact; 3]) -> [Exact; 3] {
+    cross3(a, b)
+}
+
+fn dot3(a: &[Exact; 3], b: &[Exact; 3]) -> Exact {
+    (0..3).fold(q(0.0), |s, i| &s + &(&a[i] * &b[i]))
+}
+
+/// Whether the library's certificate of force closure on circular cones holds, computed
+/// here from the contacts' numbers: every force `f_i` strictly inside its cone (for
+/// `mu > 0`: `f . n > 0` and `|f x n|^2 < mu^2 (f . n)^2`, Lagrange's identity written
+/// with a cross product rather than the library's `|f|^2 |n|^2 - (f . n)^2`; for
+/// `mu = 0`: `f x n = 0` and `f . n > 0`), torques only at soft fingers, the wrenches in
+/// equilibrium, and the six columns of the grasp map admissible and of rank 6.
+pub fn is_coulomb_force_closure_certificate(
+    contacts: &[forceclosure::spatial::coulomb::CoulombContact],
+    certificate: &forceclosure::spatial::coulomb::CoulombForces,
+) -> bool {
+    use forceclosure::spatial::coulomb::GraspColumn;
+    if certificate.forces.len() != contacts.len() || certificate.torsions.len() != contacts.len() {
+        return false;
+    }
+    let mut total: Vec<Exact> = (0..6).map(|_| q(0.0)).collect();
+    for ((c, f), s) in contacts
+        .iter()
+        .zip(&certificate.forces)
+        .zip(&certificate.torsions)
+    {
+        let f = f.clone().map(|x| Exact::from_dyadic(&x));
+        let s = Exact::from_dyadic(s);
+        let (n, p, mu) = (c.normal().map(q), c.point().map(q), q(c.mu()));
+        let along = dot3(&f, &n);
+        let side = cross(&f, &n);
+        let inside = if mu.signum() == 0 {
+            side.iter().all(|x| x.signum() == 0) && along.signum() > 0
+        } else {
+            along.signum() > 0
+                && (&(&(&mu * &mu) * &(&along * &along)) - &dot3(&side, &side)).signum() > 0
+        };
+        if !inside || (c.torsion() == 0.0 && s.signum() != 0) {
+            return false;
+        }
+        let moment = cross(&p, &f);
+        for i in 0..3 {
+            total[i] = &total[i] + &f[i];
+            total[3 + i] = &(&total[3 + i] + &moment[i]) + &(&s * &n[i]);
+        }
+    }
+    if total.iter().any(|x| x.signum() != 0) {
+        return false;
+    }
+    let mut rows = Vec::new();
+    for column in &certificate.spanning {
+        let wrench = match *column {
+            GraspColumn::Force { contact, axis } => {
+                let Some(c) = contacts.get(contact).filter(|c| c.mu() > 0.0 && axis < 3) else {
+                    return false;
+                };
+                let mut e = [q(0.0), q(0.0), q(0.0)];
+                e[axis] = q(1.0);
+                force_wrench(c.point(), e)
+            }
+            GraspColumn::Normal { contact } => {
+                let Some(c) = contacts.get(contact).filter(|c| c.mu() == 0.0) else {
+                    return false;
+                };
+                force_wrench(c.point(), c.normal().map(q))
+            }
+            GraspColumn::Torsion { contact } => {
+                let Some(c) = contacts.get(contact).filter(|c| c.torsion() > 0.0) else {
+                    return false;
+                };
+                let [x, y, z] = c.normal().map(q);
+                [q(0.0), q(0.0), q(0.0), x, y, z]
+            }
+            _ => return false,
+        };
+        rows.push(integers(&wrench));
+    }
+    rank(&rows) == 6
+}
+
+/// Whether the twist `c = (v, w) != 0` proves, here, that the contacts' circular cones are
+/// not force closure: `g = v + w x p` has `g . n >= 0` and `mu^2 |g x n|^2 <= (g . n)^2`
+/// at every contact, and `w . n = 0` at every soft finger.
+pub fn is_coulomb_separating_twist(
+    contacts: &[forceclosure::spatial::coulomb::CoulombContact],
+    c: &[forceclosure::predicates::Dyadic; 6],
+) -> bool {
+    let c = c.clone().map(|x| Exact::from_dyadic(&x));
+    if c.iter().all(|x| x.signum() == 0) {
+        return false;
+    }
+    let v = [c[0].clone(), c[1].clone(), c[2].clone()];
+    let w = [c[3].clone(), c[4].clone(), c[5].clone()];
+    contacts.iter().all(|k| {
+        let (n, p, mu) = (k.normal().map(q), k.point().map(q), q(k.mu()));
+        let turn = cross(&w, &p);
+        let g = [0, 1, 2].map(|i| &v[i] + &turn[i]);
+        let along = dot3(&g, &n);
+        let side = cross(&g, &n);
+        let held = along.signum() >= 0
+            && (&(&along * &along) - &(&(&mu * &mu) * &dot3(&side, &side))).signum() >= 0;
+        held && (k.torsion() == 0.0 || dot3(&w, &n).signum() == 0)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

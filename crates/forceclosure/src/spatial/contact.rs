@@ -168,7 +168,7 @@ pub struct SpatialContact {
     torsion: f64,
 }
 
-fn check_vector(
+pub(super) fn check_vector(
     v: [f64; 3],
     field: SpatialField,
     list: Option<usize>,
@@ -193,7 +193,7 @@ fn check_vector(
     Ok(())
 }
 
-fn check_scalar(x: f64, field: SpatialField) -> Result<(), SpatialInputError> {
+pub(super) fn check_scalar(x: f64, field: SpatialField) -> Result<(), SpatialInputError> {
     if !x.is_finite() {
         return Err(SpatialInputError::NotFinite {
             contact: None,
@@ -357,6 +357,17 @@ impl SpatialContact {
 /// assert!(t.iter().all(|t| (t[0].hypot(t[1]) - 2.0).abs() < 1e-15 && t[2] == 0.0));
 /// ```
 pub fn pyramid_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
+    match turns(k) {
+        Some(table) => tangents_at_turns(n, table),
+        None => tangents_at_turns(n, &(0..k).map(|j| turn(j, k)).collect::<Vec<_>>()),
+    }
+}
+
+/// The tangents `c u' + s v'` about `n` for the given `(c, s)` pairs, with the frame
+/// `u'`, `v'` of [`pyramid_tangents`] and its scaling by powers of two (so a pair
+/// `(cos, sin)` scaled by a factor gives a tangent that much longer, a pair `(1, 0)` the
+/// frame's `u'`).
+pub(super) fn tangents_at_turns(n: [f64; 3], turns: &[(f64, f64)]) -> Vec<[f64; 3]> {
     // A normal of any length: scaled by powers of two (exact) into a range where the
     // squares neither overflow nor underflow, the tangents computed there and scaled back.
     let largest = n.iter().fold(0.0f64, |m, x| m.max(x.abs()));
@@ -377,7 +388,7 @@ pub fn pyramid_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
     } else {
         scale(n, down, -steps)
     };
-    let tangents = unit_range_tangents(scaled, k);
+    let tangents = unit_range_tangents(scaled, turns);
     if steps == 0 {
         return tangents;
     }
@@ -414,8 +425,8 @@ fn turn(j: usize, k: usize) -> (f64, f64) {
     (libm::cos(angle), libm::sin(angle))
 }
 
-/// [`pyramid_tangents`] for a normal whose largest entry is in `[2^-500, 2^500]`.
-fn unit_range_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
+/// [`tangents_at_turns`] for a normal whose largest entry is in `[2^-500, 2^500]`.
+fn unit_range_tangents(n: [f64; 3], turns: &[(f64, f64)]) -> Vec<[f64; 3]> {
     let smallest = (0..3)
         .min_by(|&i, &j| n[i].abs().total_cmp(&n[j].abs()))
         .unwrap_or(0);
@@ -440,8 +451,5 @@ fn unit_range_tangents(n: [f64; 3], k: usize) -> Vec<[f64; 3]> {
             c * u[2] + s * v[2],
         ]
     };
-    match turns(k) {
-        Some(table) => table.iter().map(|&cs| tangent(cs)).collect(),
-        None => (0..k).map(|j| tangent(turn(j, k))).collect(),
-    }
+    turns.iter().map(|&cs| tangent(cs)).collect()
 }

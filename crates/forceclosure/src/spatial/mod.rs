@@ -42,6 +42,7 @@
 //! ```
 
 mod contact;
+pub mod coulomb;
 mod exact;
 mod fast;
 mod friction;
