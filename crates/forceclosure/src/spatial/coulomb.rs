@@ -75,6 +75,10 @@ const MAX_ROUNDS: usize = 64;
 /// force closure and those of `mu (1 + CLOSE)` known to be, about (the inscribed rays sit
 /// `2^-40` inside the circle, so the sides come no closer).
 const CLOSE: f64 = 1e-11;
+/// A twist's direction this close to a contact's direction is not added: the inscribed
+/// pyramid there is already within `APART^2 / 2 < CLOSE` of the circle, and rays packed
+/// closer would only cost balancing rays ([`Directions::balance`]).
+const APART: f64 = 4e-6;
 
 /// A contact with a circular friction cone: point, inward normal (nonzero, any length),
 /// friction `mu >= 0` and the torsion `g >= 0` of a soft finger.
@@ -404,6 +408,11 @@ impl Directions {
 
     /// Adds `theta` to contact `k` unless a direction is already within `1e-15` of it.
     fn add(&mut self, k: usize, theta: f64) -> bool {
+        self.add_apart(k, theta, 1e-15)
+    }
+
+    /// Adds `theta` to contact `k` unless a direction is already within `apart` of it.
+    fn add_apart(&mut self, k: usize, theta: f64, apart: f64) -> bool {
         let angles = &mut self.0[k];
         if angles.len() >= MAX_RAYS {
             return false;
@@ -411,7 +420,7 @@ impl Directions {
         let theta = theta.rem_euclid(TAU);
         let near = |a: f64| {
             let d = (a - theta).abs();
-            d.min(TAU - d) < 1e-15
+            d.min(TAU - d) < apart
         };
         if angles.iter().any(|&a| near(a)) {
             return false;
@@ -434,6 +443,36 @@ impl Directions {
             }
         }
         added
+    }
+
+    /// Splits every gap more than twice as wide as a gap beside it, until none is: the
+    /// circumscribed ray after a gap `a` and before a gap `b` stands out by
+    /// `1 / cos(max(a, b) / 2)`, which a twist tight at a direction `D` away sees as
+    /// `cos D / cos(max(a, b) / 2)`; with neighbouring gaps within a factor two that is
+    /// at most `1` wherever `D` is at least the nearer gap, so the pyramid comes as close
+    /// to the circle as the rays at the twist's direction do (a direction added right
+    /// beside a wide gap would otherwise leave a ray standing far out just beside it).
+    fn balance(&mut self) {
+        for k in 0..self.0.len() {
+            loop {
+                let angles = self.0[k].clone();
+                let count = angles.len();
+                if count == 0 || count >= MAX_RAYS {
+                    break;
+                }
+                let gaps = Self::gaps(&angles);
+                let mut split = false;
+                for j in 0..count {
+                    let (before, after) = (gaps[(j + count - 1) % count], gaps[(j + 1) % count]);
+                    if gaps[j] > 2.0 * before.min(after) {
+                        split |= self.add(k, angles[j] + gaps[j] / 2.0);
+                    }
+                }
+                if !split {
+                    break;
+                }
+            }
+        }
     }
 
     /// The direction nearest `theta` on contact `k` and the circumscribed radius there.
@@ -591,7 +630,7 @@ fn add_violated(
         let theta = libm::atan2(-b, -a);
         let (along, side) = (dot(&g, &contact.normal), contact.mu * a.hypot(b));
         if along - side <= 1e-9 * (along.abs() + side) {
-            added |= directions.add(k, theta);
+            added |= directions.add_apart(k, theta, APART);
         }
         let (_, radius) = directions.nearest(k, theta);
         if along - radius * side <= 0.0 {
@@ -693,6 +732,7 @@ fn search(contacts: &[CoulombContact]) -> Result<CoulombAnswer, usize> {
                 break;
             }
         }
+        directions.balance();
     }
     Err(directions.most())
 }
