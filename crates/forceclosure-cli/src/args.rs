@@ -232,6 +232,12 @@ pub struct CheckArgs {
     /// of the L1 wrench hull as l1_volume.
     #[arg(long)]
     pub quality: bool,
+    /// Decide spatial rows with true circular friction cones |f_t| <= mu f_n at each
+    /// contact (its tangents or sides are not used), by exactly checked certificates; a
+    /// row the search cannot certify either way (a grasp at its critical friction) is
+    /// written `undecided` with how close it is.
+    #[arg(long, conflicts_with_all = ["min_mu", "quality"])]
+    pub circular: bool,
     /// The grasp, from flags or by id.
     #[command(flatten)]
     pub grasp: GraspArgs,

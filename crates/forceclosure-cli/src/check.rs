@@ -5,6 +5,8 @@ use anyhow::{Context, Result};
 use forceclosure::friction::MinFriction;
 pub use forceclosure::friction::{minimal_friction, FrictionQuestion};
 use forceclosure::quality::{Quality, QualityFrame};
+use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact};
+use forceclosure::spatial::{ContactForces, SpatialContact};
 pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
 use forceclosure_report::number::FloatText;
 use std::io::{IsTerminal, Read, Write};
@@ -39,6 +41,8 @@ pub struct Extras {
     pub min_mu: bool,
     /// The epsilon quality measures (`--quality`).
     pub quality: bool,
+    /// Spatial rows on true circular cones (`--circular`).
+    pub circular: bool,
 }
 
 /// Writes one CSV record exactly as the csv crate writes it. A record of two fields or
@@ -72,8 +76,11 @@ pub fn write_csv_record(out: &mut impl Write, row: &[&str]) -> Result<()> {
 pub struct Verdict {
     /// The grasp's id.
     pub id: crate::input::Id,
-    /// Force closure, or the error message of a bad row.
-    pub outcome: Result<bool, String>,
+    /// Force closure (`None`: undecided, circular cones only), or the error message of a
+    /// bad row.
+    pub outcome: Result<Option<bool>, String>,
+    /// What the row's verdict comes with: for an undecided one, how close it is.
+    pub note: Option<String>,
     /// The minimal friction, when asked for and the row is valid, with the question the
     /// library says the row asks (the shared `mu*`, or the scale `lambda*`).
     pub min_mu: Option<(FrictionQuestion, MinFriction)>,
@@ -93,22 +100,89 @@ pub fn evaluate(record: Record) -> Verdict {
     evaluate_with(record, force_closure, Extras::default())
 }
 
+/// The spatial contacts as circular cones: each contact's point, normal, `mu` and
+/// torsion (its tangents only made its pyramid); a contact that gives its forces
+/// instead has no cone to make round.
+pub fn circular_contacts(contacts: &[SpatialContact]) -> Result<Vec<CoulombContact>, String> {
+    contacts
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let ContactForces::Pyramid { mu, .. } = c.forces() else {
+                return Err(format!(
+                    "contact {}: gives its forces (\"edges\"), and --circular needs a normal \
+                     and mu to make its cone round",
+                    k + 1
+                ));
+            };
+            CoulombContact::new(c.point(), c.normal(), *mu)
+                .and_then(|cc| cc.with_torsion(c.torsion()))
+                .map_err(|e| format!("contact {}: {e}", k + 1))
+        })
+        .collect()
+}
+
+/// The verdict of a spatial grasp on circular cones: certified, or undecided with how
+/// close it is.
+fn circular_verdict(record: Record) -> Verdict {
+    let answer = record
+        .cones
+        .as_ref()
+        .map_err(Clone::clone)
+        .and_then(|_| {
+            record.spatial.as_deref().ok_or_else(|| {
+                "--circular applies to spatial grasps (three coordinates a point)".to_string()
+            })
+        })
+        .and_then(circular_contacts)
+        .map(|contacts| coulomb::decide(&contacts));
+    let (outcome, note) = match answer {
+        Err(e) => (Err(e), None),
+        Ok(CoulombAnswer::Undecided(c)) => (
+            Ok(None),
+            Some(match c.within {
+                Some(w) => format!(
+                    "within a factor 1 +- {w:e} of its critical friction: force closure at \
+                     mu (1 + {w:e}), not at mu (1 - {w:e}), both certified"
+                ),
+                None => format!(
+                    "no certificate either way with {} directions a contact",
+                    c.rays
+                ),
+            }),
+        ),
+        Ok(a) => (Ok(a.verdict()), None),
+    };
+    Verdict {
+        id: record.id,
+        outcome,
+        note,
+        min_mu: None,
+        quality: None,
+    }
+}
+
 /// The verdict for one record whose force-closure verdict is already known, with the
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
+    if extras.circular {
+        return circular_verdict(record);
+    }
     if let Some(contacts) = &record.spatial {
         if extras.quality {
             // Said on the row, not dropped: the spatial engine has no quality measure yet.
             return Verdict {
                 id: record.id,
                 outcome: Err("--quality is not available for spatial grasps yet".into()),
+                note: None,
                 min_mu: None,
                 quality: None,
             };
         }
         return Verdict {
             id: record.id,
-            outcome: Ok(force_closure),
+            outcome: Ok(Some(force_closure)),
+            note: None,
             min_mu: extras
                 .min_mu
                 .then(|| forceclosure::spatial::minimal_friction(contacts)),
@@ -128,7 +202,8 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
     };
     Verdict {
         id: record.id,
-        outcome: record.cones.map(|_| force_closure),
+        outcome: record.cones.map(|_| Some(force_closure)),
+        note: None,
         min_mu,
         quality,
     }
@@ -192,8 +267,9 @@ impl<W: Write> VerdictWriter<W> {
             return self.write_json(v);
         }
         let (fc, msg) = match &v.outcome {
-            Ok(true) => ("true", ""),
-            Ok(false) => ("false", ""),
+            Ok(Some(true)) => ("true", ""),
+            Ok(Some(false)) => ("false", ""),
+            Ok(None) => ("undecided", v.note.as_deref().unwrap_or("")),
             Err(m) => ("error", m.as_str()),
         };
         let plain = |b: u8| !matches!(b, b',' | b'"' | b'\r' | b'\n');
@@ -245,7 +321,12 @@ impl<W: Write> VerdictWriter<W> {
 
     fn write_json(&mut self, v: &Verdict) -> Result<()> {
         let mut obj = match &v.outcome {
-            Ok(fc) => serde_json::json!({"id": v.id, "force_closure": fc}),
+            Ok(Some(fc)) => serde_json::json!({"id": v.id, "force_closure": fc}),
+            Ok(None) => serde_json::json!({
+                "id": v.id,
+                "force_closure": null,
+                "undecided": v.note.as_deref().unwrap_or("undecided"),
+            }),
             Err(m) => serde_json::json!({"id": v.id, "force_closure": null, "error": m}),
         };
         if let Some(q) = &v.quality {
@@ -305,8 +386,9 @@ fn decide_and_format(
         };
         let v = evaluate_with(r, force_closure, extras);
         match v.outcome {
-            Ok(true) => summary.force_closure += 1,
-            Ok(false) => summary.not_force_closure += 1,
+            Ok(Some(true)) => summary.force_closure += 1,
+            Ok(Some(false)) => summary.not_force_closure += 1,
+            Ok(None) => summary.undecided += 1,
             Err(_) => summary.errors += 1,
         }
         w.write(&v)?;
@@ -323,6 +405,8 @@ pub struct Summary {
     pub not_force_closure: u64,
     /// Rows that could not be read or validated.
     pub errors: u64,
+    /// Rows on circular cones with no certificate found (`--circular`).
+    pub undecided: u64,
 }
 
 /// Streams `input` to `output`: reads a chunk, decides it on all threads, writes it in
@@ -373,13 +457,17 @@ fn stream<W: Write>(
             summary.force_closure += counts.force_closure;
             summary.not_force_closure += counts.not_force_closure;
             summary.errors += counts.errors;
+            summary.undecided += counts.undecided;
         }
         if let Some(bar) = &progress {
             bar.set_position(source.position());
         }
         if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
             out.flush().context("cannot write the output")?;
-            let rows = summary.force_closure + summary.not_force_closure + summary.errors;
+            let rows = summary.force_closure
+                + summary.not_force_closure
+                + summary.errors
+                + summary.undecided;
             return Err(Interrupted { rows }.into());
         }
     }
@@ -388,11 +476,17 @@ fn stream<W: Write>(
         bar.finish_and_clear();
     }
     let secs = started.elapsed().as_secs_f64();
-    let total = summary.force_closure + summary.not_force_closure + summary.errors;
+    let total =
+        summary.force_closure + summary.not_force_closure + summary.errors + summary.undecided;
+    let undecided = if extras.circular {
+        format!(", {} undecided", summary.undecided)
+    } else {
+        String::new()
+    };
     // A closed stderr must not turn a finished run into a failure (eprintln! would panic).
     let _ = writeln!(
         std::io::stderr(),
-        "forceclosure: {total} grasps: {} force closure, {} not, {} errors; {secs:.2} s",
+        "forceclosure: {total} grasps: {} force closure, {} not{undecided}, {} errors; {secs:.2} s",
         summary.force_closure,
         summary.not_force_closure,
         summary.errors

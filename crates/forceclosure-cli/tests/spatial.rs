@@ -383,3 +383,74 @@ fn explain_shows_the_rays_and_the_exact_certificate() {
     assert_ne!(code, Some(0));
     assert!(err.contains("spatial"), "{err}");
 }
+
+/// `check --circular`: the verdicts are the library's on circular cones
+/// (`spatial::coulomb::decide`, its certificates held to the reference in the library's
+/// tests), the marginal pair is written `undecided` with how close it is, and rows the
+/// circles cannot take (planar, explicit edges) are errors naming why, the run going on.
+#[test]
+fn circular_rows_get_the_librarys_circular_verdicts() {
+    use forceclosure::spatial::coulomb::{decide, CoulombAnswer, CoulombContact};
+    let dir = tempfile::tempdir().unwrap();
+    let r = 0.3;
+    // The pyramids' tangents are ignored: the circle of mu decides.
+    let lines = [
+        soft_pair("below", r, r * (1.0 - 1e-6)),
+        soft_pair("above", r, r * (1.0 + 1e-6)),
+        soft_pair("marginal", r, r),
+        r#"{"id":"edges","contacts":[{"p":[0,0,0],"edges":[[0,0,1],[1,0,1]]},{"p":[0,0,1],"n":[0,0,-1],"mu":0.5}]}"#.to_string(),
+        r#"{"id":"planar","mu":0.5,"contacts":[{"p":[0,0],"n":[1,0]},{"p":[1,0],"n":[-1,0]}]}"#.to_string(),
+        r#"{"id":"bad","mu":-1,"contacts":[{"p":[0,0,0],"n":[0,0,1]}]}"#.to_string(),
+    ];
+    let path = write(&dir, "c.jsonl", &(lines.join("\n") + "\n"));
+    let (code, out, err) = common::run("check", &[&path, "--circular"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("1 undecided"), "{err}");
+    let got = rows(&out);
+    assert_eq!(got.len(), lines.len(), "{out}");
+    for (i, &mu) in [r * (1.0 - 1e-6), r * (1.0 + 1e-6), r].iter().enumerate() {
+        let pair = [([0.0, 0.0, 0.0], 1.0), ([r, 0.0, 1.0], -1.0)].map(|(p, z)| {
+            CoulombContact::new(p, [0.0, 0.0, z], mu)
+                .and_then(|c| c.with_torsion(0.25))
+                .unwrap()
+        });
+        match decide(&pair) {
+            CoulombAnswer::Undecided(_) => {
+                assert!(got[i]["force_closure"].is_null(), "{}", got[i]);
+                assert!(got[i]["undecided"]
+                    .as_str()
+                    .unwrap()
+                    .contains("critical friction"));
+            }
+            answer => assert_eq!(
+                got[i]["force_closure"].as_bool(),
+                answer.verdict(),
+                "{}",
+                got[i]
+            ),
+        }
+    }
+    assert_eq!(got[0]["force_closure"], false);
+    assert_eq!(got[1]["force_closure"], true);
+    let error = |i: usize| got[i]["error"].as_str().unwrap().to_string();
+    assert!(
+        error(3).contains("contact 1") && error(3).contains("edges"),
+        "{}",
+        error(3)
+    );
+    assert!(error(4).contains("spatial"), "{}", error(4));
+    assert!(
+        error(5).contains("line 6") && error(5).contains("mu"),
+        "{}",
+        error(5)
+    );
+    // The same rows as CSV: the marginal one is `undecided`, its note in the message.
+    let (code, csv, err) = common::run("check", &[&path, "--circular", "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    let marginal = csv.lines().nth(3).unwrap();
+    assert!(marginal.starts_with("marginal,undecided,"), "{csv}");
+    // Not with the pyramids' extras.
+    let (code, _, err) = common::run("check", &[&path, "--circular", "--min-mu"]);
+    assert_ne!(code, Some(0));
+    assert!(err.contains("--min-mu"), "{err}");
+}

@@ -22,8 +22,13 @@ fn text() -> impl Strategy<Value = String> {
     .prop_map(|c| c.into_iter().collect())
 }
 
-fn outcome() -> impl Strategy<Value = Result<bool, String>> {
-    prop_oneof![Just(Ok(true)), Just(Ok(false)), text().prop_map(Err)]
+fn outcome() -> impl Strategy<Value = (Result<Option<bool>, String>, Option<String>)> {
+    prop_oneof![
+        Just((Ok(Some(true)), None)),
+        Just((Ok(Some(false)), None)),
+        text().prop_map(|note| (Ok(None), Some(note))),
+        text().prop_map(|m| (Err(m), None)),
+    ]
 }
 
 proptest! {
@@ -41,16 +46,18 @@ proptest! {
         } else {
             VerdictWriter::rows_only(Vec::new(), Format::Csv, Default::default()).unwrap()
         };
-        for (id, outcome) in rows {
-            let (fc, msg) = match &outcome {
-                Ok(true) => ("true", ""),
-                Ok(false) => ("false", ""),
-                Err(m) => ("error", m.as_str()),
+        for (id, (outcome, note)) in rows {
+            let (fc, msg) = match (&outcome, &note) {
+                (Ok(Some(true)), _) => ("true", ""),
+                (Ok(Some(false)), _) => ("false", ""),
+                (Ok(None), n) => ("undecided", n.as_deref().unwrap_or("")),
+                (Err(m), _) => ("error", m.as_str()),
             };
             expected.write_record([id.as_str(), fc, msg]).unwrap();
             ours.write(&Verdict {
                 id: id.as_str().into(),
                 outcome,
+                note,
                 min_mu: None,
                 quality: None,
             })

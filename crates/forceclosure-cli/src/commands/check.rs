@@ -47,6 +47,7 @@ pub fn command(a: CheckArgs) -> Result<()> {
     let extras = check::Extras {
         min_mu: a.min_mu,
         quality: a.quality,
+        circular: a.circular,
     };
     match a.output.as_deref() {
         None | Some("-") => {
