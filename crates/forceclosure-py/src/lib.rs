@@ -10,6 +10,7 @@ use forceclosure::friction::{
     min_friction, minimal_friction, FrictionQuestion, MinFriction, NoFrictionSuffices,
 };
 use forceclosure::quality::{quality, QualityFrame};
+use forceclosure::spatial::coulomb::CoulombContact;
 use forceclosure::spatial::{SpatialContact, SpatialInputError};
 use forceclosure::synthesis::{plan_polygon, plan_top, plan_tuple, Polygon};
 use forceclosure::{analyze_cones, cones_from_values, Friction, FrictionCone, InputError};
@@ -43,6 +44,8 @@ const SLOW_CHUNK: usize = 1 << 10;
 /// The same for spatial grasps (a few microseconds each): about 25 ms on one thread, in
 /// eight slices for the threads.
 const SPATIAL_CHUNK: usize = 1 << 13;
+/// Circular cones take milliseconds a grasp (a search of pyramids): fewer between checks.
+const CIRCULAR_CHUNK: usize = 256;
 /// Grasps a thread takes at a time.
 const SLICE: usize = 1024;
 
@@ -169,10 +172,17 @@ where
                 if one_thread {
                     return fill(start, chunk);
                 }
+                // Slices of at most SLICE grasps, and at least four a thread: a chunk of
+                // slow grasps (SLOW_CHUNK, CIRCULAR_CHUNK) would otherwise be one slice,
+                // on one thread.
+                let slice = chunk
+                    .len()
+                    .div_ceil(4 * rayon::current_num_threads())
+                    .clamp(1, SLICE);
                 let results: Vec<Result<(), E>> = chunk
-                    .par_chunks_mut(SLICE)
+                    .par_chunks_mut(slice)
                     .enumerate()
-                    .map(|(j, slice)| fill(start + j * SLICE, slice))
+                    .map(|(j, part)| fill(start + j * slice, part))
                     .collect();
                 results.into_iter().collect()
             };
@@ -383,6 +393,46 @@ fn spatial_is_force_closure<'py>(
             Ok::<(), InvalidSpatialGrasp>(())
         },
     )?;
+    Ok(out.into_pyarray(py))
+}
+
+/// Verdicts of `n` spatial grasps on true circular cones
+/// (`forceclosure::spatial::coulomb::decide`): `1` force closure, `0` not, `-1` undecided
+/// (no certificate either way: a grasp at its critical friction). `contacts` `(n, d, 6)`,
+/// `mu` and `torsion` `(1 or n, 1 or d)`.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, threads=None))]
+fn spatial_circular_force_closure<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, 3, None)?;
+    let grasp = |i: usize| -> Result<Vec<CoulombContact>, InvalidSpatialGrasp> {
+        (0..b.d)
+            .map(|j| {
+                let v = &b.contacts[(i * b.d + j) * 6..(i * b.d + j) * 6 + 6];
+                CoulombContact::new([v[0], v[1], v[2]], [v[3], v[4], v[5]], b.mu.get(i, j))
+                    .and_then(|c| c.with_torsion(b.torsion.get(i, j)))
+                    .map_err(|e| InvalidSpatialGrasp {
+                        index: i,
+                        error: e.for_contact(j + 1),
+                    })
+            })
+            .collect()
+    };
+    let out = run_batch(py, b.n, threads, CIRCULAR_CHUNK, |start, out: &mut [i8]| {
+        for (k, slot) in out.iter_mut().enumerate() {
+            *slot = match forceclosure::spatial::coulomb::is_force_closure(&grasp(start + k)?) {
+                Some(true) => 1,
+                Some(false) => 0,
+                None => -1,
+            };
+        }
+        Ok::<(), InvalidSpatialGrasp>(())
+    })?;
     Ok(out.into_pyarray(py))
 }
 
@@ -680,6 +730,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(is_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_is_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_circular_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;

@@ -135,3 +135,48 @@ def test_bad_spatial_input_names_grasp_contact_and_field() -> None:
     with pytest.raises(fc.InvalidGraspError) as e:
         fs.is_force_closure(good, 0.5, tangents=np.ones((3, 4, 3)))
     assert e.value.field == "tangents"
+
+
+def test_circular_cones_equal_the_command(cli: str, tmp_path: Path) -> None:
+    # The same grasps through `check --circular` (the library by another path), with
+    # torsion on half of them; the marginal soft pair undecided in both.
+    path, contacts, mu = _sampled(cli, tmp_path, 120)
+    lines = ["id,mu,torsion," + ",".join(
+        f"p{i}x,p{i}y,p{i}z,n{i}x,n{i}y,n{i}z" for i in range(1, 5)
+    )]
+    g = np.where(np.arange(120) % 2 == 0, 0.05, 0.0)
+    for k in range(120):
+        values = ",".join(repr(float(x)) for x in contacts[k].ravel())
+        lines.append(f"s{k},{float(mu[k])!r},{float(g[k])!r},{values}")
+    soft = tmp_path / "circular.csv"
+    soft.write_text("\n".join(lines) + "\n")
+    out = run(cli, "check", str(soft), "--circular", "--format", "csv")
+    code = {"true": 1, "false": 0, "undecided": -1}
+    expected = np.array([code[line.split(",")[1]] for line in out.splitlines()[1:]], dtype=np.int8)
+    ours = fs.is_force_closure_circular(contacts, mu, torsion=g)
+    assert isinstance(ours, np.ndarray) and ours.dtype == np.int8 and ours.shape == (120,)
+    assert np.array_equal(ours, expected)
+    assert 0 < (expected == 1).sum() < 120
+    one_thread = fs.is_force_closure_circular(contacts, mu, torsion=g, threads=1)
+    assert isinstance(one_thread, np.ndarray) and np.array_equal(one_thread, expected)
+    # Pyramids inscribed in the circles: force closure there is force closure on them.
+    inscribed = np.asarray(fs.is_force_closure(contacts, mu * 0.999, sides=8, torsion=g))
+    assert np.all(ours[inscribed] == 1)
+    pair = np.array([[0, 0, 0, 0, 0, 1], [0.5, 0, 1, 0, 0, -1]], dtype=float)
+    assert fs.is_force_closure_circular(pair, 0.5, torsion=0.1) is None
+    assert fs.is_force_closure_circular(pair, 0.5000001, torsion=0.1) is True
+    assert fs.is_force_closure_circular(pair, 0.4999999, torsion=0.1) is False
+
+
+def test_bad_circular_input_names_grasp_contact_and_field() -> None:
+    good = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]]
+    zero = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, 0]]
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure_circular(np.array([good, zero, good], dtype=float), 0.5)
+    assert (e.value.index, e.value.contact, e.value.field) == ((1,), 1, "n")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure_circular(good, 0.5, torsion=[0.0, -1.0])
+    assert (e.value.index, e.value.contact, e.value.field) == (None, 1, "torsion")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.is_force_closure_circular(good, float("inf"))
+    assert e.value.field == "mu"

@@ -19,6 +19,7 @@ __all__ = [
     "plan_all",
     "plan_edges",
     "quality_batch",
+    "spatial_circular_force_closure",
     "spatial_is_force_closure",
     "__version__",
 ]
@@ -41,6 +42,12 @@ def spatial_is_force_closure(
     tangents: Optional[NDArray[np.float64]] = None,
     threads: Optional[int] = None,
 ) -> NDArray[np.bool_]: ...
+def spatial_circular_force_closure(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    threads: Optional[int] = None,
+) -> NDArray[np.int8]: ...
 def _rust_spatial_batch_ns(
     contacts: NDArray[np.float64],
     mu: NDArray[np.float64],

@@ -9,6 +9,9 @@ closure in wrench space R^6, decided exactly by the Rust library
 True
 >>> bool(fs.is_force_closure(squeeze, 0.5, sides=4))
 False
+>>> offset = np.array([[0, 0, 0, 0, 0, 1], [0.5, 0, 1, 0, 0, -1]], dtype=float)
+>>> [fs.is_force_closure_circular(offset, mu, torsion=0.1) for mu in (0.4, 0.5, 0.6)]
+[False, None, True]
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import InvalidGraspError, _contacts, _float64, _native, _per_contact, _raise_from
 
-__all__ = ["is_force_closure"]
+__all__ = ["is_force_closure", "is_force_closure_circular"]
 
 
 def is_force_closure(
@@ -74,4 +77,38 @@ def is_force_closure(
         raise
     if not batch:
         return bool(out[0])
+    return out.reshape(batch)
+
+
+def is_force_closure_circular(
+    contacts: ArrayLike,
+    mu: ArrayLike,
+    *,
+    torsion: ArrayLike = 0.0,
+    threads: Optional[int] = None,
+) -> Union[Optional[bool], NDArray[np.int8]]:
+    """Whether each spatial grasp is force closure with true circular friction cones
+    ``|f_t| <= mu f_n`` (no pyramid), decided by exactly checked certificates
+    (``forceclosure::spatial::coulomb``, as ``forceclosure check --circular``).
+
+    ``contacts``: shape ``(..., d, 6)``, each contact ``x, y, z, nx, ny, nz``; ``mu`` and
+    ``torsion``: a scalar, shape ``(...)`` or ``(..., d)``. Returns an ``int8`` array of
+    shape ``(...)``: ``1`` force closure, ``0`` not, ``-1`` undecided (no certificate
+    either way, as at exactly the critical friction: never guessed); for one grasp of
+    shape ``(d, 6)``, ``True``, ``False`` or ``None``. Milliseconds a grasp (a search over
+    pyramids), seconds near the critical friction. ``threads``: all cores when ``None``.
+
+    Raises :class:`forceclosure.InvalidGraspError` as :func:`is_force_closure` does
+    (fields ``"p"``, ``"n"``, ``"mu"``, ``"torsion"``).
+    """
+    flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
+    m = _per_contact(mu, batch, n, d, "mu")
+    g = _per_contact(torsion, batch, n, d, "torsion")
+    try:
+        out = _native.spatial_circular_force_closure(flat, m, g, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    if not batch:
+        return None if out[0] < 0 else bool(out[0])
     return out.reshape(batch)
