@@ -223,7 +223,15 @@ fn main() {
     let mut failed = false;
     let mut kept: Vec<Vec<(Vec<CoulombContact>, bool)>> = Vec::new();
     println!("family                                  grasps  force closure    not  undecided  median us   p99 us  errors");
+    // The third argument: the families to run (their numbers, comma-separated).
+    let only: Option<Vec<usize>> = std::env::args()
+        .nth(3)
+        .map(|a| a.split(',').filter_map(|x| x.parse().ok()).collect());
     for (f, name) in FAMILIES.iter().enumerate() {
+        if only.as_ref().is_some_and(|o| !o.contains(&f)) {
+            kept.push(Vec::new());
+            continue;
+        }
         let per = count_of(f);
         let results: Vec<Outcome> = (0..per)
             .into_par_iter()
@@ -231,7 +239,11 @@ fn main() {
                 let (g, expected) = grasp(f, i);
                 let t = Instant::now();
                 let verdict = certified(&g);
-                (verdict, expected, t.elapsed().as_secs_f64())
+                let secs = t.elapsed().as_secs_f64();
+                if secs > 10.0 {
+                    eprintln!("family {f}, grasp {i}: {secs:.1} s: {g:?}");
+                }
+                (verdict, expected, secs)
             })
             .collect();
         let count = |v: Option<bool>| results.iter().filter(|r| r.0 == Ok(v)).count();

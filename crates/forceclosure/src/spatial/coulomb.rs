@@ -725,10 +725,10 @@ fn search(contacts: &[CoulombContact]) -> Result<CoulombAnswer, usize> {
             break;
         }
         let refined = directions.refine_near(&active);
-        if !added {
-            // The inscribed pyramids' twists point nowhere new: the circumscribed ones
-            // stand out too far somewhere else. Halve every gap.
-            if !directions.refine_everywhere() && !refined {
+        if !added && !refined {
+            // The twists point nowhere new and no contact is marked: the circumscribed
+            // pyramids stand out too far somewhere else. Halve every gap.
+            if !directions.refine_everywhere() {
                 break;
             }
         }
