@@ -296,15 +296,6 @@ pub fn is_positive_dependence(wrenches: &[Wrench], weights: &[Exact]) -> bool {
     zero && rank(&rows) == 6
 }
 
-/// The cross product of exact 3-vectors.
-fn cross(a: &[Exact; 3], b: &[Exact; 3]) -> [Exact; 3] {
-    cross3(a, b)
-}
-
-fn dot3(a: &[Exact; 3], b: &[Exact; 3]) -> Exact {
-    (0..3).fold(q(0.0), |s, i| &s + &(&a[i] * &b[i]))
-}
-
 /// Whether the library's certificate of force closure on circular cones holds, computed
 /// here from the contacts' numbers: every force `f_i` strictly inside its cone (for
 /// `mu > 0`: `f . n > 0` and `|f x n|^2 < mu^2 (f . n)^2`, Lagrange's identity written
@@ -328,18 +319,18 @@ pub fn is_coulomb_force_closure_certificate(
         let f = f.clone().map(|x| Exact::from_dyadic(&x));
         let s = Exact::from_dyadic(s);
         let (n, p, mu) = (c.normal().map(q), c.point().map(q), q(c.mu()));
-        let along = dot3(&f, &n);
-        let side = cross(&f, &n);
+        let along = crate::dot(&f, &n);
+        let side = cross3(&f, &n);
         let inside = if mu.signum() == 0 {
             side.iter().all(|x| x.signum() == 0) && along.signum() > 0
         } else {
             along.signum() > 0
-                && (&(&(&mu * &mu) * &(&along * &along)) - &dot3(&side, &side)).signum() > 0
+                && (&(&(&mu * &mu) * &(&along * &along)) - &crate::dot(&side, &side)).signum() > 0
         };
         if !inside || (c.torsion() == 0.0 && s.signum() != 0) {
             return false;
         }
-        let moment = cross(&p, &f);
+        let moment = cross3(&p, &f);
         for i in 0..3 {
             total[i] = &total[i] + &f[i];
             total[3 + i] = &(&total[3 + i] + &moment[i]) + &(&s * &n[i]);
@@ -394,13 +385,13 @@ pub fn is_coulomb_separating_twist(
     let w = [c[3].clone(), c[4].clone(), c[5].clone()];
     contacts.iter().all(|k| {
         let (n, p, mu) = (k.normal().map(q), k.point().map(q), q(k.mu()));
-        let turn = cross(&w, &p);
+        let turn = cross3(&w, &p);
         let g = [0, 1, 2].map(|i| &v[i] + &turn[i]);
-        let along = dot3(&g, &n);
-        let side = cross(&g, &n);
+        let along = crate::dot(&g, &n);
+        let side = cross3(&g, &n);
         let held = along.signum() >= 0
-            && (&(&along * &along) - &(&(&mu * &mu) * &dot3(&side, &side))).signum() >= 0;
-        held && (k.torsion() == 0.0 || dot3(&w, &n).signum() == 0)
+            && (&(&along * &along) - &(&(&mu * &mu) * &crate::dot(&side, &side))).signum() >= 0;
+        held && (k.torsion() == 0.0 || crate::dot(&w, &n).signum() == 0)
     })
 }
 

@@ -17,6 +17,7 @@
 //!
 //! `.ci/run` runs it on a smaller number.
 
+use forceclosure::sampling::{random_coulomb_grasp, random_unit_vector};
 use forceclosure::spatial::coulomb::{decide, CoulombAnswer, CoulombContact};
 use forceclosure::spatial::{
     is_force_closure as pyramid_closure, pyramid_tangents, SpatialContact,
@@ -35,45 +36,18 @@ const FAMILIES: [&str; 5] = [
     "many contacts, 8 to 20",
 ];
 
-fn unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
-    loop {
-        let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-        let r2: f64 = v.iter().map(|x| x * x).sum();
-        if r2 > 1e-4 && r2 <= 1.0 {
-            return v.map(|x| x / r2.sqrt());
-        }
-    }
-}
-
 fn contact(p: [f64; 3], n: [f64; 3], mu: f64, torsion: f64) -> CoulombContact {
     CoulombContact::new(p, n, mu)
         .and_then(|c| c.with_torsion(torsion))
         .expect("generated contacts are valid")
 }
 
-/// Contacts on the unit sphere pointing inwards, one friction and torsion per grasp.
-fn on_sphere(rng: &mut ChaCha8Rng, d: usize) -> Vec<CoulombContact> {
-    let mu = rng.random_range(0.05..1.0);
-    let torsion = if rng.random_bool(0.3) {
-        rng.random_range(0.0..0.2)
-    } else {
-        0.0
-    };
-    (0..d)
-        .map(|_| {
-            let v = unit(rng);
-            let length = rng.random_range(0.5..2.0);
-            contact(v, v.map(|x| -x * length), mu, torsion)
-        })
-        .collect()
-}
-
 /// A soft pair squeezing along a random axis `a` with the second finger offset by
 /// `r` in a random direction orthogonal to it; with its closed-form verdict.
 fn soft_pair(rng: &mut ChaCha8Rng) -> (Vec<CoulombContact>, bool) {
-    let a = unit(rng);
+    let a = random_unit_vector(rng);
     let b = loop {
-        let u = unit(rng);
+        let u = random_unit_vector(rng);
         let along: f64 = (0..3).map(|i| u[i] * a[i]).sum();
         let b: [f64; 3] = std::array::from_fn(|i| u[i] - along * a[i]);
         let norm = b.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -107,7 +81,7 @@ fn grasp(f: usize, i: u64) -> (Vec<CoulombContact>, Option<bool>) {
     match f {
         0 => {
             let d = rng.random_range(2..=5);
-            (on_sphere(rng, d), None)
+            (random_coulomb_grasp(rng, d), None)
         }
         1 => {
             let (g, v) = soft_pair(rng);
@@ -150,7 +124,7 @@ fn grasp(f: usize, i: u64) -> (Vec<CoulombContact>, Option<bool>) {
         }
         _ => {
             let d = rng.random_range(8..=20);
-            (on_sphere(rng, d), None)
+            (random_coulomb_grasp(rng, d), None)
         }
     }
 }

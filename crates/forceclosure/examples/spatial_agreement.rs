@@ -13,6 +13,7 @@
 //!
 //! `.ci/run` runs it on a smaller number.
 
+use forceclosure::sampling::random_unit_vector;
 use forceclosure::spatial::{explain, is_force_closure, SpatialCertificate, SpatialContact};
 use forceclosure_reference::spatial as reference;
 use forceclosure_reference::Exact;
@@ -50,16 +51,6 @@ fn soft(c: SpatialContact, rng: &mut ChaCha8Rng, p: f64, g: f64) -> SpatialConta
     }
 }
 
-fn unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
-    loop {
-        let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-        let r2: f64 = v.iter().map(|x| x * x).sum();
-        if r2 > 1e-4 && r2 <= 1.0 {
-            return v.map(|x| x / r2.sqrt());
-        }
-    }
-}
-
 /// Grasp `i` of family `f`, from its own seed.
 fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
     let mut rng = ChaCha8Rng::seed_from_u64(i.wrapping_mul(0x9e37_79b9) ^ f as u64);
@@ -73,7 +64,7 @@ fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
         },
         1 => (0..rng.random_range(2..=3))
             .map(|_| {
-                let v = unit(rng);
+                let v = random_unit_vector(rng);
                 let n = v.map(|x| -x * rng.random_range(0.5..2.0));
                 let mu = rng.random_range(0.0..1.2);
                 let c = SpatialContact::with_sides(v, n, mu, rng.random_range(3..=4)).unwrap();
@@ -149,7 +140,7 @@ fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
                     let mut v = if rng.random_bool(0.3) {
                         [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]][rng.random_range(0..3)]
                     } else {
-                        unit(rng)
+                        random_unit_vector(rng)
                     };
                     if upper {
                         v[2] = v[2].abs();
@@ -166,7 +157,7 @@ fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
         }
         _ => (0..rng.random_range(3..=4))
             .map(|_| {
-                let v = unit(rng);
+                let v = random_unit_vector(rng);
                 let mu = [5e-324, 1e-310, 1e-300, 0.0][rng.random_range(0..4)];
                 let c = SpatialContact::with_sides(v, v.map(|x| -x), mu, 4).unwrap();
                 soft(c, rng, 0.5, 0.3)

@@ -4,6 +4,7 @@
 //! and the pyramids' verdicts bracketing the circles' (a pyramid inside the circles that
 //! is force closure makes them force closure; one around them that is not, not).
 
+use forceclosure::sampling::random_coulomb_grasp;
 use forceclosure::spatial::coulomb::{
     decide, minimal_friction, CoulombAnswer, CoulombContact, CoulombFriction,
 };
@@ -11,7 +12,7 @@ use forceclosure::spatial::{
     is_force_closure as pyramid_closure, pyramid_tangents, SpatialContact,
 };
 use forceclosure_reference::spatial as reference;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 /// Decides and holds the certificate to the reference; the certified verdict.
@@ -133,32 +134,6 @@ fn coplanar_frictionless_fingers_with_concurrent_normals_do_not_hold() {
     );
 }
 
-/// Random contacts on the unit sphere (the `sampling` distribution), with friction and
-/// torsion drawn per grasp.
-fn random_grasp(rng: &mut ChaCha8Rng, contacts: usize) -> Vec<CoulombContact> {
-    let mu = rng.random_range(0.05..1.0);
-    let torsion = if rng.random_bool(0.3) {
-        rng.random_range(0.0..0.2)
-    } else {
-        0.0
-    };
-    (0..contacts)
-        .map(|_| {
-            let v: [f64; 3] = loop {
-                let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-                let r2: f64 = v.iter().map(|x| x * x).sum();
-                if r2 > 1e-4 && r2 <= 1.0 {
-                    break v.map(|x| x / r2.sqrt());
-                }
-            };
-            let length = rng.random_range(0.5..2.0);
-            CoulombContact::new(v, v.map(|x| -x * length), mu)
-                .and_then(|c| c.with_torsion(torsion))
-                .unwrap()
-        })
-        .collect()
-}
-
 /// The contacts as pyramids of `sides` sides whose tangents are scaled by `factor`.
 fn as_pyramids(contacts: &[CoulombContact], sides: usize, factor: f64) -> Vec<SpatialContact> {
     contacts
@@ -181,7 +156,7 @@ fn random_grasps_are_certified_and_bracketed_by_pyramids() {
     let (mut yes, mut no, mut undecided) = (0, 0, 0);
     for round in 0..300 {
         let d = 2 + round % 4;
-        let g = random_grasp(&mut rng, d);
+        let g = random_coulomb_grasp(&mut rng, d);
         let verdict = checked(&g);
         match verdict {
             Some(true) => yes += 1,

@@ -266,6 +266,11 @@ pub fn det3(a: &[Dyadic; 3], b: &[Dyadic; 3], c: &[Dyadic; 3]) -> Dyadic {
     polynomials::det3(a, b, c)
 }
 
+/// The dot product `a . b` of exact 3-vectors.
+pub fn dot3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> Dyadic {
+    a[0].mul(&b[0]).add(&a[1].mul(&b[1])).add(&a[2].mul(&b[2]))
+}
+
 /// The cross product `a x b` of exact 3-vectors.
 pub fn cross3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
     [

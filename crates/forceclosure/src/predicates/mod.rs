@@ -61,7 +61,7 @@ pub(crate) mod spatial;
 mod vocabulary;
 
 pub use dyadic::Dyadic;
-pub(crate) use dyadic::{cross3, det3, wrench};
+pub(crate) use dyadic::{cross3, det3, dot3, wrench};
 pub(crate) use edge_signs::EdgeSigns;
 pub(crate) use signs::wrench_orientation_of_a_small_determinant;
 pub use signs::{

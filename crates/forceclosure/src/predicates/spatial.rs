@@ -5,9 +5,10 @@
 //! the inputs for six rays. The spatial module evaluates them in [`super::filter::Bounded`]
 //! and leaves whatever the bound cannot certify to its exact integer path.
 
-use super::dyadic::Dyadic;
+use super::dyadic::{cross3, dot3, Dyadic};
 use super::filter::{Bounded, LEAF_BOUND, LEAF_MIN};
 use super::vocabulary::{Ring, Sign};
+use dashu_int::IBig;
 
 /// The inputs of one primitive wrench, as given.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -495,20 +496,15 @@ pub(crate) fn dot6<T: Ring>(c: &[T; 6], v: &[T; 6]) -> T {
     p[0].add(&p[1]).add(&p[2].add(&p[3])).add(&p[4].add(&p[5]))
 }
 
-/// `a . b` of exact 3-vectors.
-fn dot3(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> Dyadic {
-    (0..3).fold(Dyadic::ZERO, |s, i| &s + &(&a[i] * &b[i]))
-}
-
-/// For the circular cone `K = {f : |f_t| <= mu f_n}` about `n` (any length, `f_n` the
-/// component along `n`), `(f . n, mu^2 (f . n)^2 - (|f|^2 |n|^2 - (f . n)^2))`: the cone
-/// is `f . n >= 0` and the second `>= 0`, which is the squared inequality times `|n|^2`
-/// (degree 4 in `f`, `n` and `mu` together, exact in dyadics).
-fn circular_terms(f: &[Dyadic; 3], n: &[Dyadic; 3], mu: &Dyadic) -> (Dyadic, Dyadic) {
+/// For a vector `f` against the axis `n` (any length): `(f . n, (f . n)^2,
+/// |f|^2 |n|^2 - (f . n)^2)`, the last `|f_t|^2 |n|^2` (Lagrange's identity) with `f_t`
+/// the part of `f` orthogonal to `n`. The circular cone of `mu` and its dual compare the
+/// last two (degree 4 in `f`, `n` and `mu` together, exact in dyadics).
+fn circular_terms(f: &[Dyadic; 3], n: &[Dyadic; 3]) -> (Dyadic, Dyadic, Dyadic) {
     let along = dot3(f, n);
     let squared = &along * &along;
     let tangential = &(&dot3(f, f) * &dot3(n, n)) - &squared;
-    (along.clone(), &(&(mu * mu) * &squared) - &tangential)
+    (along, squared, tangential)
 }
 
 /// Whether `f` lies in the relative interior of the circular friction cone of `mu` about
@@ -517,13 +513,13 @@ fn circular_terms(f: &[Dyadic; 3], n: &[Dyadic; 3], mu: &Dyadic) -> (Dyadic, Dya
 /// degree 2, and `f . n > 0`).
 pub(crate) fn strictly_inside_circular_cone(f: &[Dyadic; 3], n: &[Dyadic; 3], mu: &Dyadic) -> bool {
     if mu.sign() == Sign::Zero {
-        let parallel = super::dyadic::cross3(f, n)
-            .iter()
-            .all(|x| x.sign() == Sign::Zero);
+        let parallel = cross3(f, n).iter().all(|x| x.sign() == Sign::Zero);
         return parallel && dot3(f, n).sign() == Sign::Positive;
     }
-    let (along, margin) = circular_terms(f, n, mu);
-    along.sign() == Sign::Positive && margin.sign() == Sign::Positive
+    // |f_t| < mu f_n, squared and times |n|^2: mu^2 (f . n)^2 - |f_t|^2 |n|^2 > 0.
+    let (along, squared, tangential) = circular_terms(f, n);
+    along.sign() == Sign::Positive
+        && (&(&(mu * mu) * &squared) - &tangential).sign() == Sign::Positive
 }
 
 /// Whether `g . f >= 0` for every `f` of the circular friction cone of `mu` about `n`
@@ -531,36 +527,46 @@ pub(crate) fn strictly_inside_circular_cone(f: &[Dyadic; 3], n: &[Dyadic; 3], mu
 /// `(g . n)^2 - mu^2 (|g|^2 |n|^2 - (g . n)^2) >= 0` (degree 4; for `mu = 0` the second is
 /// a square, the dual a half-space).
 pub(crate) fn in_dual_circular_cone(g: &[Dyadic; 3], n: &[Dyadic; 3], mu: &Dyadic) -> bool {
-    let along = dot3(g, n);
-    let squared = &along * &along;
-    let tangential = &(&dot3(g, g) * &dot3(n, n)) - &squared;
+    let (along, squared, tangential) = circular_terms(g, n);
     along.sign() != Sign::Negative
         && (&squared - &(&(mu * mu) * &tangential)).sign() != Sign::Negative
 }
 
+/// Exact columns as integers: every entry times one common power of two (positive, so
+/// neither a rank, a weight's certificate nor a twist's changes).
+pub(crate) fn integer_columns<'a>(
+    columns: impl IntoIterator<Item = &'a [Dyadic; 6]> + Clone,
+) -> Vec<[IBig; 6]> {
+    let lowest = columns
+        .clone()
+        .into_iter()
+        .flatten()
+        .filter(|x| x.sign() != Sign::Zero)
+        .map(Dyadic::exponent)
+        .min()
+        .unwrap_or(0);
+    columns
+        .into_iter()
+        .map(|c| {
+            std::array::from_fn(|i| {
+                if c[i].sign() == Sign::Zero {
+                    IBig::ZERO
+                } else {
+                    c[i].mantissa() << (c[i].exponent() - lowest) as usize
+                }
+            })
+        })
+        .collect()
+}
+
 /// The first linearly independent columns, greedily in order (a basis of their span,
-/// its size the rank), exactly: each column scaled by a power of two to integers, then
+/// its size the rank), exactly: the columns as integers ([`integer_columns`]), then
 /// fraction-free (Bareiss) elimination, whose every division is exact.
 pub(crate) fn independent_columns(columns: &[[Dyadic; 6]]) -> Vec<usize> {
-    use dashu_int::IBig;
-    let integer = |c: &[Dyadic; 6]| -> [IBig; 6] {
-        let low = c
-            .iter()
-            .filter(|x| x.sign() != Sign::Zero)
-            .map(Dyadic::exponent)
-            .min()
-            .unwrap_or(0);
-        std::array::from_fn(|i| {
-            if c[i].sign() == Sign::Zero {
-                IBig::ZERO
-            } else {
-                c[i].mantissa() << (c[i].exponent() - low) as usize
-            }
-        })
-    };
+    let integers = integer_columns(columns);
     // Rows are the six coordinates, one entry a column.
     let mut a: Vec<Vec<IBig>> = (0..6)
-        .map(|i| columns.iter().map(|c| integer(c)[i].clone()).collect())
+        .map(|i| integers.iter().map(|c| c[i].clone()).collect())
         .collect();
     let mut chosen = Vec::new();
     let mut previous = IBig::ONE;

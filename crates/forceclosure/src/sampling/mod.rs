@@ -178,15 +178,60 @@ pub fn random_spatial_grasp(
     let mu = rng.random_range(0.2..1.0);
     (0..contacts)
         .map(|_| {
-            let v: [f64; 3] = loop {
-                let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
-                let r2: f64 = v.iter().map(|x| x * x).sum();
-                if r2 > 1e-4 && r2 <= 1.0 {
-                    break v.map(|x| x / r2.sqrt());
-                }
-            };
+            let v = random_unit_vector(rng);
             let length = rng.random_range(0.5..2.0);
             crate::spatial::SpatialContact::with_sides(v, v.map(|x| -x * length), mu, sides).ok()
+        })
+        .collect()
+}
+
+/// A point of the unit sphere, uniform: a point of the cube drawn until it falls in the
+/// ball (and not within `1e-2` of the centre), then scaled onto the sphere.
+///
+/// ```
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let v = forceclosure::sampling::random_unit_vector(&mut rng);
+/// assert!((v.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-15);
+/// ```
+pub fn random_unit_vector(rng: &mut impl Rng) -> [f64; 3] {
+    loop {
+        let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+        let r2: f64 = v.iter().map(|x| x * x).sum();
+        if r2 > 1e-4 && r2 <= 1.0 {
+            return v.map(|x| x / r2.sqrt());
+        }
+    }
+}
+
+/// A grasp of `contacts` circular cones ([`crate::spatial::coulomb`]) on the unit
+/// sphere, normals pointing inwards (lengths in `[0.5, 2)`), one `mu` in `[0.05, 1)` for
+/// the grasp and, three times in ten, one torsion in `[0, 0.2)`.
+///
+/// ```
+/// use rand::SeedableRng;
+/// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+/// let g = forceclosure::sampling::random_coulomb_grasp(&mut rng, 3);
+/// assert_eq!(g.len(), 3);
+/// assert!(g.iter().all(|c| c.mu() == g[0].mu() && c.torsion() == g[0].torsion()));
+/// ```
+pub fn random_coulomb_grasp(
+    rng: &mut impl Rng,
+    contacts: usize,
+) -> Vec<crate::spatial::coulomb::CoulombContact> {
+    let mu = rng.random_range(0.05..1.0);
+    let torsion = if rng.random_bool(0.3) {
+        rng.random_range(0.0..0.2)
+    } else {
+        0.0
+    };
+    (0..contacts)
+        .map(|_| {
+            let v = random_unit_vector(rng);
+            let length = rng.random_range(0.5..2.0);
+            crate::spatial::coulomb::CoulombContact::new(v, v.map(|x| -x * length), mu)
+                .and_then(|c| c.with_torsion(torsion))
+                .expect("a unit point, a normal of length at least 0.5, mu and torsion finite")
         })
         .collect()
 }

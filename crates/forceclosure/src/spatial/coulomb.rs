@@ -63,7 +63,7 @@ use super::{explain, SpatialCertificate, SpatialContact, SpatialField, SpatialIn
 use crate::predicates::spatial::{
     in_dual_circular_cone, independent_columns, strictly_inside_circular_cone,
 };
-use crate::predicates::{Dyadic, Sign};
+use crate::predicates::{cross3, dot3, Dyadic, Sign};
 
 /// Directions a contact may reach before the search gives up ([`CoulombAnswer::Undecided`]).
 pub const MAX_RAYS: usize = 1024;
@@ -252,19 +252,26 @@ fn exact(x: f64) -> Dyadic {
     Dyadic::from_f64(x).unwrap_or(Dyadic::ZERO)
 }
 
-fn cross(a: &[Dyadic; 3], b: &[Dyadic; 3]) -> [Dyadic; 3] {
-    [
-        &(&a[1] * &b[2]) - &(&a[2] * &b[1]),
-        &(&a[2] * &b[0]) - &(&a[0] * &b[2]),
-        &(&a[0] * &b[1]) - &(&a[1] * &b[0]),
-    ]
+/// The twist `c = (v, w)` split into `v` and `w`.
+fn twist_parts(c: &[Dyadic; 6]) -> ([Dyadic; 3], [Dyadic; 3]) {
+    (
+        [c[0].clone(), c[1].clone(), c[2].clone()],
+        [c[3].clone(), c[4].clone(), c[5].clone()],
+    )
+}
+
+/// `g = v + w x p`: what the twist `(v, w)` pairs each force at `p` with (`c . (f,
+/// p x f) = g . f`).
+fn twist_at(v: &[Dyadic; 3], w: &[Dyadic; 3], p: [f64; 3]) -> [Dyadic; 3] {
+    let turn = cross3(w, &p.map(exact));
+    std::array::from_fn(|i| &v[i] + &turn[i])
 }
 
 /// The six entries of a column of `G`, exactly; `None` when the contact has no such
 /// column (a force column at a frictionless contact, a torsion column at a hard one).
 pub fn grasp_column(contacts: &[CoulombContact], column: GraspColumn) -> Option<[Dyadic; 6]> {
     let wrench = |force: [Dyadic; 3], p: [f64; 3]| {
-        let [tx, ty, tz] = cross(&p.map(exact), &force);
+        let [tx, ty, tz] = cross3(&p.map(exact), &force);
         let [fx, fy, fz] = force;
         [fx, fy, fz, tx, ty, tz]
     };
@@ -330,7 +337,7 @@ pub fn check_forces(contacts: &[CoulombContact], certificate: &CoulombForces) ->
         if c.torsion == 0.0 && s.sign() != Sign::Zero {
             return false;
         }
-        let moment = cross(&c.point.map(exact), f);
+        let moment = cross3(&c.point.map(exact), f);
         for i in 0..3 {
             total[i] = &total[i] + &f[i];
             total[3 + i] = &(&total[3 + i] + &moment[i]) + &(s * &n[i]);
@@ -354,16 +361,11 @@ pub fn check_twist(contacts: &[CoulombContact], c: &[Dyadic; 6]) -> bool {
     if c.iter().all(|x| x.sign() == Sign::Zero) {
         return false;
     }
-    let v = [c[0].clone(), c[1].clone(), c[2].clone()];
-    let w = [c[3].clone(), c[4].clone(), c[5].clone()];
+    let (v, w) = twist_parts(c);
     contacts.iter().all(|k| {
         let n = k.normal.map(exact);
-        let turn = cross(&w, &k.point.map(exact));
-        let g: [Dyadic; 3] = std::array::from_fn(|i| &v[i] + &turn[i]);
-        let twisting = (0..3)
-            .fold(Dyadic::ZERO, |s, i| &s + &(&w[i] * &n[i]))
-            .sign()
-            == Sign::Zero;
+        let g = twist_at(&v, &w, k.point);
+        let twisting = dot3(&w, &n).sign() == Sign::Zero;
         in_dual_circular_cone(&g, &n, &exact(k.mu)) && (k.torsion == 0.0 || twisting)
     })
 }
@@ -782,13 +784,10 @@ fn holds_for_every_mu(contacts: &[CoulombContact], c: &[Dyadic; 6]) -> bool {
     // The dual cone of `mu` shrinks to the normal's ray as `mu` grows; being in it for
     // every `mu` is being on that ray, which `check_twist` at a `mu` whose square
     // overflows no exact arithmetic cannot tell apart: test the tangential part itself.
-    let w = [c[3].clone(), c[4].clone(), c[5].clone()];
-    let v = [c[0].clone(), c[1].clone(), c[2].clone()];
+    let (v, w) = twist_parts(c);
     check_twist(contacts, c)
         && contacts.iter().all(|k| {
-            let turn = cross(&w, &k.point.map(exact));
-            let g: [Dyadic; 3] = std::array::from_fn(|i| &v[i] + &turn[i]);
-            cross(&g, &k.normal.map(exact))
+            cross3(&twist_at(&v, &w, k.point), &k.normal.map(exact))
                 .iter()
                 .all(|x| x.sign() == Sign::Zero)
         })

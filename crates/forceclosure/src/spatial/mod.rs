@@ -160,29 +160,9 @@ pub fn primitive_wrenches(contacts: &[SpatialContact]) -> Vec<PrimitiveWrench> {
     out
 }
 
-/// The wrenches as integer columns: each entry times one common power of two (positive,
-/// so neither a weight's nor a twist's certificate changes).
+/// The wrenches as integer columns ([`crate::predicates::spatial::integer_columns`]).
 fn integer_columns(wrenches: &[PrimitiveWrench]) -> Vec<[IBig; 6]> {
-    let lowest = wrenches
-        .iter()
-        .flat_map(|w| w.wrench.iter())
-        .filter(|x| *x.mantissa() != IBig::ZERO)
-        .map(Dyadic::exponent)
-        .min()
-        .unwrap_or(0);
-    wrenches
-        .iter()
-        .map(|w| {
-            std::array::from_fn(|i| {
-                let x = &w.wrench[i];
-                if *x.mantissa() == IBig::ZERO {
-                    IBig::ZERO
-                } else {
-                    x.mantissa() << (x.exponent() - lowest) as usize
-                }
-            })
-        })
-        .collect()
+    crate::predicates::spatial::integer_columns(wrenches.iter().map(|w| &w.wrench))
 }
 
 /// Whether the contacts are force closure in `R^6`, exactly, with the wrenches and the
