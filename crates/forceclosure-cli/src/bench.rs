@@ -160,7 +160,7 @@ impl CheckTimes {
                 )
             })?;
             check.push(t.elapsed().as_secs_f64());
-            rows = s.force_closure + s.not_force_closure + s.errors;
+            rows = s.rows();
         }
         let cones: Vec<&crate::input::Cones> = items.iter().map(|(_, c)| c).collect();
         let (batch_ns, _) = median_ns(3, cones.len().max(1), || {

@@ -165,9 +165,6 @@ fn circular_verdict(record: Record) -> Verdict {
 /// The verdict for one record whose force-closure verdict is already known, with the
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
-    if extras.circular {
-        return circular_verdict(record);
-    }
     if let Some(contacts) = &record.spatial {
         if extras.quality {
             // Said on the row, not dropped: the spatial engine has no quality measure yet.
@@ -372,19 +369,24 @@ fn decide_and_format(
 ) -> Result<(Vec<u8>, Summary)> {
     let mut w = VerdictWriter::rows_only(Vec::new(), format, extras)?;
     let mut summary = Summary::default();
-    // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the rows.
+    // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the rows;
+    // on circular cones no pyramid verdict is wanted.
     let valid: Vec<&Cones> = records
         .iter()
-        .filter(|r| r.spatial.is_none())
+        .filter(|r| r.spatial.is_none() && !extras.circular)
         .filter_map(|r| r.cones.as_ref().ok())
         .collect();
     let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
     for r in records {
-        let force_closure = match &r.spatial {
-            Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
-            None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
+        let v = if extras.circular {
+            circular_verdict(r)
+        } else {
+            let force_closure = match &r.spatial {
+                Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
+                None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
+            };
+            evaluate_with(r, force_closure, extras)
         };
-        let v = evaluate_with(r, force_closure, extras);
         match v.outcome {
             Ok(Some(true)) => summary.force_closure += 1,
             Ok(Some(false)) => summary.not_force_closure += 1,
@@ -407,6 +409,21 @@ pub struct Summary {
     pub errors: u64,
     /// Rows on circular cones with no certificate found (`--circular`).
     pub undecided: u64,
+}
+
+impl Summary {
+    /// Every row counted.
+    pub fn rows(&self) -> u64 {
+        self.force_closure + self.not_force_closure + self.errors + self.undecided
+    }
+
+    /// Adds another part's counts.
+    fn add(&mut self, other: &Summary) {
+        self.force_closure += other.force_closure;
+        self.not_force_closure += other.not_force_closure;
+        self.errors += other.errors;
+        self.undecided += other.undecided;
+    }
 }
 
 /// Streams `input` to `output`: reads a chunk, decides it on all threads, writes it in
@@ -454,21 +471,17 @@ fn stream<W: Write>(
         for part in parts {
             let (bytes, counts) = part?;
             out.write_all(&bytes).context("cannot write the output")?;
-            summary.force_closure += counts.force_closure;
-            summary.not_force_closure += counts.not_force_closure;
-            summary.errors += counts.errors;
-            summary.undecided += counts.undecided;
+            summary.add(&counts);
         }
         if let Some(bar) = &progress {
             bar.set_position(source.position());
         }
         if INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
             out.flush().context("cannot write the output")?;
-            let rows = summary.force_closure
-                + summary.not_force_closure
-                + summary.errors
-                + summary.undecided;
-            return Err(Interrupted { rows }.into());
+            return Err(Interrupted {
+                rows: summary.rows(),
+            }
+            .into());
         }
     }
     out.flush().context("cannot write the output")?;
@@ -476,8 +489,7 @@ fn stream<W: Write>(
         bar.finish_and_clear();
     }
     let secs = started.elapsed().as_secs_f64();
-    let total =
-        summary.force_closure + summary.not_force_closure + summary.errors + summary.undecided;
+    let total = summary.rows();
     let undecided = if extras.circular {
         format!(", {} undecided", summary.undecided)
     } else {
