@@ -336,13 +336,35 @@ impl<'a> SpatialBatch<'a> {
         })
     }
 
+    /// Contact `j` of grasp `i`: its point and normal.
+    fn point_normal(&self, i: usize, j: usize) -> ([f64; 3], [f64; 3]) {
+        let start = (i * self.d + j) * 6;
+        let v = &self.contacts[start..start + 6];
+        ([v[0], v[1], v[2]], [v[3], v[4], v[5]])
+    }
+
+    /// Grasp `i`'s contacts as circular cones (`sides` and tangents unused), validated by
+    /// the library.
+    fn circular_grasp(&self, i: usize) -> Result<Vec<CoulombContact>, InvalidSpatialGrasp> {
+        (0..self.d)
+            .map(|j| {
+                let (p, n) = self.point_normal(i, j);
+                CoulombContact::new(p, n, self.mu.get(i, j))
+                    .and_then(|c| c.with_torsion(self.torsion.get(i, j)))
+                    .map_err(|e| InvalidSpatialGrasp {
+                        index: i,
+                        error: e.for_contact(j + 1),
+                    })
+            })
+            .collect()
+    }
+
     /// Grasp `i`'s contacts, validated by the library.
     fn grasp(&self, i: usize) -> Result<Vec<SpatialContact>, InvalidSpatialGrasp> {
         let d = self.d;
         let mut out = Vec::with_capacity(d);
         for j in 0..d {
-            let v = &self.contacts[(i * d + j) * 6..(i * d + j) * 6 + 6];
-            let (p, n) = ([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
+            let (p, n) = self.point_normal(i, j);
             let mu = self.mu.get(i, j);
             let contact = match self.tangents {
                 None => SpatialContact::with_sides(p, n, mu, self.sides),
@@ -409,23 +431,13 @@ fn spatial_circular_force_closure<'py>(
     torsion: PyReadonlyArray2<'py, f64>,
     threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
+    // Circles have no sides: any valid count, unused by `circular_grasp`.
     let b = SpatialBatch::new(&contacts, &mu, &torsion, 3, None)?;
-    let grasp = |i: usize| -> Result<Vec<CoulombContact>, InvalidSpatialGrasp> {
-        (0..b.d)
-            .map(|j| {
-                let v = &b.contacts[(i * b.d + j) * 6..(i * b.d + j) * 6 + 6];
-                CoulombContact::new([v[0], v[1], v[2]], [v[3], v[4], v[5]], b.mu.get(i, j))
-                    .and_then(|c| c.with_torsion(b.torsion.get(i, j)))
-                    .map_err(|e| InvalidSpatialGrasp {
-                        index: i,
-                        error: e.for_contact(j + 1),
-                    })
-            })
-            .collect()
-    };
     let out = run_batch(py, b.n, threads, CIRCULAR_CHUNK, |start, out: &mut [i8]| {
         for (k, slot) in out.iter_mut().enumerate() {
-            *slot = match forceclosure::spatial::coulomb::is_force_closure(&grasp(start + k)?) {
+            *slot = match forceclosure::spatial::coulomb::is_force_closure(
+                &b.circular_grasp(start + k)?,
+            ) {
                 Some(true) => 1,
                 Some(false) => 0,
                 None => -1,
