@@ -43,7 +43,10 @@
 //!   share), `double` (`DoubleDouble`, about 106 bits with an error bound), `by_powers`
 //!   (the first two on coefficients of powers of `2^128`) and `dyadic` ([`Dyadic`], exact);
 //! * `edge_signs`: `EdgeSigns`, every sign of one dual plane, filtered once per grasp and
-//!   always answered.
+//!   always answered;
+//! * `hyperplane`: the side of a point of `R^6` against the hyperplane through six others
+//!   (degree 6; the filter, then dyadic), for the spatial quality's convex hull, on rounded
+//!   wrenches as that hull's contract says.
 //!
 //! The three-finger kernel, a filter of its own over all twenty determinants of a grasp,
 //! lives with the decision it serves (`three_fingers`).
@@ -53,6 +56,7 @@ pub(crate) mod double;
 mod dyadic;
 mod edge_signs;
 pub(crate) mod filter;
+pub(crate) mod hyperplane;
 pub mod on_edges;
 pub mod plane;
 pub(crate) mod polynomials;

@@ -46,6 +46,8 @@ pub mod coulomb;
 mod exact;
 mod fast;
 mod friction;
+mod hull;
+pub mod quality;
 
 pub use contact::{
     pyramid_tangents, ContactForces, SpatialContact, SpatialField, SpatialInputError,

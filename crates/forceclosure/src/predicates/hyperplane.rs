@@ -1,0 +1,172 @@
+//! Hyperplanes through six points of `R^6`: the one predicate a 6D convex hull needs (on
+//! which side of the hyperplane a seventh point lies), and the distance from the origin.
+//!
+//! For points `v_0 .. v_5` the side of `q` is the sign of the degree-6 polynomial
+//!
+//! ```text
+//! det[v_1 - v_0, .., v_5 - v_0, q - v_0] = N . (q - v_0),
+//! ```
+//!
+//! `N` the cofactors of the first five columns (Laplace's expansion along the last, the
+//! shared `cofactors`). The determinant is the homogeneous `7 x 7` one of the seven points,
+//! up to a fixed sign, so it alternates in them: replacing `v_k` by `q` and `q` by `v_k`
+//! flips it, which is how a hull keeps its facets oriented without a further test.
+//!
+//! `N` is evaluated once per hyperplane in the filter (`Bounded`: differences, then the
+//! minors; 27 roundings on the deepest path of `N . (q - v_0)`, well inside the filter's
+//! proof), and each side test is one more dot product under the same bound. What the bound
+//! cannot certify (exact zeros: coplanar wrenches, repeated points) is decided on `N` in
+//! dyadic arithmetic, computed once per hyperplane when first needed. The points must be
+//! zero or of magnitude in `[2^-64, 2^64)` in every coordinate for the filter to apply;
+//! outside that every test is exact, and slow.
+
+use super::filter::Bounded;
+use super::spatial::{cofactors, dot6};
+use super::vocabulary::{Ring, Sign};
+use super::Dyadic;
+
+/// A point of `R^6`.
+pub(crate) type Point6 = [f64; 6];
+
+/// The hyperplane through six points, with the orientation `det[v_1 - v_0, ..,
+/// v_5 - v_0, q - v_0]` (see the module docs).
+#[derive(Clone, Debug)]
+pub(crate) struct Hyperplane {
+    base: Point6,
+    normal: [Bounded; 6],
+    exact: Option<Box<[Dyadic; 6]>>,
+}
+
+fn bounded_difference(a: &Point6, b: &Point6) -> [Bounded; 6] {
+    std::array::from_fn(|i| Bounded::leaf(a[i]).sub(&Bounded::leaf(b[i])))
+}
+
+fn exact_difference(a: &Point6, b: &Point6) -> [Dyadic; 6] {
+    std::array::from_fn(|i| Dyadic::leaf(a[i]).sub(&Dyadic::leaf(b[i])))
+}
+
+fn sign_of(x: &Dyadic) -> Sign {
+    x.sign()
+}
+
+impl Hyperplane {
+    /// Through `v[0] .. v[5]` (possibly dependent: then every side is `Zero`).
+    pub(crate) fn through(v: [&Point6; 6]) -> Hyperplane {
+        let d: [[Bounded; 6]; 5] = std::array::from_fn(|k| bounded_difference(v[k + 1], v[0]));
+        Hyperplane {
+            base: *v[0],
+            normal: cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]),
+            exact: None,
+        }
+    }
+
+    /// The normal in dyadic arithmetic (computed once): the exact `N`. Built from the
+    /// base and the filter's inputs again, so it needs the six points.
+    fn exact_normal(&mut self, v: [&Point6; 6]) -> &[Dyadic; 6] {
+        self.exact.get_or_insert_with(|| {
+            let d: [[Dyadic; 6]; 5] = std::array::from_fn(|k| exact_difference(v[k + 1], v[0]));
+            Box::new(cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]))
+        })
+    }
+
+    /// The sign of `det[v_1 - v_0, .., v_5 - v_0, q - v_0]`, exactly; `v` are the points
+    /// the hyperplane was built through (in the same order).
+    pub(crate) fn side(&mut self, v: [&Point6; 6], q: &Point6) -> Sign {
+        let filtered = dot6(&self.normal, &bounded_difference(q, &self.base));
+        if let Some(s) = filtered.certified_sign() {
+            return s;
+        }
+        let base = self.base;
+        let n = self.exact_normal(v);
+        sign_of(&dot6(n, &exact_difference(q, &base)))
+    }
+
+    /// The normal as computed in `f64`, and a bound on each component's error.
+    pub(crate) fn rounded_normal(&self) -> ([f64; 6], [f64; 6]) {
+        let value = self.normal.map(|x| x.value());
+        let error = self.normal.map(|x| {
+            if x.is_certifiable() {
+                x.error_bound()
+            } else {
+                f64::INFINITY
+            }
+        });
+        (value, error)
+    }
+
+    /// The point the hyperplane was built from first, `v_0`.
+    pub(crate) fn base(&self) -> &Point6 {
+        &self.base
+    }
+
+    /// `(N . v_0) / |N|` from the exact `N`, rounded a few times (relative error below
+    /// `2^-50`): the signed distance from the origin to the hyperplane, positive when the
+    /// origin is on the negative side. `None` for a degenerate hyperplane (`N = 0`).
+    pub(crate) fn exact_offset(&mut self, v: [&Point6; 6]) -> Option<f64> {
+        let base = self.base;
+        let n = self.exact_normal(v);
+        // Scale N by a power of two so that its largest component is about 1: the ratio
+        // is unchanged and neither the sum of squares nor the dot product leaves f64.
+        let top = n.iter().filter_map(Dyadic::binary_exponent).max()?;
+        let n: [Dyadic; 6] = std::array::from_fn(|i| n[i].times_power_of_two(-top));
+        let h = dot6(&n, &base.map(Dyadic::leaf));
+        let squares = dot6(&n, &n);
+        Some(h.to_f64() / squares.to_f64().sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit(k: usize) -> Point6 {
+        std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 })
+    }
+
+    #[test]
+    fn sides_of_the_unit_simplex_facet() {
+        let v: Vec<Point6> = (0..6).map(unit).collect();
+        let refs = [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]];
+        let mut h = Hyperplane::through(refs);
+        let origin = [0.0; 6];
+        let beyond = [1.0; 6];
+        let on = [0.5, 0.5, 0.0, 0.0, 0.0, 0.0];
+        let s0 = h.side(refs, &origin);
+        let s1 = h.side(refs, &beyond);
+        assert_ne!(s0, Sign::Zero);
+        assert_eq!(s1, s0.flip());
+        assert_eq!(h.side(refs, &on), Sign::Zero);
+        // The plane sum x = 1 is 1/sqrt(6) from the origin, on the side opposite to N.
+        let d = h.exact_offset(refs).unwrap();
+        let expected = 1.0 / 6f64.sqrt();
+        let d = if s0 == Sign::Negative { d } else { -d };
+        assert!((d - expected).abs() < 1e-15, "{d}");
+    }
+
+    #[test]
+    fn exact_zeros_the_filter_cannot_certify() {
+        // Six points on the hyperplane x0 = 1 with large other coordinates: the side of a
+        // seventh point on it is an exact zero the bound cannot tell from rounding, and
+        // one ulp off it a sign far below the bound.
+        let v: [Point6; 6] = std::array::from_fn(|k| {
+            std::array::from_fn(|i| {
+                if i == 0 {
+                    1.0
+                } else {
+                    1e10 * ((3 * k + 5 * i) % 7) as f64 + if i == k { 1e11 } else { 0.0 }
+                }
+            })
+        });
+        let refs = [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]];
+        let mut h = Hyperplane::through(refs);
+        let on = [1.0, 7e11, -3e11, 2e10, 1e12, 123.25];
+        assert_eq!(h.side(refs, &on), Sign::Zero);
+        let mut off = on;
+        off[0] = 1.0 + f64::EPSILON;
+        let mut below = on;
+        below[0] = 1.0 - f64::EPSILON;
+        let (a, b) = (h.side(refs, &off), h.side(refs, &below));
+        assert_ne!(a, Sign::Zero);
+        assert_eq!(b, a.flip());
+    }
+}

@@ -1,0 +1,374 @@
+//! The convex hull of points in `R^6`, by randomized incremental construction with a
+//! conflict graph (Clarkson and Shor), the 6D form of the planar quality's 3D hull: every
+//! side test is the exact `predicates::hyperplane` predicate on the given `f64` points, so
+//! the hull's combinatorics are exact for the points as given, whatever their
+//! coplanarities and repeats. The points here are rounded wrenches: the hull is exact for
+//! them, and the quality measures built on it are floating point, as documented.
+//!
+//! Facets are simplices (six vertices) oriented so that the side of every point outside
+//! the facet's hyperplane is `Positive`. A point is added when it sees some facet strictly;
+//! the facets it sees strictly are removed, and each ridge between one of them and a
+//! facet it does not see (the horizon) is joined to the point. A new facet is the removed
+//! facet with the point in the place of the vertex across the horizon ridge: the
+//! orientation determinant alternates, so the new facet is oriented outward like the old
+//! one, with no test (see `predicates::hyperplane`). Points coplanar with a facet they do
+//! not see strictly leave it in place: a flat face of the hull is then several coplanar
+//! facets, which changes neither its distance from the origin nor the volume.
+
+use crate::predicates::hyperplane::{Hyperplane, Point6};
+use crate::predicates::Sign;
+use rustc_hash::FxHashMap;
+
+/// A facet of the hull: six vertices (indices into the points) and their hyperplane,
+/// outward positive.
+pub(super) struct Facet {
+    pub(super) v: [usize; 6],
+    pub(super) plane: Hyperplane,
+}
+
+/// The boundary of the convex hull of `points` as simplicial facets; `None` when the
+/// points do not span `R^6` (a flat hull: no facets, no volume).
+pub(super) fn hull_facets(points: &[Point6]) -> Option<Vec<Facet>> {
+    let simplex = first_simplex(points)?;
+    let mut hull = Hull::new(points, simplex);
+    hull.finish();
+    Some(
+        hull.faces
+            .into_iter()
+            .filter(|f| f.alive)
+            .map(|f| Facet {
+                v: f.v,
+                plane: f.plane,
+            })
+            .collect(),
+    )
+}
+
+/// The six points of a facet, in its order.
+pub(super) fn vertices<'a>(points: &'a [Point6], v: &[usize; 6]) -> [&'a Point6; 6] {
+    v.map(|i| &points[i])
+}
+
+struct Face {
+    v: [usize; 6],
+    plane: Hyperplane,
+    /// `nbr[k]`: the face across the ridge without vertex `v[k]`.
+    nbr: [usize; 6],
+    alive: bool,
+    /// The points still to come strictly outside this face's hyperplane.
+    conflicts: Vec<usize>,
+}
+
+struct Hull<'a> {
+    points: &'a [Point6],
+    faces: Vec<Face>,
+    /// Per point, the faces it sees strictly (some dead by now).
+    sees: Vec<Vec<usize>>,
+    done: Vec<bool>,
+    /// Marks for the current insertion: faces seen, points already tested.
+    face_mark: Vec<usize>,
+    point_mark: Vec<usize>,
+}
+
+impl<'a> Hull<'a> {
+    fn new(points: &'a [Point6], s: [usize; 7]) -> Hull<'a> {
+        let n = points.len();
+        let mut hull = Hull {
+            points,
+            faces: Vec::new(),
+            sees: vec![Vec::new(); n],
+            done: vec![false; n],
+            face_mark: Vec::new(),
+            point_mark: vec![usize::MAX; n],
+        };
+        for &i in &s {
+            hull.done[i] = true;
+        }
+        // Face i holds every simplex vertex but s[i], in order; it is oriented so that
+        // s[i] (inside) is on its negative side.
+        for i in 0..7 {
+            let mut v = [0usize; 6];
+            let mut slot = 0;
+            for (j, &x) in s.iter().enumerate() {
+                if j != i {
+                    v[slot] = x;
+                    slot += 1;
+                }
+            }
+            let mut plane = Hyperplane::through(vertices(points, &v));
+            if plane.side(vertices(points, &v), &points[s[i]]) == Sign::Positive {
+                v.swap(0, 1);
+                plane = Hyperplane::through(vertices(points, &v));
+            }
+            hull.faces.push(Face {
+                v,
+                plane,
+                nbr: [0; 6],
+                alive: true,
+                conflicts: Vec::new(),
+            });
+            hull.face_mark.push(usize::MAX);
+        }
+        // Faces i and j share every vertex but s[i] and s[j]: in face i the slot of s[j]
+        // faces j.
+        for i in 0..7 {
+            for k in 0..6 {
+                let x = hull.faces[i].v[k];
+                let j = s.iter().position(|&y| y == x).unwrap_or(i);
+                hull.faces[i].nbr[k] = j;
+            }
+        }
+        for q in 0..n {
+            for f in 0..7 {
+                hull.test(f, q);
+            }
+        }
+        hull
+    }
+
+    /// Records that point `q` sees face `f` strictly, if it does and is still to come.
+    fn test(&mut self, f: usize, q: usize) {
+        if self.done[q] {
+            return;
+        }
+        let face = &mut self.faces[f];
+        if face.plane.side(vertices(self.points, &face.v), &self.points[q]) == Sign::Positive {
+            face.conflicts.push(q);
+            self.sees[q].push(f);
+        }
+    }
+
+    /// Adds every point in a fixed pseudo-random order (a deterministic shuffle keeps the
+    /// expected running time and the output reproducible).
+    fn finish(&mut self) {
+        let mut order: Vec<usize> = (0..self.points.len()).filter(|&i| !self.done[i]).collect();
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for i in (1..order.len()).rev() {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            order.swap(i, (r % (i as u64 + 1)) as usize);
+        }
+        for p in order {
+            self.add_point(p);
+        }
+    }
+
+    fn add_point(&mut self, p: usize) {
+        self.done[p] = true;
+        let visible: Vec<usize> = std::mem::take(&mut self.sees[p])
+            .into_iter()
+            .filter(|&f| self.faces[f].alive)
+            .collect();
+        if visible.is_empty() {
+            return; // inside, or on the boundary
+        }
+        for &f in &visible {
+            self.face_mark[f] = p;
+        }
+        let mut horizon = Vec::new();
+        for &f in &visible {
+            for k in 0..6 {
+                let g = self.faces[f].nbr[k];
+                if self.face_mark[g] != p {
+                    horizon.push((f, k, g));
+                }
+            }
+        }
+        let mut open: FxHashMap<[usize; 5], (usize, usize)> = FxHashMap::default();
+        for (f, k, g) in horizon {
+            let mut v = self.faces[f].v;
+            v[k] = p;
+            let nf = self.faces.len();
+            let plane = Hyperplane::through(vertices(self.points, &v));
+            let mut nbr = [usize::MAX; 6];
+            nbr[k] = g;
+            if let Some(slot) = self.faces[g].nbr.iter().position(|&x| x == f) {
+                self.faces[g].nbr[slot] = nf;
+            }
+            self.faces.push(Face {
+                v,
+                plane,
+                nbr,
+                alive: true,
+                conflicts: Vec::new(),
+            });
+            self.face_mark.push(usize::MAX);
+            // The other ridges hold the new point: each is shared with one other new face.
+            for m in (0..6).filter(|&m| m != k) {
+                let mut key = [0usize; 5];
+                let mut slot = 0;
+                for (j, &x) in v.iter().enumerate() {
+                    if j != m {
+                        key[slot] = x;
+                        slot += 1;
+                    }
+                }
+                key.sort_unstable();
+                if let Some((other, om)) = open.remove(&key) {
+                    self.faces[nf].nbr[m] = other;
+                    self.faces[other].nbr[om] = nf;
+                } else {
+                    open.insert(key, (nf, m));
+                }
+            }
+            // A point that sees the new face saw one of the two it came between.
+            let candidates: Vec<usize> = self.faces[f]
+                .conflicts
+                .iter()
+                .chain(&self.faces[g].conflicts)
+                .copied()
+                .collect();
+            for q in candidates {
+                if self.point_mark[q] != nf {
+                    self.point_mark[q] = nf;
+                    self.test(nf, q);
+                }
+            }
+        }
+        debug_assert!(open.is_empty(), "the horizon is not closed");
+        for &f in &visible {
+            self.faces[f].alive = false;
+            self.faces[f].conflicts = Vec::new();
+        }
+    }
+}
+
+/// Seven affinely independent points, chosen greedily in floating point (each the farthest
+/// from the affine hull of those before) and confirmed exactly; when rounding misleads the
+/// greedy choice, an exact elimination chooses. `None` when the points do not span `R^6`.
+fn first_simplex(points: &[Point6]) -> Option<[usize; 7]> {
+    if let Some(s) = greedy_simplex(points) {
+        let v = vertices(points, &[s[0], s[1], s[2], s[3], s[4], s[5]]);
+        if Hyperplane::through(v).side(v, &points[s[6]]) != Sign::Zero {
+            return Some(s);
+        }
+    }
+    exact_simplex(points)
+}
+
+fn greedy_simplex(points: &[Point6]) -> Option<[usize; 7]> {
+    let a0 = *points.first()?;
+    let mut chosen = [0usize; 7];
+    let mut basis: Vec<[f64; 6]> = Vec::new();
+    for slot in 1..7 {
+        let mut best = (0.0f64, None);
+        for (i, p) in points.iter().enumerate() {
+            let mut r: [f64; 6] = std::array::from_fn(|k| p[k] - a0[k]);
+            for b in &basis {
+                let t: f64 = (0..6).map(|k| r[k] * b[k]).sum();
+                for k in 0..6 {
+                    r[k] -= t * b[k];
+                }
+            }
+            let len: f64 = r.iter().map(|x| x * x).sum();
+            if len > best.0 {
+                best = (len, Some((i, r)));
+            }
+        }
+        let (i, r) = best.1?;
+        let len = best.0.sqrt();
+        basis.push(r.map(|x| x / len));
+        chosen[slot] = i;
+    }
+    Some(chosen)
+}
+
+/// Fraction-free elimination on the differences from the first point, in dyadic
+/// arithmetic: the first six points that each raise the rank.
+fn exact_simplex(points: &[Point6]) -> Option<[usize; 7]> {
+    use crate::predicates::Dyadic;
+    let exact = |x: f64| Dyadic::from_f64(x).unwrap_or(Dyadic::ZERO);
+    let a0 = points.first()?.map(exact);
+    let mut rows: Vec<([Dyadic; 6], usize)> = Vec::new();
+    let mut chosen = [0usize; 7];
+    for (i, p) in points.iter().enumerate().skip(1) {
+        let mut r: [Dyadic; 6] = std::array::from_fn(|k| &exact(p[k]) - &a0[k]);
+        for (row, pivot) in &rows {
+            if r[*pivot].sign() != Sign::Zero {
+                let (a, b) = (row[*pivot].clone(), r[*pivot].clone());
+                r = std::array::from_fn(|k| &(&a * &r[k]) - &(&b * &row[k]));
+            }
+        }
+        if let Some(pivot) = r.iter().position(|x| x.sign() != Sign::Zero) {
+            rows.push((r, pivot));
+            chosen[rows.len()] = i;
+            if rows.len() == 6 {
+                return Some(chosen);
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+pub(super) mod tests {
+    use super::*;
+
+    /// Every ridge is shared by exactly two facets, and every point is on the inner side
+    /// (or on the hyperplane) of every facet: a closed convex surface around the points.
+    pub(crate) fn assert_closed_and_convex(points: &[Point6], facets: &mut [Facet]) {
+        let mut ridges: std::collections::HashMap<[usize; 5], usize> = Default::default();
+        for f in facets.iter() {
+            for m in 0..6 {
+                let mut key: Vec<usize> = f.v.to_vec();
+                key.remove(m);
+                key.sort_unstable();
+                *ridges.entry(key.try_into().unwrap()).or_default() += 1;
+            }
+        }
+        assert!(ridges.values().all(|&c| c == 2), "a ridge not shared by two");
+        for f in facets.iter_mut() {
+            let v = vertices(points, &f.v);
+            for q in points {
+                assert_ne!(f.plane.side(v, q), Sign::Positive, "a point outside {:?}", f.v);
+            }
+        }
+    }
+
+    #[test]
+    fn the_cross_polytope() {
+        // +-e_k: 64 facets, one per orthant.
+        let points: Vec<Point6> = (0..12)
+            .map(|i| std::array::from_fn(|k| if k == i / 2 { 1.0 - 2.0 * (i % 2) as f64 } else { 0.0 }))
+            .collect();
+        let mut f = hull_facets(&points).unwrap();
+        assert_eq!(f.len(), 64);
+        assert_closed_and_convex(&points, &mut f);
+    }
+
+    #[test]
+    fn flat_sets_have_no_hull() {
+        let points: Vec<Point6> = (0..20)
+            .map(|i| [f64::from(i), f64::from(i * i % 7), 1.0, 2.0, f64::from(i % 3), 0.0])
+            .collect();
+        assert!(hull_facets(&points).is_none());
+    }
+
+    #[test]
+    fn random_and_degenerate_clouds_give_closed_convex_hulls() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+        for round in 0..120 {
+            let n = rng.random_range(7..40);
+            let grid = round % 2 == 0;
+            let mut pts: Vec<Point6> = (0..n)
+                .map(|_| {
+                    std::array::from_fn(|_| {
+                        if grid {
+                            f64::from(rng.random_range(-1i8..=1))
+                        } else {
+                            rng.random_range(-1.0..1.0)
+                        }
+                    })
+                })
+                .collect();
+            let copy = pts.clone();
+            pts.extend(copy.iter().take(4));
+            if let Some(mut f) = hull_facets(&pts) {
+                assert_closed_and_convex(&pts, &mut f);
+            }
+        }
+    }
+}

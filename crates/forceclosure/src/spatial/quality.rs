@@ -1,0 +1,415 @@
+//! Spatial grasp quality: the Ferrari-Canny L1 epsilon in wrench space `R^6`, and the L1
+//! hull's volume, defined so that anyone can recompute them.
+//!
+//! With a reference point `r` (default the centroid of the contact points) and a
+//! characteristic length `L` (default the largest distance from `r` to a contact, or 1 if
+//! every contact is at `r`), as in the planar measures (`crate::quality`), each contact
+//! at `p` with inward normal `n` gives, per unit normal force:
+//!
+//! * for each ray of its pyramid, the force `f_j = n / |n| + mu t_j / |n|` (with tangents
+//!   orthogonal to `n` and as long as it, the unit normal force plus a tangential force of
+//!   `mu`);
+//! * for each force given outright, that force as given (the user's own unit);
+//! * at a soft finger of torsion `g`, the pure torques `+- g n / |n|`;
+//!
+//! and the wrenches `(f, (p - r) x f / L)` (torques, the torsion's included, divided by
+//! `L`). Then:
+//!
+//! * `epsilon_l1` is the distance from the origin to the boundary of the convex hull of
+//!   those wrenches (the largest ball about the origin the grasp can resist in every
+//!   direction with a total normal force of 1): exactly `0` when the grasp is not force
+//!   closure, decided by the exact test ([`super::is_force_closure`]), never negative;
+//! * `l1_volume` is the hull's volume, for every grasp (a hull that spans no volume has 0).
+//!
+//! The hull (`spatial/hull.rs`) is built on exact side tests on the rounded wrenches, so
+//! its facets are those of the wrenches as rounded, coplanar wrenches, repeats and zero
+//! torsion included. The epsilon is the least over its facets of the distance from the
+//! origin to the facet's hyperplane: bracketed for every facet from the filter's normal and
+//! error bound, and the facets whose bracket could hold the least recomputed from the
+//! exact normal, so that the value is that distance to within a few rounding errors however
+//! thin the facets are. The volume is the sum of the facets' simplices from the wrenches'
+//! centroid, in `f64`.
+//!
+//! Contact points, lengths, friction and forces of any size are scaled by powers of two
+//! before the wrenches are formed, and the wrenches to a largest component in `[1, 2)`,
+//! with components below `2^-60` of it set to zero (far below the measures' rounding;
+//! the hull's filter needs every coordinate zero or above `2^-64`). In the normal range every
+//! scaling is exact, and the measures are those of the unscaled formulas; a measure beyond
+//! the largest `f64` is `inf`.
+//!
+//! ```
+//! use forceclosure::spatial::{quality::{quality, SpatialQualityFrame}, SpatialContact};
+//! // Two soft fingers squeezing a box along z, with friction and torsion.
+//! let finger = |z: f64, nz: f64| {
+//!     SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.5, 4)?.with_torsion(0.1)
+//! };
+//! let grasp = [finger(-1.0, 1.0)?, finger(1.0, -1.0)?];
+//! let q = quality(&grasp, &SpatialQualityFrame::default());
+//! assert!(q.epsilon_l1 > 0.0 && q.l1_volume > 0.0);
+//! // Without torsion the two fingers cannot resist a twist about their line.
+//! let hard = [
+//!     SpatialContact::with_sides([0.0, 0.0, -1.0], [0.0, 0.0, 1.0], 0.5, 4)?,
+//!     SpatialContact::with_sides([0.0, 0.0, 1.0], [0.0, 0.0, -1.0], 0.5, 4)?,
+//! ];
+//! assert_eq!(quality(&hard, &SpatialQualityFrame::default()).epsilon_l1, 0.0);
+//! # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+//! ```
+
+use super::hull::{hull_facets, vertices, Facet};
+use super::{ContactForces, SpatialContact};
+use crate::portable::{binary_exponent, hypot, times_power_of_two};
+use crate::predicates::hyperplane::Point6;
+use thiserror::Error;
+
+/// Where moments are taken and how torques are scaled to forces; validated.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct SpatialQualityFrame {
+    reference: Option<[f64; 3]>,
+    length: Option<f64>,
+}
+
+/// Why values do not make a quality frame.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
+pub enum FrameError {
+    /// A reference coordinate that is NaN or infinite.
+    #[error("reference point[{index}]: {value} is not a finite number")]
+    Reference {
+        /// The coordinate (0-based).
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A length that is not a positive finite number.
+    #[error("length: {0} is not a positive finite number")]
+    Length(f64),
+}
+
+impl SpatialQualityFrame {
+    /// Moments about `reference` instead of the centroid of the contact points.
+    ///
+    /// # Errors
+    /// A coordinate that is not finite.
+    pub fn about(self, reference: [f64; 3]) -> Result<Self, FrameError> {
+        if let Some((index, &value)) = reference.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(FrameError::Reference { index, value });
+        }
+        Ok(SpatialQualityFrame {
+            reference: Some(reference),
+            ..self
+        })
+    }
+
+    /// Torques divided by `length` instead of the largest distance from the reference
+    /// point to a contact.
+    ///
+    /// # Errors
+    /// A length that is zero, negative or not finite.
+    pub fn with_length(self, length: f64) -> Result<Self, FrameError> {
+        if !(length.is_finite() && length > 0.0) {
+            return Err(FrameError::Length(length));
+        }
+        Ok(SpatialQualityFrame {
+            length: Some(length),
+            ..self
+        })
+    }
+
+    /// The reference point, if one was set.
+    pub fn reference(&self) -> Option<[f64; 3]> {
+        self.reference
+    }
+
+    /// The length, if one was set.
+    pub fn length(&self) -> Option<f64> {
+        self.length
+    }
+}
+
+/// The L1 epsilon of a spatial grasp and its hull's volume. Each is `f64::INFINITY` when
+/// it exceeds the largest `f64`, and finite otherwise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialQuality {
+    /// Distance from the origin to the boundary of the hull of the unit-normal-force
+    /// wrenches; 0 when not force closure.
+    pub epsilon_l1: f64,
+    /// The volume of that hull, force closure or not.
+    pub l1_volume: f64,
+}
+
+/// A number `m 2^e` with `m` of moderate size: wrench components before the common scaling,
+/// so that no intermediate leaves `f64` whatever the inputs' sizes.
+#[derive(Clone, Copy, Debug)]
+struct Scaled {
+    m: f64,
+    e: i32,
+}
+
+impl Scaled {
+    /// `x` as `m 2^e`, `m` in `[1, 2)` in magnitude (or zero).
+    fn of(x: f64) -> Scaled {
+        let e = binary_exponent(x);
+        Scaled {
+            m: times_power_of_two(x, -e),
+            e,
+        }
+    }
+
+    fn value_at(self, e: i32) -> f64 {
+        times_power_of_two(self.m, self.e.saturating_sub(e))
+    }
+
+    fn mul(self, o: Scaled) -> Scaled {
+        Scaled {
+            m: self.m * o.m,
+            e: self.e + o.e,
+        }
+    }
+
+    fn add(self, o: Scaled) -> Scaled {
+        let e = self.e.max(o.e);
+        Scaled {
+            m: self.value_at(e) + o.value_at(e),
+            e,
+        }
+    }
+}
+
+/// Three `Scaled` values at their largest exponent: `(v 2^-e, e)`.
+fn common(v: [Scaled; 3]) -> ([f64; 3], i32) {
+    let e = v.iter().filter(|s| s.m != 0.0).map(|s| s.e).max().unwrap_or(0);
+    (v.map(|s| s.value_at(e)), e)
+}
+
+fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn norm3(a: &[f64; 3]) -> f64 {
+    hypot(hypot(a[0], a[1]), a[2])
+}
+
+/// The unit-normal-force wrenches of the grasp (see the module docs), scaled by one power
+/// of two to a largest component in `[1, 2)`, tiny components flushed to zero; with that
+/// power `2^s` (the true wrenches are these over `2^s`).
+///
+/// ```
+/// use forceclosure::spatial::{quality::{quality_wrenches, SpatialQualityFrame}, SpatialContact};
+/// let c = [
+///     SpatialContact::with_sides([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], 0.5, 4)?,
+///     SpatialContact::with_sides([-1.0, 0.0, 0.0], [1.0, 0.0, 0.0], 0.5, 4)?,
+/// ];
+/// let (w, s) = quality_wrenches(&c, &SpatialQualityFrame::default());
+/// assert_eq!(w.len(), 8);
+/// // The first ray of the first contact: the unit normal -x plus half its first tangent
+/// // (0, 0, -1), and its moment about the centroid (the origin), over L = 1.
+/// assert_eq!(w[0].map(|x| x / 2f64.powi(s)), [-1.0, 0.0, -0.5, 0.0, 0.5, 0.0]);
+/// # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+/// ```
+pub fn quality_wrenches(
+    contacts: &[SpatialContact],
+    frame: &SpatialQualityFrame,
+) -> (Vec<[f64; 6]>, i32) {
+    // Points (and a given reference and length) to about 1: exact, and every difference
+    // stays finite.
+    let extent = contacts
+        .iter()
+        .flat_map(|c| c.point())
+        .chain(frame.reference.into_iter().flatten())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let shift = -binary_exponent(extent);
+    let scaled = |p: [f64; 3]| p.map(|x| times_power_of_two(x, shift));
+    let points: Vec<[f64; 3]> = contacts.iter().map(|c| scaled(c.point())).collect();
+    let r = frame.reference.map(scaled).unwrap_or_else(|| {
+        let n = points.len().max(1) as f64;
+        points
+            .iter()
+            .fold([0.0; 3], |s, p| [0, 1, 2].map(|k| s[k] + p[k] / n))
+    });
+    let length = frame.length.map_or_else(
+        || {
+            let l = points
+                .iter()
+                .map(|p| norm3(&[p[0] - r[0], p[1] - r[1], p[2] - r[2]]))
+                .fold(0.0f64, f64::max);
+            Scaled::of(if l > 0.0 { l } else { 1.0 })
+        },
+        |l| Scaled {
+            e: binary_exponent(l) + shift,
+            ..Scaled::of(l)
+        },
+    );
+    let mut raw: Vec<[Scaled; 6]> = Vec::new();
+    for (c, p) in contacts.iter().zip(&points) {
+        let n = c.normal();
+        let bn = binary_exponent(n.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+        let ns = n.map(|x| times_power_of_two(x, -bn));
+        let len = norm3(&ns);
+        let unit = ns.map(|x| Scaled::of(x / len));
+        // |n| = len 2^bn: t / |n| = (t 2^-bt / len) 2^(bt - bn).
+        let per_normal = |v: [f64; 3]| -> [Scaled; 3] {
+            let bt = binary_exponent(v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+            v.map(|x| {
+                let s = Scaled::of(times_power_of_two(x, -bt) / len);
+                Scaled { e: s.e + bt - bn, ..s }
+            })
+        };
+        let rel = [p[0] - r[0], p[1] - r[1], p[2] - r[2]];
+        let mut wrench = |f: [Scaled; 3]| {
+            let (fc, e) = common(f);
+            let t = cross(&rel, &fc).map(|x| {
+                let s = Scaled::of(x / length.m);
+                Scaled {
+                    e: s.e + e - length.e,
+                    ..s
+                }
+            });
+            raw.push([f[0], f[1], f[2], t[0], t[1], t[2]]);
+        };
+        match c.forces() {
+            ContactForces::Pyramid { mu, tangents } => {
+                let mu = Scaled::of(*mu);
+                for t in tangents {
+                    let s = per_normal(*t);
+                    wrench(std::array::from_fn(|k| unit[k].add(mu.mul(s[k]))));
+                }
+            }
+            ContactForces::Given(forces) => {
+                for f in forces {
+                    wrench(f.map(Scaled::of));
+                }
+            }
+        }
+        if c.torsion() > 0.0 {
+            let g = Scaled::of(c.torsion());
+            let zero = Scaled { m: 0.0, e: 0 };
+            for sign in [1.0, -1.0] {
+                let t = unit.map(|u| {
+                    let s = g.mul(u);
+                    let q = Scaled::of(sign * s.m / length.m);
+                    Scaled {
+                        e: q.e + s.e - length.e,
+                        ..q
+                    }
+                });
+                raw.push([zero, zero, zero, t[0], t[1], t[2]]);
+            }
+        }
+    }
+    let top = raw
+        .iter()
+        .flatten()
+        .filter(|s| s.m != 0.0)
+        .map(|s| s.e + binary_exponent(s.m))
+        .max()
+        .unwrap_or(0);
+    let floor = 2f64.powi(-60);
+    let wrenches = raw
+        .iter()
+        .map(|w| {
+            w.map(|s| {
+                let y = s.value_at(top);
+                if y.abs() < floor {
+                    0.0
+                } else {
+                    y
+                }
+            })
+        })
+        .collect();
+    (wrenches, -top)
+}
+
+/// The L1 epsilon and the volume of a spatial grasp, in the default frame or a given one.
+/// See the module docs for the definitions.
+pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> SpatialQuality {
+    let (points, s) = quality_wrenches(contacts, frame);
+    let Some(mut facets) = hull_facets(&points) else {
+        return SpatialQuality {
+            epsilon_l1: 0.0,
+            l1_volume: 0.0,
+        };
+    };
+    let volume = volume(&points, &facets);
+    let epsilon = if super::is_force_closure(contacts) {
+        least_distance(&points, &mut facets)
+    } else {
+        0.0
+    };
+    SpatialQuality {
+        epsilon_l1: times_power_of_two(epsilon, -s),
+        l1_volume: times_power_of_two(volume, -6 * s),
+    }
+}
+
+/// The hull's volume: the simplices from the points' centroid to its facets, `|N . (c -
+/// v_0)| / 6!` each.
+fn volume(points: &[Point6], facets: &[Facet]) -> f64 {
+    let n = points.len() as f64;
+    let c: Point6 = points
+        .iter()
+        .fold([0.0; 6], |s, p| std::array::from_fn(|k| s[k] + p[k] / n));
+    facets
+        .iter()
+        .map(|f| {
+            let (normal, _) = f.plane.rounded_normal();
+            let b = f.plane.base();
+            let d: f64 = (0..6).map(|k| normal[k] * (c[k] - b[k])).sum();
+            d.abs() / 720.0
+        })
+        .sum()
+}
+
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The least distance from the origin (inside) to a facet's hyperplane: every facet's
+/// distance bracketed from the filter's normal and its error bound, then the facets whose
+/// bracket reaches below the least upper end recomputed from the exact normal, until the
+/// least is known to a few rounding errors.
+fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
+    // (estimate, low, high) per facet.
+    let mut brackets: Vec<(f64, f64, f64)> = facets
+        .iter()
+        .map(|f| {
+            let (n, err) = f.plane.rounded_normal();
+            let b = f.plane.base();
+            let h: f64 = (0..6).map(|k| n[k] * b[k]).sum();
+            let h_err: f64 = (0..6).map(|k| err[k] * b[k].abs() + 8.0 * U * (n[k] * b[k]).abs()).sum();
+            let len = hypot(hypot(hypot(n[0], n[1]), hypot(n[2], n[3])), hypot(n[4], n[5]));
+            let len_err = hypot(hypot(hypot(err[0], err[1]), hypot(err[2], err[3])), hypot(err[4], err[5]))
+                + 8.0 * U * len;
+            let estimate = h / len;
+            let low = ((h - h_err) / (len + len_err)).max(0.0);
+            let high = if len > len_err && h_err.is_finite() {
+                (h + h_err) / (len - len_err)
+            } else {
+                f64::INFINITY
+            };
+            (estimate, low, high)
+        })
+        .collect();
+    loop {
+        let ceiling = brackets.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
+        let mut refined = false;
+        for (f, b) in facets.iter_mut().zip(brackets.iter_mut()) {
+            if b.1 <= ceiling && b.2 - b.1 > 8.0 * U * b.2 {
+                let exact = f.plane.exact_offset(vertices(points, &f.v)).unwrap_or(f64::INFINITY);
+                *b = (exact, exact, exact);
+                refined = true;
+            }
+        }
+        if !refined {
+            let ceiling = brackets.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
+            let least = brackets
+                .iter()
+                .filter(|b| b.1 <= ceiling)
+                .map(|b| b.0)
+                .fold(f64::INFINITY, f64::min);
+            return if least.is_finite() { least.max(0.0) } else { 0.0 };
+        }
+    }
+}
