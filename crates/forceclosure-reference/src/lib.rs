@@ -19,6 +19,7 @@
 //! `O(m^3)` for `m` wrenches: a reference, not the product.
 
 pub mod spatial;
+pub mod spatial_quality;
 
 use forceclosure::analysis::{Analysis, Witness};
 use forceclosure::predicates::Dyadic;

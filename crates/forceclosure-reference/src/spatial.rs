@@ -144,7 +144,7 @@ fn rank(rows: &[[BigInt; 6]]) -> usize {
 }
 
 /// The determinant of a square integer matrix (Bareiss).
-fn det(mut m: Vec<Vec<BigInt>>) -> BigInt {
+pub(crate) fn det(mut m: Vec<Vec<BigInt>>) -> BigInt {
     let n = m.len();
     let (mut sign, mut prev) = (1i32, BigInt::from(1));
     for k in 0..n {
@@ -172,7 +172,7 @@ fn det(mut m: Vec<Vec<BigInt>>) -> BigInt {
 
 /// The generalised cross product of five rows of `R^6`: `c_k = (-1)^k` times the minor
 /// without column `k`, so that `c . w = det[rows; w]`.
-fn cross5(rows: &[&[BigInt; 6]; 5]) -> [BigInt; 6] {
+pub(crate) fn cross5(rows: &[&[BigInt; 6]; 5]) -> [BigInt; 6] {
     std::array::from_fn(|k| {
         let minor: Vec<Vec<BigInt>> = rows
             .iter()
@@ -188,7 +188,7 @@ fn cross5(rows: &[&[BigInt; 6]; 5]) -> [BigInt; 6] {
     })
 }
 
-fn dot(a: &[BigInt; 6], b: &[BigInt; 6]) -> BigInt {
+pub(crate) fn dot(a: &[BigInt; 6], b: &[BigInt; 6]) -> BigInt {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 

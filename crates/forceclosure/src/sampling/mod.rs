@@ -10,6 +10,7 @@
 //! * [`random_spatial_grasps`]: spatial grasps, contacts on the unit sphere with inward
 //!   normals, for the spatial benchmarks.
 
+pub mod spatial_families;
 pub mod stress;
 
 use crate::contact::Grasp;

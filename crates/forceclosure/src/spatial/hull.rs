@@ -252,7 +252,7 @@ fn greedy_simplex(points: &[Point6]) -> Option<[usize; 7]> {
     let a0 = *points.first()?;
     let mut chosen = [0usize; 7];
     let mut basis: Vec<[f64; 6]> = Vec::new();
-    for slot in 1..7 {
+    for slot in chosen.iter_mut().skip(1) {
         let mut best = (0.0f64, None);
         for (i, p) in points.iter().enumerate() {
             let mut r: [f64; 6] = std::array::from_fn(|k| p[k] - a0[k]);
@@ -270,7 +270,7 @@ fn greedy_simplex(points: &[Point6]) -> Option<[usize; 7]> {
         let (i, r) = best.1?;
         let len = best.0.sqrt();
         basis.push(r.map(|x| x / len));
-        chosen[slot] = i;
+        *slot = i;
     }
     Some(chosen)
 }

@@ -291,8 +291,10 @@ pub fn quality_wrenches(
                 let t = unit.map(|u| {
                     let s = g.mul(u);
                     let q = Scaled::of(sign * s.m / length.m);
+                    // The length is in the scaled points' units, the torsion is not: the
+                    // points' factor 2^shift, which the forces' torques carry, is put in.
                     Scaled {
-                        e: q.e + s.e - length.e,
+                        e: q.e + s.e - length.e + shift,
                         ..q
                     }
                 });
@@ -396,7 +398,8 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
         let ceiling = brackets.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
         let mut refined = false;
         for (f, b) in facets.iter_mut().zip(brackets.iter_mut()) {
-            if b.1 <= ceiling && b.2 - b.1 > 8.0 * U * b.2 {
+            let tight = b.2.is_finite() && b.2 - b.1 <= 8.0 * U * b.2;
+            if b.1 <= ceiling && !tight {
                 let exact = f.plane.exact_offset(vertices(points, &f.v)).unwrap_or(f64::INFINITY);
                 *b = (exact, exact, exact);
                 refined = true;
@@ -413,3 +416,5 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
         }
     }
 }
+
+
