@@ -5,6 +5,7 @@ use anyhow::{Context, Result};
 use forceclosure::friction::MinFriction;
 pub use forceclosure::friction::{minimal_friction, FrictionQuestion};
 use forceclosure::quality::{Quality, QualityFrame};
+use forceclosure::spatial::quality::{SpatialQuality, SpatialQualityFrame};
 use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact};
 use forceclosure::spatial::{ContactForces, SpatialContact};
 pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
@@ -85,7 +86,39 @@ pub struct Verdict {
     /// library says the row asks (the shared `mu*`, or the scale `lambda*`).
     pub min_mu: Option<(FrictionQuestion, MinFriction)>,
     /// The epsilon measures, when asked for and the row is valid.
-    pub quality: Option<Quality>,
+    pub quality: Option<QualityColumns>,
+}
+
+/// The quality columns of a row: a planar grasp has all three, a spatial one no
+/// L-infinity measure (its column empty, `null` in JSON Lines).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QualityColumns {
+    /// The L1 epsilon.
+    pub epsilon_l1: f64,
+    /// The L-infinity epsilon (planar grasps only).
+    pub epsilon_linf: Option<f64>,
+    /// The L1 hull's volume.
+    pub l1_volume: f64,
+}
+
+impl From<Quality> for QualityColumns {
+    fn from(q: Quality) -> Self {
+        QualityColumns {
+            epsilon_l1: q.epsilon_l1,
+            epsilon_linf: Some(q.epsilon_linf),
+            l1_volume: q.l1_volume,
+        }
+    }
+}
+
+impl From<SpatialQuality> for QualityColumns {
+    fn from(q: SpatialQuality) -> Self {
+        QualityColumns {
+            epsilon_l1: q.epsilon_l1,
+            epsilon_linf: None,
+            l1_volume: q.l1_volume,
+        }
+    }
 }
 
 /// The verdict for one record, with no extras.
@@ -166,16 +199,6 @@ fn circular_verdict(record: Record) -> Verdict {
 /// extras asked for.
 fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict {
     if let Some(contacts) = &record.spatial {
-        if extras.quality {
-            // Said on the row, not dropped: the spatial engine has no quality measure yet.
-            return Verdict {
-                id: record.id,
-                outcome: Err("--quality is not available for spatial grasps yet".into()),
-                note: None,
-                min_mu: None,
-                quality: None,
-            };
-        }
         return Verdict {
             id: record.id,
             outcome: Ok(Some(force_closure)),
@@ -183,7 +206,10 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
             min_mu: extras
                 .min_mu
                 .then(|| forceclosure::spatial::minimal_friction(contacts)),
-            quality: None,
+            quality: extras.quality.then(|| {
+                forceclosure::spatial::quality::quality(contacts, &SpatialQualityFrame::default())
+                    .into()
+            }),
         };
     }
     let min_mu = match (&record.cones, extras.min_mu) {
@@ -191,10 +217,9 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
         _ => None,
     };
     let quality = match (&record.cones, extras.quality) {
-        (Ok(cones), true) => Some(forceclosure::quality::quality(
-            cones,
-            QualityFrame::default(),
-        )),
+        (Ok(cones), true) => {
+            Some(forceclosure::quality::quality(cones, QualityFrame::default()).into())
+        }
         _ => None,
     };
     Verdict {
@@ -305,7 +330,14 @@ impl<W: Write> VerdictWriter<W> {
         }
         let quality = v
             .quality
-            .map(|q| [q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(FloatText::new))
+            .map(|q| {
+                [
+                    Some(q.epsilon_l1),
+                    q.epsilon_linf,
+                    Some(q.l1_volume),
+                ]
+                .map(|x| x.map(FloatText::new).unwrap_or_default())
+            })
             .unwrap_or_default();
         if self.extras.quality {
             for (cell, text) in row[n..n + 3].iter_mut().zip(&quality) {

@@ -454,3 +454,47 @@ fn circular_rows_get_the_librarys_circular_verdicts() {
     assert_ne!(code, Some(0));
     assert!(err.contains("--min-mu"), "{err}");
 }
+
+/// `--quality` on spatial rows: the library's L1 epsilon and volume, bit for bit (CSV and
+/// JSON Lines), the L-infinity column empty (`null`), and `--min-mu` beside it.
+#[test]
+fn quality_on_spatial_rows_is_the_librarys() {
+    use forceclosure::spatial::quality::{quality, SpatialQualityFrame};
+    let dir = tempfile::tempdir().unwrap();
+    let sampled = common::run("sample", &["--spatial", "--grasps", "40", "--seed", "9"]);
+    assert_eq!(sampled.0, Some(0), "{}", sampled.2);
+    let csv = write(&dir, "q.csv", &sampled.1);
+    let (code, out, err) = common::run("check", &[&csv, "--quality", "--format", "csv"]);
+    assert_eq!(code, Some(0), "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("id,force_closure,message,epsilon_l1,epsilon_linf,l1_volume")
+    );
+    let grasps = forceclosure::sampling::random_spatial_grasps(40, 4, 8, 9);
+    let mut positive = 0;
+    for (i, (line, g)) in lines.zip(&grasps).enumerate() {
+        let q = quality(g, &SpatialQualityFrame::default());
+        let fc = is_force_closure(g);
+        assert_eq!(q.epsilon_l1 > 0.0, fc, "row {i}");
+        positive += usize::from(fc);
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f[1], fc.to_string(), "row {i}");
+        assert_eq!(f[3].parse::<f64>().unwrap(), q.epsilon_l1, "row {i}");
+        assert_eq!(f[4], "", "row {i}");
+        assert_eq!(f[5].parse::<f64>().unwrap(), q.l1_volume, "row {i}");
+    }
+    assert!(positive > 3, "{positive} of 40 force closure");
+    let (code, out, err) = common::run(
+        "check",
+        &[&csv, "--quality", "--min-mu", "--format", "jsonl"],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    for (i, (row, g)) in rows(&out).iter().zip(&grasps).enumerate() {
+        let q = quality(g, &SpatialQualityFrame::default());
+        assert_eq!(row["epsilon_l1"].as_f64(), Some(q.epsilon_l1), "row {i}");
+        assert!(row["epsilon_linf"].is_null(), "row {i}");
+        assert_eq!(row["l1_volume"].as_f64(), Some(q.l1_volume), "row {i}");
+        assert!(row["mu_star_upper"].is_number(), "row {i}: {row}");
+    }
+}

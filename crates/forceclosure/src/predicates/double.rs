@@ -129,6 +129,14 @@ impl DoubleDouble {
 }
 
 impl DoubleDouble {
+    /// The bound of the module docs on `|value - exact|`, when the stage applies.
+    #[inline]
+    pub(crate) fn error_bound(self) -> Option<f64> {
+        let in_range = self.magnitude < MAGNITUDE_LIMIT;
+        (in_range && threshold_rounding_count(self.roundings))
+            .then(|| 2.0 * (f64::from(self.roundings) + 1.0) * DELTA * self.magnitude)
+    }
+
     /// The value's high part: an estimate, certified by nothing (minimal friction's
     /// search uses it to place its next exact test).
     #[inline]

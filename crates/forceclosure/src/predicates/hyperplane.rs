@@ -20,6 +20,7 @@
 //! zero or of magnitude in `[2^-64, 2^64)` in every coordinate for the filter to apply;
 //! outside that every test is exact, and slow.
 
+use super::double::DoubleDouble;
 use super::filter::Bounded;
 use super::spatial::{cofactors, dot6};
 use super::vocabulary::{Ring, Sign};
@@ -34,11 +35,16 @@ pub(crate) type Point6 = [f64; 6];
 pub(crate) struct Hyperplane {
     base: Point6,
     normal: [Bounded; 6],
+    double: Option<Box<[DoubleDouble; 6]>>,
     exact: Option<Box<[Dyadic; 6]>>,
 }
 
 fn bounded_difference(a: &Point6, b: &Point6) -> [Bounded; 6] {
     std::array::from_fn(|i| Bounded::leaf(a[i]).sub(&Bounded::leaf(b[i])))
+}
+
+fn double_difference(a: &Point6, b: &Point6) -> [DoubleDouble; 6] {
+    std::array::from_fn(|i| DoubleDouble::leaf(a[i]).sub(&DoubleDouble::leaf(b[i])))
 }
 
 fn exact_difference(a: &Point6, b: &Point6) -> [Dyadic; 6] {
@@ -56,6 +62,7 @@ impl Hyperplane {
         Hyperplane {
             base: *v[0],
             normal: cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]),
+            double: None,
             exact: None,
         }
     }
@@ -69,6 +76,19 @@ impl Hyperplane {
         })
     }
 
+    /// The normal in double-double arithmetic (computed once), or `None` where that stage
+    /// does not apply (a leaf out of the filter's range).
+    fn double_normal(&mut self, v: [&Point6; 6]) -> Option<&[DoubleDouble; 6]> {
+        if self.normal.iter().any(|x| x.is_poisoned()) {
+            return None;
+        }
+        Some(self.double.get_or_insert_with(|| {
+            let d: [[DoubleDouble; 6]; 5] =
+                std::array::from_fn(|k| double_difference(v[k + 1], v[0]));
+            Box::new(cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]))
+        }))
+    }
+
     /// The sign of `det[v_1 - v_0, .., v_5 - v_0, q - v_0]`, exactly; `v` are the points
     /// the hyperplane was built through (in the same order).
     pub(crate) fn side(&mut self, v: [&Point6; 6], q: &Point6) -> Sign {
@@ -76,7 +96,16 @@ impl Hyperplane {
         if let Some(s) = filtered.certified_sign() {
             return s;
         }
+        // Points on a facet's hyperplane up to rounding (the rays of one pyramid lie on a
+        // plane of wrench space, and a facet through three of them holds the rest but for
+        // the rounding of the rays): double-double certifies those, the exact stage is
+        // left the true zeros.
         let base = self.base;
+        if let Some(n) = self.double_normal(v) {
+            if let Some(s) = dot6(n, &double_difference(q, &base)).certified_sign() {
+                return s;
+            }
+        }
         let n = self.exact_normal(v);
         sign_of(&dot6(n, &exact_difference(q, &base)))
     }
@@ -99,11 +128,33 @@ impl Hyperplane {
         &self.base
     }
 
-    /// `(N . v_0) / |N|` from the exact `N`, rounded a few times (relative error below
-    /// `2^-50`): the signed distance from the origin to the hyperplane, positive when the
-    /// origin is on the negative side. `None` for a degenerate hyperplane (`N = 0`).
+    /// `(N . v_0) / |N|` from a normal known to far more than `f64` precision, rounded a
+    /// few times (relative error below `2^-50`): the signed distance from the origin to the
+    /// hyperplane, positive when the origin is on the negative side. The double-double
+    /// normal when its bound puts every component within `2^-80` of the largest, else the
+    /// exact one. `None` for a degenerate hyperplane (`N = 0`).
     pub(crate) fn exact_offset(&mut self, v: [&Point6; 6]) -> Option<f64> {
         let base = self.base;
+        if let Some(n) = self.double_normal(v) {
+            let hi = n.map(|x| x.approximation());
+            let top = hi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let precise = top > 0.0
+                && n.iter().all(|x| {
+                    x.error_bound().is_some_and(|e| e <= top * 2f64.powi(-80))
+                });
+            if precise {
+                // Every component within 2^-80 of the largest of its true value: the
+                // direction to about 2^-80, so that an offset far smaller than the points'
+                // size is still found to f64 precision. Scaled by a power of two (exact),
+                // then the offset and the squares in double-double; only the final
+                // division and root round.
+                let scale = DoubleDouble::leaf(2f64.powi(-crate::portable::binary_exponent(top)));
+                let m: [DoubleDouble; 6] = std::array::from_fn(|i| n[i].mul(&scale));
+                let h = dot6(&m, &base.map(DoubleDouble::leaf)).approximation();
+                let squares = dot6(&m, &m).approximation();
+                return Some(h / squares.sqrt());
+            }
+        }
         let n = self.exact_normal(v);
         // Scale N by a power of two so that its largest component is about 1: the ratio
         // is unchanged and neither the sum of squares nor the dot product leaves f64.
