@@ -5,8 +5,8 @@ use anyhow::{Context, Result};
 use forceclosure::friction::MinFriction;
 pub use forceclosure::friction::{minimal_friction, FrictionQuestion};
 use forceclosure::quality::{Quality, QualityFrame};
-use forceclosure::spatial::quality::{SpatialQuality, SpatialQualityFrame};
 use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact};
+use forceclosure::spatial::quality::{SpatialQuality, SpatialQualityFrame};
 use forceclosure::spatial::{ContactForces, SpatialContact};
 pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
 use forceclosure_report::number::FloatText;
@@ -331,12 +331,8 @@ impl<W: Write> VerdictWriter<W> {
         let quality = v
             .quality
             .map(|q| {
-                [
-                    Some(q.epsilon_l1),
-                    q.epsilon_linf,
-                    Some(q.l1_volume),
-                ]
-                .map(|x| x.map(FloatText::new).unwrap_or_default())
+                [Some(q.epsilon_l1), q.epsilon_linf, Some(q.l1_volume)]
+                    .map(|x| x.map(FloatText::new).unwrap_or_default())
             })
             .unwrap_or_default();
         if self.extras.quality {

@@ -418,6 +418,41 @@ fn spatial_is_force_closure<'py>(
     Ok(out.into_pyarray(py))
 }
 
+/// Spatial quality of `n` grasps (`forceclosure::spatial::quality::quality`, default
+/// frame): the L1 epsilon and the L1 hull's volume, as two arrays. Arguments as
+/// `spatial_is_force_closure`.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, sides, tangents=None, threads=None))]
+#[allow(clippy::type_complexity)]
+fn spatial_quality_batch<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    sides: usize,
+    tangents: Option<PyReadonlyArray4<'py, f64>>,
+    threads: Option<usize>,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    use forceclosure::spatial::quality::{quality, SpatialQualityFrame};
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
+    let frame = SpatialQualityFrame::default();
+    let out = run_batch(
+        py,
+        b.n,
+        threads,
+        SLOW_CHUNK,
+        |start, out: &mut [(f64, f64)]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                let q = quality(&b.grasp(start + k)?, &frame);
+                *slot = (q.epsilon_l1, q.l1_volume);
+            }
+            Ok::<(), InvalidSpatialGrasp>(())
+        },
+    )?;
+    let (l1, volume): (Vec<f64>, Vec<f64>) = out.into_iter().unzip();
+    Ok((l1.into_pyarray(py), volume.into_pyarray(py)))
+}
+
 /// Verdicts of `n` spatial grasps on true circular cones
 /// (`forceclosure::spatial::coulomb::decide`): `1` force closure, `0` not, `-1` undecided
 /// (no certificate either way: a grasp at its critical friction). `contacts` `(n, d, 6)`,
@@ -743,6 +778,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_rust_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_is_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_circular_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;

@@ -180,3 +180,34 @@ def test_bad_circular_input_names_grasp_contact_and_field() -> None:
     with pytest.raises(fc.InvalidGraspError) as e:
         fs.is_force_closure_circular(good, float("inf"))
     assert e.value.field == "mu"
+
+
+def test_spatial_quality_equals_the_command(cli: str, tmp_path: Path) -> None:
+    # `check --quality` on the same rows (the library through the command's parser).
+    path, contacts, mu = _sampled(cli, tmp_path, 60)
+    out = run(cli, "check", str(path), "--quality", "--format", "csv")
+    rows = list(csv.DictReader(out.splitlines()))
+    expected_l1 = np.array([float(r["epsilon_l1"]) for r in rows])
+    expected_volume = np.array([float(r["l1_volume"]) for r in rows])
+    assert all(r["epsilon_linf"] == "" for r in rows)
+    q = fs.quality(contacts, mu)
+    assert q.epsilon_l1.shape == (60,)
+    assert np.array_equal(q.epsilon_l1, expected_l1)
+    assert np.array_equal(q.l1_volume, expected_volume)
+    # Zero exactly when not force closure, positive when it is.
+    assert np.array_equal(q.epsilon_l1 > 0, fs.is_force_closure(contacts, mu))
+    one = fs.quality(contacts[3], mu[3], threads=1)
+    assert (one.epsilon_l1, one.l1_volume) == (expected_l1[3], expected_volume[3])
+
+
+def test_bad_spatial_quality_input_names_grasp_contact_and_field() -> None:
+    good = np.array([[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]], dtype=float)
+    bad = np.stack([good, good])
+    bad[1, 0, 3:] = 0.0
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.quality(bad, 0.5)
+    # (The index of a batch entry is its position in the batch's shape.)
+    assert (e.value.index, e.value.contact, e.value.field) == ((1,), 0, "n")
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.quality(good, -0.5)
+    assert e.value.field == "mu"

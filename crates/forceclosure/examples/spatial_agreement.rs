@@ -13,7 +13,9 @@
 //!
 //! `.ci/run` runs it on a smaller number.
 
-use forceclosure::sampling::spatial_families::{spatial_family_grasp as grasp, SPATIAL_FAMILIES as FAMILIES};
+use forceclosure::sampling::spatial_families::{
+    spatial_family_grasp as grasp, SPATIAL_FAMILIES as FAMILIES,
+};
 use forceclosure::spatial::{explain, is_force_closure, SpatialCertificate, SpatialContact};
 use forceclosure_reference::spatial as reference;
 use forceclosure_reference::Exact;

@@ -13,11 +13,11 @@
 
 use forceclosure::sampling::random_spatial_grasp;
 use forceclosure::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
+use forceclosure::spatial::quality::{quality, quality_wrenches, SpatialQualityFrame};
 use forceclosure::spatial::SpatialContact;
+use forceclosure_reference::spatial_quality as reference;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use forceclosure::spatial::quality::{quality, quality_wrenches, SpatialQualityFrame};
-use forceclosure_reference::spatial_quality as reference;
 use rayon::prelude::*;
 
 /// The families whose grasps are small enough for the brute force, and two of random
@@ -71,7 +71,10 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
         ));
     }
     // The relative difference where the absolute tolerance does not already cover it.
-    Ok(Some((ours > 0.0, if diff > 1e-14 * unit { relative } else { 0.0 })))
+    Ok(Some((
+        ours > 0.0,
+        if diff > 1e-14 * unit { relative } else { 0.0 },
+    )))
 }
 
 fn main() {
@@ -94,7 +97,10 @@ fn main() {
     for f in families {
         let t = std::time::Instant::now();
         let results: Vec<_> = (0..per).into_par_iter().map(|i| agree(f, i)).collect();
-        let compared: Vec<(bool, f64)> = results.iter().filter_map(|r| r.clone().ok().flatten()).collect();
+        let compared: Vec<(bool, f64)> = results
+            .iter()
+            .filter_map(|r| r.clone().ok().flatten())
+            .collect();
         let positive = compared.iter().filter(|c| c.0).count();
         let worst = compared.iter().map(|c| c.1).fold(0.0f64, f64::max);
         for e in results.iter().filter_map(|r| r.as_ref().err()).take(5) {

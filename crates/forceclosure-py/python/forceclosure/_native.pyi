@@ -21,6 +21,7 @@ __all__ = [
     "quality_batch",
     "spatial_circular_force_closure",
     "spatial_is_force_closure",
+    "spatial_quality_batch",
     "__version__",
 ]
 __version__: str
@@ -48,6 +49,14 @@ def spatial_circular_force_closure(
     torsion: NDArray[np.float64],
     threads: Optional[int] = None,
 ) -> NDArray[np.int8]: ...
+def spatial_quality_batch(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    sides: int,
+    tangents: Optional[NDArray[np.float64]] = None,
+    threads: Optional[int] = None,
+) -> Tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 def _rust_spatial_batch_ns(
     contacts: NDArray[np.float64],
     mu: NDArray[np.float64],

@@ -9,6 +9,9 @@ closure in wrench space R^6, decided exactly by the Rust library
 True
 >>> bool(fs.is_force_closure(squeeze, 0.5, sides=4))
 False
+>>> q = fs.quality(squeeze, 0.5, sides=4, torsion=0.1)
+>>> bool(q.epsilon_l1 > 0), float(fs.quality(squeeze, 0.5, sides=4).epsilon_l1)
+(True, 0.0)
 >>> offset = np.array([[0, 0, 0, 0, 0, 1], [0.5, 0, 1, 0, 0, -1]], dtype=float)
 >>> [fs.is_force_closure_circular(offset, mu, torsion=0.1) for mu in (0.4, 0.5, 0.6)]
 [False, None, True]
@@ -16,14 +19,52 @@ False
 
 from __future__ import annotations
 
-from typing import Optional, Union
+from typing import NamedTuple, Optional, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import InvalidGraspError, _contacts, _float64, _native, _per_contact, _raise_from
 
-__all__ = ["is_force_closure", "is_force_closure_circular"]
+__all__ = ["SpatialQuality", "is_force_closure", "is_force_closure_circular", "quality"]
+
+
+def _pyramids(
+    contacts: ArrayLike,
+    mu: ArrayLike,
+    sides: int,
+    tangents: Optional[ArrayLike],
+    torsion: ArrayLike,
+) -> Tuple[
+    NDArray[np.float64],
+    Tuple[int, ...],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    Optional[NDArray[np.float64]],
+]:
+    """The arrays the native pyramid batches take, checked: contacts, batch shape, mu,
+    torsion, tangents."""
+    flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
+    m = _per_contact(mu, batch, n, d, "mu")
+    g = _per_contact(torsion, batch, n, d, "torsion")
+    if isinstance(sides, bool) or not isinstance(sides, (int, np.integer)) or sides < 0:
+        raise InvalidGraspError(f"sides: expected a whole number, got {sides!r}", field="sides")
+    t = None
+    if tangents is not None:
+        t = _float64(tangents, "tangents")
+        if t.ndim < 2 or t.shape[-1] != 3:
+            raise InvalidGraspError(
+                f"tangents: expected shape (..., d, k, 3), got {t.shape}", field="tangents"
+            )
+        try:
+            t = np.broadcast_to(t, batch + (d,) + t.shape[-2:])
+        except ValueError:
+            raise InvalidGraspError(
+                f"tangents: shape {t.shape} does not fit contacts of shape {batch + (d, 6)}",
+                field="tangents",
+            ) from None
+        t = np.ascontiguousarray(t.reshape(n, d, t.shape[-2], 3))
+    return flat, batch, m, g, t
 
 
 def is_force_closure(
@@ -50,26 +91,7 @@ def is_force_closure(
     the grasp's ``index``, the 0-based ``contact`` and the ``field`` (``"p"``, ``"n"``,
     ``"mu"``, ``"tangents"``, ``"sides"``, ``"torsion"``).
     """
-    flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
-    m = _per_contact(mu, batch, n, d, "mu")
-    g = _per_contact(torsion, batch, n, d, "torsion")
-    if isinstance(sides, bool) or not isinstance(sides, (int, np.integer)) or sides < 0:
-        raise InvalidGraspError(f"sides: expected a whole number, got {sides!r}", field="sides")
-    t = None
-    if tangents is not None:
-        t = _float64(tangents, "tangents")
-        if t.ndim < 2 or t.shape[-1] != 3:
-            raise InvalidGraspError(
-                f"tangents: expected shape (..., d, k, 3), got {t.shape}", field="tangents"
-            )
-        try:
-            t = np.broadcast_to(t, batch + (d,) + t.shape[-2:])
-        except ValueError:
-            raise InvalidGraspError(
-                f"tangents: shape {t.shape} does not fit contacts of shape {batch + (d, 6)}",
-                field="tangents",
-            ) from None
-        t = np.ascontiguousarray(t.reshape(n, d, t.shape[-2], 3))
+    flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
     try:
         out = _native.spatial_is_force_closure(flat, m, g, int(sides), t, threads)
     except _native.NativeInvalidGrasp as e:
@@ -112,3 +134,37 @@ def is_force_closure_circular(
     if not batch:
         return None if out[0] < 0 else bool(out[0])
     return out.reshape(batch)
+
+
+class SpatialQuality(NamedTuple):
+    """The spatial quality measures: arrays of the batch's shape (floats for one grasp)."""
+
+    epsilon_l1: Union[float, NDArray[np.float64]]
+    l1_volume: Union[float, NDArray[np.float64]]
+
+
+def quality(
+    contacts: ArrayLike,
+    mu: ArrayLike,
+    *,
+    sides: int = 8,
+    tangents: Optional[ArrayLike] = None,
+    torsion: ArrayLike = 0.0,
+    threads: Optional[int] = None,
+) -> SpatialQuality:
+    """The Ferrari-Canny L1 epsilon in wrench space R^6 and the L1 hull's volume of each
+    spatial grasp (``forceclosure::spatial::quality``, as ``forceclosure check
+    --quality``): wrenches per unit normal force, moments about the contacts' centroid
+    over the largest distance from it to a contact; the epsilon exactly ``0`` when the
+    grasp is not force closure (the exact test). Arguments and errors as
+    :func:`is_force_closure`.
+    """
+    flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
+    try:
+        l1, volume = _native.spatial_quality_batch(flat, m, g, int(sides), t, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    if not batch:
+        return SpatialQuality(float(l1[0]), float(volume[0]))
+    return SpatialQuality(l1.reshape(batch), volume.reshape(batch))

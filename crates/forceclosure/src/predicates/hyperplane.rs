@@ -139,9 +139,8 @@ impl Hyperplane {
             let hi = n.map(|x| x.approximation());
             let top = hi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let precise = top > 0.0
-                && n.iter().all(|x| {
-                    x.error_bound().is_some_and(|e| e <= top * 2f64.powi(-80))
-                });
+                && n.iter()
+                    .all(|x| x.error_bound().is_some_and(|e| e <= top * 2f64.powi(-80)));
             if precise {
                 // Every component within 2^-80 of the largest of its true value: the
                 // direction to about 2^-80, so that an offset far smaller than the points'

@@ -160,4 +160,3 @@ pub fn spatial_family_grasp(f: usize, i: u64) -> Vec<SpatialContact> {
             .collect(),
     }
 }
-

@@ -132,7 +132,11 @@ impl<'a> Hull<'a> {
             return;
         }
         let face = &mut self.faces[f];
-        if face.plane.side(vertices(self.points, &face.v), &self.points[q]) == Sign::Positive {
+        if face
+            .plane
+            .side(vertices(self.points, &face.v), &self.points[q])
+            == Sign::Positive
+        {
             face.conflicts.push(q);
             self.sees[q].push(f);
         }
@@ -318,11 +322,19 @@ pub(super) mod tests {
                 *ridges.entry(key.try_into().unwrap()).or_default() += 1;
             }
         }
-        assert!(ridges.values().all(|&c| c == 2), "a ridge not shared by two");
+        assert!(
+            ridges.values().all(|&c| c == 2),
+            "a ridge not shared by two"
+        );
         for f in facets.iter_mut() {
             let v = vertices(points, &f.v);
             for q in points {
-                assert_ne!(f.plane.side(v, q), Sign::Positive, "a point outside {:?}", f.v);
+                assert_ne!(
+                    f.plane.side(v, q),
+                    Sign::Positive,
+                    "a point outside {:?}",
+                    f.v
+                );
             }
         }
     }
@@ -331,7 +343,15 @@ pub(super) mod tests {
     fn the_cross_polytope() {
         // +-e_k: 64 facets, one per orthant.
         let points: Vec<Point6> = (0..12)
-            .map(|i| std::array::from_fn(|k| if k == i / 2 { 1.0 - 2.0 * (i % 2) as f64 } else { 0.0 }))
+            .map(|i| {
+                std::array::from_fn(|k| {
+                    if k == i / 2 {
+                        1.0 - 2.0 * (i % 2) as f64
+                    } else {
+                        0.0
+                    }
+                })
+            })
             .collect();
         let mut f = hull_facets(&points).unwrap();
         assert_eq!(f.len(), 64);
@@ -341,7 +361,16 @@ pub(super) mod tests {
     #[test]
     fn flat_sets_have_no_hull() {
         let points: Vec<Point6> = (0..20)
-            .map(|i| [f64::from(i), f64::from(i * i % 7), 1.0, 2.0, f64::from(i % 3), 0.0])
+            .map(|i| {
+                [
+                    f64::from(i),
+                    f64::from(i * i % 7),
+                    1.0,
+                    2.0,
+                    f64::from(i % 3),
+                    0.0,
+                ]
+            })
             .collect();
         assert!(hull_facets(&points).is_none());
     }

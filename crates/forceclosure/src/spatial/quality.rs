@@ -177,7 +177,12 @@ impl Scaled {
 
 /// Three `Scaled` values at their largest exponent: `(v 2^-e, e)`.
 fn common(v: [Scaled; 3]) -> ([f64; 3], i32) {
-    let e = v.iter().filter(|s| s.m != 0.0).map(|s| s.e).max().unwrap_or(0);
+    let e = v
+        .iter()
+        .filter(|s| s.m != 0.0)
+        .map(|s| s.e)
+        .max()
+        .unwrap_or(0);
     (v.map(|s| s.value_at(e)), e)
 }
 
@@ -255,7 +260,10 @@ pub fn quality_wrenches(
             let bt = binary_exponent(v.iter().fold(0.0f64, |m, x| m.max(x.abs())));
             v.map(|x| {
                 let s = Scaled::of(times_power_of_two(x, -bt) / len);
-                Scaled { e: s.e + bt - bn, ..s }
+                Scaled {
+                    e: s.e + bt - bn,
+                    ..s
+                }
             })
         };
         let rel = [p[0] - r[0], p[1] - r[1], p[2] - r[2]];
@@ -380,10 +388,17 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
             let (n, err) = f.plane.rounded_normal();
             let b = f.plane.base();
             let h: f64 = (0..6).map(|k| n[k] * b[k]).sum();
-            let h_err: f64 = (0..6).map(|k| err[k] * b[k].abs() + 8.0 * U * (n[k] * b[k]).abs()).sum();
-            let len = hypot(hypot(hypot(n[0], n[1]), hypot(n[2], n[3])), hypot(n[4], n[5]));
-            let len_err = hypot(hypot(hypot(err[0], err[1]), hypot(err[2], err[3])), hypot(err[4], err[5]))
-                + 8.0 * U * len;
+            let h_err: f64 = (0..6)
+                .map(|k| err[k] * b[k].abs() + 8.0 * U * (n[k] * b[k]).abs())
+                .sum();
+            let len = hypot(
+                hypot(hypot(n[0], n[1]), hypot(n[2], n[3])),
+                hypot(n[4], n[5]),
+            );
+            let len_err = hypot(
+                hypot(hypot(err[0], err[1]), hypot(err[2], err[3])),
+                hypot(err[4], err[5]),
+            ) + 8.0 * U * len;
             let estimate = h / len;
             let low = ((h - h_err) / (len + len_err)).max(0.0);
             let high = if len > len_err && h_err.is_finite() {
@@ -400,7 +415,10 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
         for (f, b) in facets.iter_mut().zip(brackets.iter_mut()) {
             let tight = b.2.is_finite() && b.2 - b.1 <= 8.0 * U * b.2;
             if b.1 <= ceiling && !tight {
-                let exact = f.plane.exact_offset(vertices(points, &f.v)).unwrap_or(f64::INFINITY);
+                let exact = f
+                    .plane
+                    .exact_offset(vertices(points, &f.v))
+                    .unwrap_or(f64::INFINITY);
                 *b = (exact, exact, exact);
                 refined = true;
             }
@@ -412,9 +430,11 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
                 .filter(|b| b.1 <= ceiling)
                 .map(|b| b.0)
                 .fold(f64::INFINITY, f64::min);
-            return if least.is_finite() { least.max(0.0) } else { 0.0 };
+            return if least.is_finite() {
+                least.max(0.0)
+            } else {
+                0.0
+            };
         }
     }
 }
-
-
