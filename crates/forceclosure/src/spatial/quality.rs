@@ -18,7 +18,9 @@
 //! * `epsilon_l1` is the distance from the origin to the boundary of the convex hull of
 //!   those wrenches (the largest ball about the origin the grasp can resist in every
 //!   direction with a total normal force of 1): exactly `0` when the grasp is not force
-//!   closure, decided by the exact test ([`super::is_force_closure`]), never negative;
+//!   closure, decided by the exact test ([`super::is_force_closure`]), never negative
+//!   (a grasp so near losing force closure that the rounded wrenches' hull misses the
+//!   origin has 0 too);
 //! * `l1_volume` is the hull's volume, for every grasp (a hull that spans no volume has 0).
 //!
 //! The hull (`spatial/hull.rs`) is built on exact side tests on the rounded wrenches, so
@@ -409,17 +411,21 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
             (estimate, low, high)
         })
         .collect();
+    let mut exact = vec![false; facets.len()];
     loop {
         let ceiling = brackets.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
         let mut refined = false;
-        for (f, b) in facets.iter_mut().zip(brackets.iter_mut()) {
+        for ((f, b), done) in facets.iter_mut().zip(brackets.iter_mut()).zip(&mut exact) {
             let tight = b.2.is_finite() && b.2 - b.1 <= 8.0 * U * b.2;
-            if b.1 <= ceiling && !tight {
-                let exact = f
+            if b.1 <= ceiling && !tight && !*done {
+                // (A facet of the hull is never degenerate; were its normal zero, it
+                // would bound nothing.)
+                let d = f
                     .plane
                     .exact_offset(vertices(points, &f.v))
                     .unwrap_or(f64::INFINITY);
-                *b = (exact, exact, exact);
+                *b = (d, d, d);
+                *done = true;
                 refined = true;
             }
         }
