@@ -1,0 +1,145 @@
+//! The spatial L1 epsilon and volume: a hand-derived polytope, the reference's brute force
+//! on the degenerate families of "Grasps in space", and the invariances the definition
+//! has (scale by a power of two, order of the contacts).
+
+use forceclosure::sampling::spatial_families::spatial_family_grasp;
+use forceclosure::spatial::quality::{quality, quality_wrenches, SpatialQualityFrame};
+use forceclosure::spatial::{is_force_closure, SpatialContact};
+use forceclosure_reference::spatial_quality as reference;
+
+/// Forces `+-e_x, +-e_y, +-e_z` at the origin and three soft fingers there whose normals
+/// are the axes, torsion 1: the wrenches (moments about the origin, length 1) are `+-e_k`
+/// of `R^6`, the cross-polytope: its facets are `sum +-x_k = 1`, at `1 / sqrt(6)` from
+/// the origin, and its volume is `2^6 / 6!`.
+#[test]
+fn the_cross_polytope_by_hand() {
+    let o = [0.0; 3];
+    let e =
+        |k: usize, s: f64| -> [f64; 3] { std::array::from_fn(|i| if i == k { s } else { 0.0 }) };
+    let all: Vec<[f64; 3]> = (0..6)
+        .map(|i| e(i / 2, 1.0 - 2.0 * (i % 2) as f64))
+        .collect();
+    let grasp = [
+        SpatialContact::with_forces(o, all)
+            .unwrap()
+            .with_torsion(1.0)
+            .unwrap(),
+        SpatialContact::with_forces(o, vec![e(1, 1.0)])
+            .unwrap()
+            .with_torsion(1.0)
+            .unwrap(),
+        SpatialContact::with_forces(o, vec![e(2, 1.0)])
+            .unwrap()
+            .with_torsion(1.0)
+            .unwrap(),
+    ];
+    let frame = SpatialQualityFrame::default()
+        .about(o)
+        .unwrap()
+        .with_length(1.0)
+        .unwrap();
+    assert!(is_force_closure(&grasp));
+    let q = quality(&grasp, &frame);
+    let expected = 1.0 / 6f64.sqrt();
+    assert!(
+        (q.epsilon_l1 - expected).abs() <= 2.0 * f64::EPSILON * expected,
+        "{q:?}"
+    );
+    let volume = 64.0 / 720.0;
+    assert!((q.l1_volume - volume).abs() <= 1e-14 * volume, "{q:?}");
+    // A length of 2 halves the torques: the polytope's torque axes shrink to 1/2.
+    let q2 = quality(&grasp, &frame.with_length(2.0).unwrap());
+    // Facets sum |x_k| (over forces) + 2 sum |x_k| (over torques) = 1: distance 1/sqrt(15).
+    assert!((q2.epsilon_l1 - 1.0 / 15f64.sqrt()).abs() < 1e-15, "{q2:?}");
+    assert!((q2.l1_volume - volume / 8.0).abs() < 1e-15, "{q2:?}");
+}
+
+#[test]
+fn frames_are_validated() {
+    let f = SpatialQualityFrame::default();
+    assert!(f.with_length(0.0).is_err());
+    assert!(f.with_length(-1.0).is_err());
+    assert!(f.with_length(f64::NAN).is_err());
+    let e = f.about([0.0, f64::INFINITY, 0.0]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "reference point[1]: inf is not a finite number"
+    );
+}
+
+/// The brute force of the reference crate (its own wrenches and its own big numbers) on
+/// the families of small grasps; within `1e-12` relative or `1e-14` absolute.
+#[test]
+fn the_families_agree_with_the_brute_force() {
+    let mut positive = 0;
+    for f in 1..=8usize {
+        for i in 0..25u64 {
+            let g = spatial_family_grasp(f, i);
+            let frame = SpatialQualityFrame::default();
+            let (w, s) = quality_wrenches(&g, &frame);
+            if w.len() > 14 {
+                continue;
+            }
+            let ours = quality(&g, &frame).epsilon_l1;
+            let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
+            let diff = (ours - theirs).abs();
+            assert!(
+                diff <= 1e-12 * ours.max(theirs) || diff <= 1e-14 * 2f64.powi(-s),
+                "family {f} grasp {i}: {ours:e} against {theirs:e}"
+            );
+            assert!(ours >= 0.0);
+            if !is_force_closure(&g) {
+                assert_eq!(ours, 0.0, "family {f} grasp {i}");
+            }
+            positive += usize::from(ours > 0.0);
+        }
+    }
+    assert!(positive > 10, "{positive} force-closure grasps compared");
+}
+
+/// Scaling every point by a power of two changes no wrench (torques are over the length,
+/// which scales alike), so the measures are the same bits; reordering the contacts changes
+/// only the hull's order of insertion, so they agree to rounding; zero on every grasp
+/// that is not force closure, positive on every one that is (random 4 x 8).
+#[test]
+fn invariances_and_the_verdict() {
+    let grasps = forceclosure::sampling::random_spatial_grasps(20, 4, 8, 11);
+    let frame = SpatialQualityFrame::default();
+    for (i, g) in grasps.iter().enumerate() {
+        let q = quality(g, &frame);
+        assert_eq!(q.epsilon_l1 > 0.0, is_force_closure(g), "grasp {i}");
+        assert!(q.l1_volume > 0.0, "grasp {i}");
+        for k in [-600, -40, 40, 600] {
+            let scaled: Vec<SpatialContact> = g
+                .iter()
+                .map(|c| {
+                    let p = c.point().map(|x| x * 2f64.powi(k));
+                    SpatialContact::pyramid(p, c.normal(), 0.5, c.tangents().to_vec()).unwrap()
+                })
+                .collect();
+            let unscaled: Vec<SpatialContact> = g
+                .iter()
+                .map(|c| {
+                    SpatialContact::pyramid(c.point(), c.normal(), 0.5, c.tangents().to_vec())
+                        .unwrap()
+                })
+                .collect();
+            assert_eq!(
+                quality(&scaled, &frame),
+                quality(&unscaled, &frame),
+                "grasp {i}, 2^{k}"
+            );
+        }
+        let mut reversed = g.clone();
+        reversed.reverse();
+        let r = quality(&reversed, &frame);
+        assert!(
+            (r.epsilon_l1 - q.epsilon_l1).abs() <= 1e-13 * q.epsilon_l1.max(1e-300),
+            "grasp {i}"
+        );
+        assert!(
+            (r.l1_volume - q.l1_volume).abs() <= 1e-12 * q.l1_volume,
+            "grasp {i}"
+        );
+    }
+}
