@@ -297,6 +297,21 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     }
     let quality_us = t.elapsed().as_secs_f64() * 1e6 / few.len() as f64;
     let spatial = SpatialTimes::measure(n.min(20_000), seed);
+    // The spatial L1 quality (a 6D hull a grasp), on the first few spatial grasps.
+    let spatial_few = forceclosure::sampling::random_spatial_grasps(n.clamp(1, 100), 4, 8, seed);
+    let mut quality_times: Vec<f64> = spatial_few
+        .iter()
+        .map(|g| {
+            let t = Instant::now();
+            black_box(forceclosure::spatial::quality::quality(
+                black_box(g),
+                &Default::default(),
+            ));
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    quality_times.sort_by(f64::total_cmp);
+    let spatial_quality_ms = median(quality_times);
     let mut out = String::new();
     if json {
         writeln!(
@@ -317,6 +332,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "spatial_p99_us": spatial.p99_us,
                 "spatial_fallback_rate": spatial.fallback_rate,
                 "spatial_exact_median_us": spatial.exact_median_us,
+                "spatial_quality_median_ms": spatial_quality_ms,
             })
         )?;
     } else {
@@ -404,6 +420,11 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             spatial.exact_median_us,
             spatial.exact_grasps,
             spatial.agree
+        )?;
+        writeln!(
+            out,
+            "  spatial quality {spatial_quality_ms:>10.2}   ms median: spatial::quality::quality (L1 epsilon and volume, a 6D hull), first {} of those grasps",
+            spatial_few.len()
         )?;
     }
     std::io::stdout().write_all(out.as_bytes())?;
