@@ -1,5 +1,5 @@
-//! The convex hull of points in `R^6`, by randomized incremental construction with a
-//! conflict graph (Clarkson and Shor), the 6D form of the planar quality's 3D hull: every
+//! The convex hull of points in `R^6`, by incremental construction with a conflict graph
+//! (Clarkson and Shor) in quickhull's order of points, the 6D form of the planar quality's 3D hull: every
 //! side test is the exact `predicates::hyperplane` predicate on the given `f64` points, so
 //! the hull's combinatorics are exact for the points as given, whatever their
 //! coplanarities and repeats. The points here are rounded wrenches: the hull is exact for
@@ -142,21 +142,41 @@ impl<'a> Hull<'a> {
         }
     }
 
-    /// Adds every point in a fixed pseudo-random order (a deterministic shuffle keeps the
-    /// expected running time and the output reproducible).
+    /// Adds the points in quickhull's order: the faces in the order they were made, each
+    /// still alive with points beyond it taking the farthest of them (by the rounded
+    /// normal; any order gives the same hull, this one builds far fewer faces that die
+    /// again than a random one, and never adds a point that ends up inside). A face once
+    /// passed gains no points later (points are given only to new faces, which come after
+    /// it), so one pass adds every point outside the hull.
     fn finish(&mut self) {
-        let mut order: Vec<usize> = (0..self.points.len()).filter(|&i| !self.done[i]).collect();
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        for i in (1..order.len()).rev() {
-            state ^= state >> 12;
-            state ^= state << 25;
-            state ^= state >> 27;
-            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
-            order.swap(i, (r % (i as u64 + 1)) as usize);
+        let mut f = 0;
+        while f < self.faces.len() {
+            if self.faces[f].alive && !self.faces[f].conflicts.is_empty() {
+                let p = self.farthest(f);
+                self.add_point(p);
+            }
+            f += 1;
         }
-        for p in order {
-            self.add_point(p);
+    }
+
+    /// The point beyond face `f` farthest from its hyperplane, as rounded.
+    fn farthest(&self, f: usize) -> usize {
+        let face = &self.faces[f];
+        let (n, _) = face.plane.rounded_normal();
+        let b = face.plane.base();
+        let height = |q: usize| -> f64 {
+            let x = &self.points[q];
+            (0..6).map(|k| n[k] * (x[k] - b[k])).sum()
+        };
+        let mut best = face.conflicts[0];
+        let mut top = height(best);
+        for &q in &face.conflicts[1..] {
+            let h = height(q);
+            if h > top {
+                (best, top) = (q, h);
+            }
         }
+        best
     }
 
     fn add_point(&mut self, p: usize) {
