@@ -565,6 +565,7 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
             "spatial_fallback_rate",
             "spatial_median_us",
             "spatial_p99_us",
+            "spatial_quality_median_ms",
             "wrench_hull_ns"
         ]
     );

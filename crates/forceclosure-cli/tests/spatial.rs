@@ -121,13 +121,19 @@ fn bad_spatial_rows_name_the_line_contact_and_field() {
     }
     assert_eq!(got[0]["force_closure"], true);
     assert_eq!(got[8]["force_closure"], true);
-    // An extra the spatial engine does not have yet is said on the row.
-    let (_, out, _) = common::run("check", &[&path, "--quality", "--format", "csv"]);
+    // With --quality the bad rows keep their errors (and empty quality cells) and the
+    // good ones get the library's measures.
+    let (code, out, _) = common::run("check", &[&path, "--quality", "--format", "csv"]);
+    assert_eq!(code, Some(0), "{out}");
+    let lines: Vec<&str> = out.lines().collect();
     assert!(
-        out.lines()
-            .nth(1)
-            .unwrap()
-            .contains("--quality is not available for spatial grasps yet"),
+        lines[1].starts_with("good,true,,")
+            && lines[1].ends_with(&format!(",,{}", lines[1].rsplit(',').next().unwrap()))
+    );
+    let epsilon: f64 = lines[1].split(',').nth(3).unwrap().parse().unwrap();
+    assert!(epsilon > 0.0, "{out}");
+    assert!(
+        lines[2].starts_with("zero,error,") && lines[2].ends_with(",,,"),
         "{out}"
     );
 }
