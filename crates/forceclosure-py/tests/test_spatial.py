@@ -191,7 +191,7 @@ def test_spatial_quality_equals_the_command(cli: str, tmp_path: Path) -> None:
     expected_volume = np.array([float(r["l1_volume"]) for r in rows])
     assert all(r["epsilon_linf"] == "" for r in rows)
     q = fs.quality(contacts, mu)
-    assert q.epsilon_l1.shape == (60,)
+    assert np.asarray(q.epsilon_l1).shape == (60,)
     assert np.array_equal(q.epsilon_l1, expected_l1)
     assert np.array_equal(q.l1_volume, expected_volume)
     # Zero exactly when not force closure, positive when it is.
