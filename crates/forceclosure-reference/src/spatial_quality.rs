@@ -83,8 +83,9 @@ pub fn quality_wrenches(
     out
 }
 
-/// The wrenches as integers, all scaled by one power of two.
-fn integers(w: &[[f64; 6]]) -> Vec<[BigInt; 6]> {
+/// The wrenches as integers, all scaled by one power of two, and that power: the wrenches
+/// are the integers times `2^low`.
+fn integers(w: &[[f64; 6]]) -> (Vec<[BigInt; 6]>, i64) {
     let exact: Vec<[Exact; 6]> = w.iter().map(|v| v.map(Exact::from_f64)).collect();
     let low = exact
         .iter()
@@ -93,10 +94,11 @@ fn integers(w: &[[f64; 6]]) -> Vec<[BigInt; 6]> {
         .map(|x| x.exponent)
         .min()
         .unwrap_or(0);
-    exact
+    let ints = exact
         .into_iter()
         .map(|v| v.map(|x| x.mantissa << usize::try_from(x.exponent - low).unwrap_or(0)))
-        .collect()
+        .collect();
+    (ints, low)
 }
 
 /// `2^scale a / sqrt(b)` for integers `a >= 0`, `b > 0` of any size, to about 2^-60
@@ -121,15 +123,7 @@ fn ratio_over_root(a: &BigInt, b: &BigInt, scale: i64) -> f64 {
 /// The L1 epsilon of the wrenches' hull by brute force (see the module docs), in the
 /// units of the wrenches.
 pub fn epsilon_l1(wrenches: &[[f64; 6]]) -> f64 {
-    let w = integers(wrenches);
-    // The power of two the integers are the wrenches over.
-    let low = wrenches
-        .iter()
-        .flatten()
-        .filter(|x| **x != 0.0)
-        .map(|x| Exact::from_f64(*x).exponent)
-        .min()
-        .unwrap_or(0);
+    let (w, low) = integers(wrenches);
     let m = w.len();
     let mut least = f64::INFINITY;
     let mut idx = [0usize, 1, 2, 3, 4, 5];

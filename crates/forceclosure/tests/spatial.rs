@@ -3,6 +3,7 @@
 //! the same verdicts, and every certificate checked by the reference's exact checkers; and
 //! the hand-derived cases of "Grasps in space".
 
+use forceclosure::sampling::spatial_families::axis_tangents;
 use forceclosure::spatial::{
     explain, is_force_closure, primitive_wrenches, SpatialCertificate, SpatialContact,
     SpatialField, SpatialInputError,
@@ -52,15 +53,6 @@ fn check(contacts: &[SpatialContact]) -> bool {
         _ => unreachable!(),
     }
     verdict
-}
-
-fn axis_tangents() -> Vec<[f64; 3]> {
-    vec![
-        [1.0, 0.0, 0.0],
-        [-1.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, -1.0, 0.0],
-    ]
 }
 
 #[test]

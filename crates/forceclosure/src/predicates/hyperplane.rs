@@ -133,7 +133,7 @@ impl Hyperplane {
     /// hyperplane, positive when the origin is on the negative side. The double-double
     /// normal when its bound puts every component within `2^-80` of the largest, else the
     /// exact one. `None` for a degenerate hyperplane (`N = 0`).
-    pub(crate) fn exact_offset(&mut self, v: [&Point6; 6]) -> Option<f64> {
+    pub(crate) fn precise_offset(&mut self, v: [&Point6; 6]) -> Option<f64> {
         let base = self.base;
         if let Some(n) = self.double_normal(v) {
             let hi = n.map(|x| x.approximation());
@@ -187,7 +187,7 @@ mod tests {
         assert_eq!(s1, s0.flip());
         assert_eq!(h.side(refs, &on), Sign::Zero);
         // The plane sum x = 1 is 1/sqrt(6) from the origin, on the side opposite to N.
-        let d = h.exact_offset(refs).unwrap();
+        let d = h.precise_offset(refs).unwrap();
         let expected = 1.0 / 6f64.sqrt();
         let d = if s0 == Sign::Negative { d } else { -d };
         assert!((d - expected).abs() < 1e-15, "{d}");

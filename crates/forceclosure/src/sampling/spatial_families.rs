@@ -21,7 +21,14 @@ pub const SPATIAL_FAMILIES: [&str; 10] = [
     "many contacts (1 in 50)",
 ];
 
-fn axis_tangents() -> Vec<[f64; 3]> {
+/// The tangents `+-x` and `+-y`: with a normal along `z`, the pyramid of the hand-derived
+/// soft pairs (`mu* = r`) and of the integer grids.
+///
+/// ```
+/// let t = forceclosure::sampling::spatial_families::axis_tangents();
+/// assert_eq!(t, [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]);
+/// ```
+pub fn axis_tangents() -> Vec<[f64; 3]> {
     vec![
         [1.0, 0.0, 0.0],
         [-1.0, 0.0, 0.0],

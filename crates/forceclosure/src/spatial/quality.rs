@@ -422,7 +422,7 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
                 // would bound nothing.)
                 let d = f
                     .plane
-                    .exact_offset(vertices(points, &f.v))
+                    .precise_offset(vertices(points, &f.v))
                     .unwrap_or(f64::INFINITY);
                 *b = (d, d, d);
                 *done = true;
@@ -430,7 +430,7 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
             }
         }
         if !refined {
-            let ceiling = brackets.iter().map(|b| b.2).fold(f64::INFINITY, f64::min);
+            // Nothing refined: the brackets, and so the ceiling, are those of this pass.
             let least = brackets
                 .iter()
                 .filter(|b| b.1 <= ceiling)
