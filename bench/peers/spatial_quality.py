@@ -2,9 +2,8 @@
 """Spatial L1 quality: `forceclosure check --quality` (one thread, parsing included)
 against scipy's qhull (6D ConvexHull) on the same float wrenches, by hand (not by CI).
 
-Random grasps of `--contacts` contacts on the unit sphere, normals towards the centre
-(length 0.5 to 2), `mu` in [0.2, 1), `--sides` tangents given explicitly (so that both
-sides use the same rays): the wrenches are built as the library documents them
+Random grasps of `--contacts` contacts with `--sides` tangents given explicitly (so that
+both sides use the same rays), drawn as `spatial.py` draws its grasps: the wrenches are built as the library documents them
 (`forceclosure::spatial::quality`: per unit normal force `n/|n| + mu t/|n|`, moments about
 the contacts' centroid over the largest distance from it to a contact). qhull's epsilon is
 the least `-offset` over its facets (scipy's unit normals), 0 when the origin is outside;
@@ -24,29 +23,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from peers import ensure_venv, HERE  # noqa: E402
-
-
-def grasps(n, contacts, sides, seed):
-    import numpy as np
-
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n):
-        mu = float(rng.uniform(0.2, 1.0))
-        cs = []
-        for _ in range(contacts):
-            v = rng.normal(size=3)
-            v /= np.linalg.norm(v)
-            nrm = -v * rng.uniform(0.5, 2.0)
-            a = np.eye(3)[np.argmin(np.abs(nrm))]
-            u = np.cross(nrm, a)
-            u *= np.linalg.norm(nrm) / np.linalg.norm(u)
-            w = np.cross(nrm, u) / np.linalg.norm(nrm)
-            t = [np.cos(2 * np.pi * j / sides) * u + np.sin(2 * np.pi * j / sides) * w
-                 for j in range(sides)]
-            cs.append((v, nrm, [list(map(float, x)) for x in t]))
-        out.append((mu, cs))
-    return out
+from spatial import grasps  # noqa: E402
 
 
 def wrenches(mu, cs):
@@ -87,7 +64,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
-    gs = grasps(a.grasps, a.contacts, a.sides, a.seed)
+    gs = grasps(a.grasps, a.seed, a.contacts, a.sides)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "q.jsonl")
         with open(path, "w") as f:
