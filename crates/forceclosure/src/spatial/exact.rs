@@ -29,9 +29,24 @@ pub(super) enum Decision {
 
 /// Whether the columns positively span `R^6`, with the certificate.
 pub(super) fn decide(columns: &[[IBig; 6]]) -> Decision {
-    match phase_one(columns) {
+    decide_from(columns, &[])
+}
+
+/// [`decide`], the simplex starting from the basis of the wrench columns in `start` (the
+/// floating-point phase's final basis; other entries are ignored) when that basis is
+/// nonsingular and feasible, exactly, and from the artificial basis otherwise. Where it
+/// starts changes the pivots, never the verdict: near the boundary of force closure, where
+/// the floating-point stage cannot certify, its basis is at or next to the optimum, and
+/// the exact phase takes a few pivots instead of a few dozen.
+pub(super) fn decide_from(columns: &[[IBig; 6]], start: &[usize]) -> Decision {
+    match phase_one(columns, start) {
         PhaseOne::Infeasible(twist) => Decision::Twist(twist),
-        PhaseOne::Feasible(weights) => match left_null_vector(columns) {
+        // Six wrenches in the final basis: a nonsingular 6 x 6 submatrix, rank 6.
+        PhaseOne::Feasible {
+            weights,
+            spans: true,
+        } => Decision::Weights(weights),
+        PhaseOne::Feasible { weights, .. } => match left_null_vector(columns) {
             Some(twist) => Decision::Twist(twist),
             None => Decision::Weights(weights),
         },
@@ -39,9 +54,16 @@ pub(super) fn decide(columns: &[[IBig; 6]]) -> Decision {
 }
 
 enum PhaseOne {
-    Feasible(Vec<IBig>),
+    /// With whether the final basis holds six wrench columns (then they span `R^6`).
+    Feasible {
+        weights: Vec<IBig>,
+        spans: bool,
+    },
     Infeasible([IBig; 6]),
 }
+
+/// Pivots by Dantzig's rule before Bland's takes over.
+const DANTZIG_PIVOTS: usize = 64;
 
 fn is_negative(x: &IBig) -> bool {
     *x < IBig::ZERO
@@ -51,8 +73,9 @@ fn is_positive(x: &IBig) -> bool {
     *x > IBig::ZERO
 }
 
-/// Phase 1 for `W mu = -W 1`, `mu >= 0` (module docs).
-fn phase_one(columns: &[[IBig; 6]]) -> PhaseOne {
+/// Phase 1 for `W mu = -W 1`, `mu >= 0` (module docs), from the basis `start` names when
+/// it can ([`decide_from`]).
+fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
     let m = columns.len();
     // Rows flipped so that the right-hand side is non-negative.
     let b: Vec<IBig> = (0..6)
@@ -76,8 +99,45 @@ fn phase_one(columns: &[[IBig; 6]]) -> PhaseOne {
     }
     let mut basis: Vec<usize> = (m..m + 6).collect();
     let mut d = IBig::ONE;
-    // Bland: the first column of negative reduced cost enters.
-    while let Some(s) = (0..m + 6).find(|&j| is_negative(&t[6][j])) {
+    if !start.is_empty() {
+        // Pivot the wanted columns in, each on a row still held by an artificial column
+        // that `start` does not keep, whose entry is nonzero (Gauss-Jordan, fraction-free:
+        // the entries stay the minors of the first tableau, as Edmonds' pivots keep them,
+        // whatever the order).
+        for &s in start.iter().filter(|&&s| s < m) {
+            if basis.contains(&s) {
+                continue;
+            }
+            let free = |i: usize| basis[i] >= m && !start.contains(&(m + i));
+            let Some(r) = (0..6).find(|&i| free(i) && t[i][s] != IBig::ZERO) else {
+                return phase_one(columns, &[]);
+            };
+            d = pivot(&mut t, r, s, &d);
+            basis[r] = s;
+        }
+        if is_negative(&d) {
+            // The true values are the entries over `d`: both negated, they stay so.
+            for x in t.iter_mut().flatten() {
+                *x = -&*x;
+            }
+            d = -d;
+        }
+        if (0..6).any(|i| is_negative(&t[i][rhs])) {
+            return phase_one(columns, &[]);
+        }
+    }
+    // Dantzig's rule (the most negative reduced cost enters: few pivots from a basis near
+    // the optimum), then Bland's (the first negative one), which cannot cycle, so that the
+    // phase terminates on degenerate tableaux too. (The reduced costs share the
+    // denominator `d > 0`: their numerators order as they do.)
+    for pivots in 0.. {
+        let mut negative = (0..m + 6).filter(|&j| is_negative(&t[6][j]));
+        let entering = if pivots < DANTZIG_PIVOTS {
+            negative.min_by(|&a, &b| t[6][a].cmp(&t[6][b]))
+        } else {
+            negative.next()
+        };
+        let Some(s) = entering else { break };
         // The ratio test, ties to the smallest basic variable (Bland).
         let mut leave: Option<usize> = None;
         for i in 0..6 {
@@ -98,14 +158,8 @@ fn phase_one(columns: &[[IBig; 6]]) -> PhaseOne {
         }
         // Phase 1 is bounded below by 0, so some row limits the entering column.
         let Some(r) = leave else { break };
-        let pivot_row = t[r].clone();
-        let pivot = pivot_row[s].clone();
-        for (i, row) in t.iter_mut().enumerate() {
-            if i != r {
-                pivot_on(row, &pivot_row, s, &d);
-            }
-        }
-        d = pivot;
+
+        d = pivot(&mut t, r, s, &d);
         basis[r] = s;
     }
     if is_negative(&t[6][rhs]) {
@@ -128,7 +182,22 @@ fn phase_one(columns: &[[IBig; 6]]) -> PhaseOne {
             weights[v] = &d + &t[i][rhs];
         }
     }
-    PhaseOne::Feasible(weights)
+    PhaseOne::Feasible {
+        weights,
+        spans: basis.iter().all(|&v| v < m),
+    }
+}
+
+/// The fraction-free pivot on `(r, s)` of the whole tableau, whose last pivot was `d`;
+/// returns the new one.
+fn pivot(t: &mut [Vec<IBig>], r: usize, s: usize, d: &IBig) -> IBig {
+    let pivot_row = t[r].clone();
+    for (i, row) in t.iter_mut().enumerate() {
+        if i != r {
+            pivot_on(row, &pivot_row, s, d);
+        }
+    }
+    pivot_row[s].clone()
 }
 
 /// A twist orthogonal to every column when they do not span `R^6` (`None` when they do),

@@ -40,8 +40,37 @@ const MAX_PIVOTS: usize = 200;
 /// A reduced cost below minus this enters the basis (scaled units; a choice only).
 const ENTERING: f64 = 1e-11;
 
+/// What the floating-point stage found about a grasp.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Finding {
+    /// The verdict, certified: exact.
+    Certified(bool),
+    /// No certificate (a grasp near the boundary of force closure, typically), but the
+    /// basis the floating-point phase ended on (wrench columns, or `m + i` for the
+    /// artificial column of row `i`): where the exact simplex may start instead of at
+    /// the artificial basis.
+    Candidate([usize; 6]),
+    /// Neither (a leaf out of range, too many pivots, a degenerate final basis).
+    Nothing,
+}
+
+impl Finding {
+    /// The verdict when it is certified.
+    pub(super) fn certified(self) -> Option<bool> {
+        match self {
+            Finding::Certified(v) => Some(v),
+            _ => None,
+        }
+    }
+}
+
 /// The verdict, when the floating-point stage can certify it.
 pub(super) fn decide(contacts: &[super::SpatialContact]) -> Option<bool> {
+    find(contacts).certified()
+}
+
+/// The stage's [`Finding`] on a grasp.
+pub(super) fn find(contacts: &[super::SpatialContact]) -> Finding {
     // The thread's buffers, taken for the call and given back after it: a grasp of 32
     // wrenches allocated (and zeroed) about five kilobytes each time.
     type Buffers = (Vec<WrenchLeaves>, Vec<[f64; 6]>, Vec<f64>);
@@ -51,15 +80,15 @@ pub(super) fn decide(contacts: &[super::SpatialContact]) -> Option<bool> {
     }
     let (mut leaves, mut rounded, table) = BUFFERS.with(|b| b.take());
     super::wrench_leaves_into(contacts, &mut leaves);
-    let (verdict, table) = if leaves.len() < 7 {
+    let (finding, table) = if leaves.len() < 7 {
         // Fewer than seven vectors never positively span R^6.
-        (Some(false), table)
+        (Finding::Certified(false), table)
     } else {
         let in_range = contacts.iter().all(leaves_in_range);
         decide_with(&leaves, in_range, &mut rounded, table)
     };
     BUFFERS.with(|b| b.set((leaves, rounded, table)));
-    verdict
+    finding
 }
 
 /// Whether every number of a contact is zero or in the filter's range: checked once a
@@ -78,50 +107,70 @@ fn leaves_in_range(c: &super::SpatialContact) -> bool {
         }
 }
 
-/// [`decide`] on the caller's buffers, which it gives back.
+/// [`find`] on the caller's buffers, which it gives back.
 fn decide_with(
     leaves: &[WrenchLeaves],
     in_range: bool,
     rounded: &mut Vec<[f64; 6]>,
     table: Vec<f64>,
-) -> (Option<bool>, Vec<f64>) {
+) -> (Finding, Vec<f64>) {
     // The rounded wrenches for the tableau; the bounded ones where a certificate needs
     // them (for force closure, those of the basis and of a few more).
     rounded.clear();
     rounded.extend(leaves.iter().map(rounded_wrench));
     let Some(scale) = finite_scale(rounded) else {
-        return (None, table);
+        return (Finding::Nothing, table);
     };
     let Some(mut tableau) = Tableau::new(rounded, scale, table) else {
-        return (None, Vec::new());
+        return (Finding::Nothing, Vec::new());
     };
-    let verdict = verdict_of(leaves, in_range, rounded, &mut tableau);
-    (verdict, tableau.t)
+    let finding = match tableau.phase_one() {
+        None => Finding::Nothing,
+        Some(true) if tableau.certify_closure(leaves) => Finding::Certified(true),
+        Some(false) if certify_separation(leaves, in_range, rounded, &tableau) => {
+            Finding::Certified(false)
+        }
+        Some(_) => Finding::Candidate(tableau.basis),
+    };
+    (finding, tableau.t)
 }
 
-fn verdict_of(
+/// Whether a twist the infeasible phase's duals give is certified to separate: `c . w > 0`
+/// for every wrench (from the rounded values, then the filter's), or the exact twist of
+/// five tight wrenches.
+fn certify_separation(
     leaves: &[WrenchLeaves],
     in_range: bool,
     rounded: &[[f64; 6]],
-    tableau: &mut Tableau,
-) -> Option<bool> {
-    if tableau.phase_one()? {
-        return tableau.certify_closure(leaves).then_some(true);
-    }
+    tableau: &Tableau,
+) -> bool {
     let interior = tableau.interior_twist(rounded);
     if in_range {
         if let Some(c) = &interior {
             if certify_positive_products(c, rounded, leaves.iter().map(wrench_magnitudes)) {
-                return Some(false);
+                return true;
             }
         }
     }
     let w: Vec<[Bounded; 6]> = leaves.iter().map(bounded_wrench).collect();
     if interior.is_some_and(|c| certify_nonnegative_products(&c, &w)) {
-        return Some(false);
+        return true;
     }
-    let five = tight_five(rounded, &tableau.twist())?;
-    certify_twist(leaves, &w, &five).then_some(false)
+    // Near the boundary of force closure many wrenches are nearly tight and the ray
+    // shooting may stop at five that are not a face; the phase's final basis, when it
+    // holds five wrenches, is the optimum's own face.
+    let in_basis: arrayvec::ArrayVec<usize, 6> = tableau
+        .basis
+        .iter()
+        .copied()
+        .filter(|&j| j < tableau.m)
+        .collect();
+    if let Ok(five) = <[usize; 5]>::try_from(in_basis.as_slice()) {
+        if certify_twist(leaves, &w, &five) {
+            return true;
+        }
+    }
+    tight_five(rounded, &tableau.twist()).is_some_and(|five| certify_twist(leaves, &w, &five))
 }
 
 /// The largest magnitude of the entries, `None` when one is not finite. On the bits: the

@@ -204,7 +204,16 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
 /// for force closure, the signs of `c . w` for a separating twist `c`); whatever it
 /// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
-    fast::decide(contacts).unwrap_or_else(|| explain(contacts).force_closure)
+    let start = match fast::find(contacts) {
+        fast::Finding::Certified(verdict) => return verdict,
+        fast::Finding::Candidate(basis) => basis,
+        fast::Finding::Nothing => return explain(contacts).force_closure,
+    };
+    let columns = integer_columns(&primitive_wrenches(contacts));
+    matches!(
+        exact::decide_from(&columns, &start),
+        exact::Decision::Weights(_)
+    )
 }
 
 /// [`is_force_closure`] of each grasp, in order, on this thread.
