@@ -45,6 +45,85 @@ fn holds(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bo
     at(contacts, weights, lambda).map(|g| is_force_closure(&g))
 }
 
+/// Whether the floating-point stage certifies the grasp at `lambda` not force closure
+/// (`Some(true)`), force closure (`Some(false)`), or neither (`None`). A coefficient that
+/// overflows counts as not force closure.
+fn certified_not(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bool> {
+    match at(contacts, weights, lambda) {
+        None => Some(true),
+        Some(g) => super::fast::find(&g).certified().map(|holds| !holds),
+    }
+}
+
+/// The adjacent bit patterns `(lower, upper)` of `lambda` in `lo..=hi` with the grasp not
+/// force closure at `lower` and force closure at `upper`, each exactly, given those
+/// verdicts at `lo` and `hi`.
+///
+/// A bisection on the exact verdict spends its last thirty or so steps within about
+/// `1e-5` of the critical friction, where the floating-point stage usually still
+/// certifies "not force closure" (the twist of five tight wrenches is exact up to the
+/// boundary) but no longer "force closure" (Krawczyk's bound needs a margin), and the
+/// exact simplex decides, about a millisecond each. So near the boundary the bisection
+/// goes by the stage alone, taking "not certified not force closure" for force closure,
+/// and the exact simplex decides the one end that this guessed. When the guess was wrong
+/// (the stage could not certify a grasp below the critical friction either: about one
+/// random grasp in six), the exact verdict gallops up from there (1, 2, 4, ... steps) and
+/// bisects what it has bracketed. Either way both ends are decided exactly: the guesses
+/// change the time, not the bracket's exactness (nor, more friction never losing force
+/// closure, the bracket).
+fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u64) -> (u64, u64) {
+    let exactly = |bits: u64| holds(contacts, weights, f64::from_bits(bits)) == Some(true);
+    // A first "not" where the filter's leaves are in range: below it, the exact simplex
+    // would steer (about the first dozen probes of a bisection on the bits are there).
+    let small = 2f64.powi(-30).to_bits();
+    if lo < small
+        && small < hi
+        && certified_not(contacts, weights, f64::from_bits(small)) == Some(true)
+    {
+        lo = small;
+    }
+    let (mut guessed, mut up) = (hi, hi);
+    while up - lo > 1 {
+        let mid = lo + (up - lo) / 2;
+        match certified_not(contacts, weights, f64::from_bits(mid)) {
+            Some(true) => lo = mid,
+            Some(false) => (up, hi) = (mid, mid),
+            // Near a certified "not" (within 2^-8 relative, 2^44 units in the last place),
+            // the boundary; elsewhere (a coefficient so small that the filter's leaves
+            // leave its range, say) the exact simplex steers.
+            None if lo > 0 && up - lo < 1 << 44 => (up, guessed) = (mid, mid),
+            None if exactly(mid) => (up, hi) = (mid, mid),
+            None => lo = mid,
+        }
+    }
+    if up == hi {
+        return (lo, hi);
+    }
+    // `up == guessed`: not certified either way.
+    if exactly(guessed) {
+        return (lo, guessed);
+    }
+    lo = guessed;
+    let mut step = 1u64;
+    while hi - lo > step {
+        if exactly(lo + step) {
+            hi = lo + step;
+            break;
+        }
+        lo += step;
+        step *= 2;
+    }
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if exactly(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    (lo, hi)
+}
+
 /// The limit of every coefficient: each pyramid replaced by the forces `n` and `t_j`
 /// (the cone every pyramid of those tangents lies in).
 fn limit_holds(contacts: &[SpatialContact]) -> bool {
@@ -121,7 +200,13 @@ pub fn minimal_friction(contacts: &[SpatialContact]) -> (FrictionQuestion, MinFr
     while top > 0.0 && weights.iter().any(|&w| !(top * w).is_finite()) {
         top = top.next_down();
     }
-    if holds(contacts, &weights, top) != Some(true) {
+    // Force closure at a coefficient of moderate size, certified by the floating-point
+    // stage, is an upper end already; else the largest coefficient decides whether there
+    // is one (exactly, on numbers so large that it is the exact simplex, milliseconds).
+    let moderate = 2f64.powi(30);
+    if moderate < top && certified_not(contacts, &weights, moderate) == Some(false) {
+        top = moderate;
+    } else if holds(contacts, &weights, top) != Some(true) {
         let never = if !limit_holds(contacts) {
             NoFrictionSuffices::HalfPlanesInsufficient
         } else if shared {
@@ -132,17 +217,9 @@ pub fn minimal_friction(contacts: &[SpatialContact]) -> (FrictionQuestion, MinFr
         };
         return (question, MinFriction::Never(never));
     }
-    // Bisection on the bit patterns (ordered as the non-negative values they encode):
-    // not force closure at `lo`, force closure at `hi`.
-    let (mut lo, mut hi) = (0u64, top.to_bits());
-    while hi - lo > 1 {
-        let mid = lo + (hi - lo) / 2;
-        if holds(contacts, &weights, f64::from_bits(mid)) == Some(true) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
+    // On the bit patterns (ordered as the non-negative values they encode): not force
+    // closure at `0`, force closure at `top`.
+    let (lo, hi) = bracket(contacts, &weights, 0, top.to_bits());
     (
         question,
         MinFriction::Bracket {
