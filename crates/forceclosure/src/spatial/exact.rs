@@ -247,3 +247,91 @@ fn pivot_on(row: &mut [IBig], pivot_row: &[IBig], s: usize, d: &IBig) {
         *x = (&*x * pivot - &factor * q) / d;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{integer_columns, primitive_wrenches, SpatialContact};
+    use super::{decide, decide_from, Decision};
+    use rand::{Rng, SeedableRng};
+
+    fn holds(d: &Decision) -> bool {
+        matches!(d, Decision::Weights(_))
+    }
+
+    /// Wherever the simplex starts (the floating-point phase's basis, a singular or an
+    /// infeasible one, duplicates, artificial columns), the verdict is the artificial
+    /// basis's: on random grasps and on grasps one `f64` either side of their critical
+    /// friction, where the warm start is used.
+    #[test]
+    fn every_start_gives_the_verdict_of_the_artificial_basis() {
+        use crate::friction::MinFriction;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+        let (mut positive, mut negative, mut candidates) = (0, 0, 0);
+        for _ in 0..16 {
+            let mu = rng.random_range(0.2..1.0);
+            let contacts: Vec<SpatialContact> = (0..4)
+                .map(|_| {
+                    let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+                    let p = v.map(|x| x / v.iter().map(|y| y * y).sum::<f64>().sqrt());
+                    SpatialContact::with_sides(p, p.map(|x| -x), mu, 8).unwrap()
+                })
+                .collect();
+            let mut grasps = vec![contacts.clone()];
+            if let (_, MinFriction::Bracket { lower, upper }) =
+                super::super::minimal_friction(&contacts)
+            {
+                for mu in [lower, upper] {
+                    grasps.push(
+                        contacts
+                            .iter()
+                            .map(|c| {
+                                SpatialContact::pyramid(
+                                    c.point(),
+                                    c.normal(),
+                                    mu,
+                                    c.tangents().to_vec(),
+                                )
+                                .unwrap()
+                            })
+                            .collect(),
+                    );
+                }
+            }
+            for g in &grasps {
+                let columns = integer_columns(&primitive_wrenches(g));
+                let m = columns.len();
+                let cold = holds(&decide(&columns));
+                let mut random: Vec<usize> = (0..m).collect();
+                for i in 0..6 {
+                    let j = rng.random_range(i..m);
+                    random.swap(i, j);
+                }
+                let mut starts: Vec<Vec<usize>> = vec![
+                    (0..6).collect(),
+                    (m - 6..m).collect(),
+                    vec![0, 0, 1, 1, 2, 2],
+                    random[..6].to_vec(),
+                    vec![1, m, m + 1, 2, m + 4, 3],
+                ];
+                if let super::super::fast::Finding::Candidate(basis) = super::super::fast::find(g) {
+                    starts.push(basis.to_vec());
+                    candidates += 1;
+                }
+                for start in &starts {
+                    assert_eq!(
+                        holds(&decide_from(&columns, start)),
+                        cold,
+                        "{g:?} from {start:?}"
+                    );
+                }
+                positive += usize::from(cold);
+                negative += usize::from(!cold);
+            }
+        }
+        assert!(positive > 10 && negative > 10, "{positive} / {negative}");
+        assert!(
+            candidates > 5,
+            "{candidates} floating-point bases, {positive} / {negative}"
+        );
+    }
+}
