@@ -35,6 +35,14 @@ use crate::predicates::{Dyadic, Sign};
 /// A wrench whose product with a twist is below this, relative to both lengths, is taken
 /// as orthogonal to it (a choice of candidate only).
 const TIGHT: f64 = 1e-9;
+/// Near the boundary of force closure the reduced costs that still improve the phase are
+/// about as small as the grasp's margin: when nothing was certified, the phase goes on
+/// with this entering threshold (and [`POLISH_FLOOR`]) and the certificates are tried
+/// once more (choices only).
+const POLISH_ENTERING: f64 = 1e-15;
+/// The phase's optimum below which the polished phase calls the grasp infeasible (the
+/// first phase: `-1e-9`).
+const POLISH_FLOOR: f64 = -1e-13;
 /// Pivots the floating-point phase may take before it gives the grasp to the exact path.
 const MAX_PIVOTS: usize = 200;
 /// A reduced cost below minus this enters the basis (scaled units; a choice only).
@@ -118,19 +126,26 @@ fn decide_with(
     // them (for force closure, those of the basis and of a few more).
     rounded.clear();
     rounded.extend(leaves.iter().map(rounded_wrench));
-    let Some(scale) = finite_scale(rounded) else {
+    let Some(scales) = row_scales(rounded) else {
         return (Finding::Nothing, table);
     };
-    let Some(mut tableau) = Tableau::new(rounded, scale, table) else {
+    let Some(mut tableau) = Tableau::new(rounded, scales, table) else {
         return (Finding::Nothing, Vec::new());
     };
-    let finding = match tableau.phase_one() {
-        None => Finding::Nothing,
-        Some(true) if tableau.certify_closure(leaves) => Finding::Certified(true),
-        Some(false) if certify_separation(leaves, in_range, rounded, &tableau) => {
-            Finding::Certified(false)
+    let certify = |tableau: &Tableau, feasible: bool| {
+        if feasible {
+            tableau.certify_closure(leaves)
+        } else {
+            certify_separation(leaves, in_range, rounded, tableau)
         }
-        Some(_) => Finding::Candidate(tableau.basis),
+    };
+    let finding = match tableau.phase_one(ENTERING, -1e-9) {
+        None => Finding::Nothing,
+        Some(feasible) if certify(&tableau, feasible) => Finding::Certified(feasible),
+        Some(_) => match tableau.phase_one(POLISH_ENTERING, POLISH_FLOOR) {
+            Some(feasible) if certify(&tableau, feasible) => Finding::Certified(feasible),
+            _ => Finding::Candidate(tableau.basis),
+        },
     };
     (finding, tableau.t)
 }
@@ -173,23 +188,26 @@ fn certify_separation(
     tight_five(rounded, &tableau.twist()).is_some_and(|five| certify_twist(leaves, &w, &five))
 }
 
-/// The largest magnitude of the entries, `None` when one is not finite. On the bits: the
-/// magnitudes of non-negative floats order as their bit patterns do, and every infinity
-/// or NaN lies above the finite ones, so one integer maximum (which vectorises, where
-/// `f64::max` chained 192 dependent comparisons) answers both.
-fn finite_scale(w: &[[f64; 6]]) -> Option<f64> {
+/// The largest magnitude of each coordinate (a row of the tableau), `None` when an entry
+/// is not finite. On the bits: the magnitudes of non-negative floats order as their bit
+/// patterns do, and every infinity or NaN lies above the finite ones, so integer maxima
+/// (which vectorise, where `f64::max` chains dependent comparisons) answer both.
+fn row_scales(w: &[[f64; 6]]) -> Option<[f64; 6]> {
     const MAGNITUDE: u64 = !(1 << 63);
-    let top = w
-        .iter()
-        .flatten()
-        .fold(0u64, |a, x| a.max(x.to_bits() & MAGNITUDE));
-    let top = f64::from_bits(top);
-    top.is_finite().then_some(top)
+    let top = w.iter().fold([0u64; 6], |a, v| {
+        std::array::from_fn(|i| a[i].max(v[i].to_bits() & MAGNITUDE))
+    });
+    let top = top.map(f64::from_bits);
+    top.iter().all(|x| x.is_finite()).then_some(top)
 }
 
-/// The phase-1 tableau in `f64`: six constraint rows `S W / scale` (rows flipped by `S` so
-/// that the right-hand side is `>= 0`), the artificial columns (whose entries become the
-/// basis inverse), the right-hand side, and the row of reduced costs.
+/// The phase-1 tableau in `f64`: six constraint rows `S D W` (rows flipped by `S` so that
+/// the right-hand side is `>= 0`, each divided by its largest entry: `D`), the artificial
+/// columns (whose entries become the basis inverse), the right-hand side, and the row of
+/// reduced costs. Scaling the rows is a change of coordinates of `R^6`, which positive
+/// spanning does not see; it keeps the torque rows, small beside the force rows when the
+/// friction is (every normal through one point: only friction makes torques), from
+/// falling below the phase's thresholds.
 struct Tableau {
     /// Wrench columns.
     m: usize,
@@ -201,18 +219,19 @@ struct Tableau {
     basis: [usize; 6],
     /// Rows negated (`-1`) or not (`1`).
     flips: [f64; 6],
-    /// The largest wrench entry, which every row is divided by.
-    scale: f64,
+    /// The largest entry of each row, which the row is divided by (`1` for a zero row).
+    scales: [f64; 6],
 }
 
 impl Tableau {
     /// The tableau of `w`, in `t` (a buffer of any contents: every entry is written).
-    fn new(w: &[[f64; 6]], scale: f64, mut t: Vec<f64>) -> Option<Tableau> {
+    fn new(w: &[[f64; 6]], scales: [f64; 6], mut t: Vec<f64>) -> Option<Tableau> {
         let m = w.len();
         let width = m + 7;
-        if scale == 0.0 {
+        if scales.iter().all(|&s| s == 0.0) {
             return None;
         }
+        let scales = scales.map(|s| if s == 0.0 { 1.0 } else { s });
         t.resize(7 * width, 0.0);
         let (rows, objective) = t.split_at_mut(6 * width);
         objective.fill(0.0);
@@ -220,7 +239,7 @@ impl Tableau {
         for (i, row) in rows.chunks_exact_mut(width).enumerate() {
             let b: f64 = -w.iter().map(|c| c[i]).sum::<f64>();
             flips[i] = if b < 0.0 { -1.0 } else { 1.0 };
-            let s = flips[i] / scale;
+            let s = flips[i] / scales[i];
             let (wrenches, rest) = row.split_at_mut(m);
             for (x, c) in wrenches.iter_mut().zip(w) {
                 *x = s * c[i];
@@ -240,26 +259,26 @@ impl Tableau {
             t,
             basis: std::array::from_fn(|i| m + i),
             flips,
-            scale,
+            scales,
         })
     }
 
     /// Dantzig's rule over the wrench columns (an artificial column that left never comes
     /// back), ties to the lowest index. `Some(true)`: feasible with six wrenches in the
     /// basis; `Some(false)`: infeasible; `None`: neither within the pivots allowed.
-    fn phase_one(&mut self) -> Option<bool> {
+    fn phase_one(&mut self, threshold: f64, floor: f64) -> Option<bool> {
         let (m, width) = (self.m, self.width);
         for _ in 0..MAX_PIVOTS {
             let objective = &self.t[6 * width..6 * width + m];
             let mut entering = None;
-            let mut best = -ENTERING;
+            let mut best = -threshold;
             for (j, &r) in objective.iter().enumerate() {
                 if r < best {
                     (entering, best) = (Some(j), r);
                 }
             }
             let Some(s) = entering else {
-                return self.finish();
+                return self.finish(floor);
             };
             let mut leave: Option<(usize, f64)> = None;
             for (i, row) in self.t.chunks_exact(width).take(6).enumerate() {
@@ -278,9 +297,9 @@ impl Tableau {
 
     /// At the optimum: infeasible, or feasible once every artificial column still basic
     /// (at level zero) is pivoted out for a wrench of its row.
-    fn finish(&mut self) -> Option<bool> {
+    fn finish(&mut self, floor: f64) -> Option<bool> {
         let (m, width) = (self.m, self.width);
-        if self.t[6 * width + m + 6] < -1e-9 {
+        if self.t[6 * width + m + 6] < floor {
             return Some(false);
         }
         for r in 0..6 {
@@ -328,10 +347,10 @@ impl Tableau {
     }
 
     /// Row `r` of the basis inverse (artificial columns), in the wrenches' coordinates:
-    /// `B^-1 = B_t^-1 S / scale`.
+    /// `B^-1 = B_t^-1 S D`.
     fn inverse_row(&self, r: usize) -> [f64; 6] {
         let start = r * self.width + self.m;
-        std::array::from_fn(|i| self.t[start + i] * self.flips[i] / self.scale)
+        std::array::from_fn(|i| self.t[start + i] * self.flips[i] / self.scales[i])
     }
 
     /// The Krawczyk certificate of the module docs, on the basis the phase ended on: first
@@ -392,16 +411,16 @@ impl Tableau {
         None
     }
 
-    /// The optimal duals as a twist `c` (`c . w_j` is `scale` times column `j`'s reduced
-    /// cost): `y_i = 1 - r(a_i)` for the artificial column `a_i`, `c_i = -s_i y_i`.
+    /// The optimal duals as a twist `c` (`c . w_j` is column `j`'s reduced cost): `y_i =
+    /// 1 - r(a_i)` for the artificial column `a_i`, `c_i = -s_i y_i / d_i`.
     fn twist(&self) -> [f64; 6] {
         let objective = 6 * self.width + self.m;
-        std::array::from_fn(|i| -self.flips[i] * (1.0 - self.t[objective + i]))
+        std::array::from_fn(|i| -self.flips[i] * (1.0 - self.t[objective + i]) / self.scales[i])
     }
 
     /// The twist moved off the wrenches of the basis into the interior of the cone of
     /// separating twists, when the floating-point margins say it can be: `c + eps d` with
-    /// `d` the sum of the basis inverse's rows of wrench columns (`d . w = scale` on each
+    /// `d` the sum of the basis inverse's rows of wrench columns (`d . w = 1` on each
     /// of them) and `eps` half the largest step every other margin allows.
     fn interior_twist(&self, w: &[[f64; 6]]) -> Option<[f64; 6]> {
         let c = self.twist();
