@@ -1,6 +1,7 @@
 """Label a grasp file with force closure on a Dask cluster.
 
     python dask_pipeline.py 'parts/*.csv' OUT_DIR [--scheduler tcp://HOST:8786] [--workers 2]
+                            [--min-mu] [--quality]
 
 The input is CSV in the public data set's layout (``id,mu,p1x,...,n3y``; other columns
 are ignored), or spatial CSV as ``forceclosure check`` reads it (``id,mu,p1x,p1y,p1z,
@@ -12,7 +13,15 @@ decided by ``forceclosure.is_force_closure`` (``forceclosure.spatial.is_force_cl
 for spatial rows) (one thread per worker; the workers are the
 parallelism) and written as ``OUT_DIR/part-*.csv`` with ``id,force_closure``, where
 ``force_closure`` is ``true``, ``false`` or ``error`` (an invalid row, reported and
-passed over, as ``forceclosure check`` does).
+passed over, as ``forceclosure check`` does). With ``--min-mu`` and ``--quality`` the
+labels a data set wants in the same pass, in ``check``'s columns and with its values bit
+for bit (empty where ``check`` leaves them empty): ``mu_star_lower, mu_star_upper,
+mu_scale_lower, mu_scale_upper`` (the certified minimal friction, ``forceclosure.
+min_friction`` / ``forceclosure.spatial.min_friction``) and ``epsilon_l1, epsilon_linf,
+l1_volume`` (``forceclosure.quality`` / ``forceclosure.spatial.quality``; no L-infinity
+measure for spatial rows yet). Spatial quality costs milliseconds a grasp, minimal
+friction milliseconds too (more for grasps whose critical friction is at the rounding
+level): the cluster is for those.
 
 Without ``--scheduler`` it starts ``LocalCluster(processes=True)`` with ``--workers``
 worker processes on this machine. To run on many machines, start ``dask scheduler`` on
@@ -25,7 +34,8 @@ from __future__ import annotations
 
 import argparse
 import glob
-from typing import Any, Callable, List, Optional
+from functools import partial
+from typing import Any, Callable, Dict, List, Optional
 
 import numpy as np
 import pandas as pd
@@ -64,10 +74,35 @@ def decide(ok: "np.ndarray[Any, Any]", verdict: "np.ndarray[Any, Any]",
         return
 
 
-def label(frame: pd.DataFrame) -> pd.DataFrame:
-    """``id,force_closure`` for one partition; invalid rows are marked ``error`` and the
-    rest decided in one call (one per number of sides, for spatial rows)."""
+MIN_MU = ["mu_star_lower", "mu_star_upper", "mu_scale_lower", "mu_scale_upper"]
+QUALITY = ["epsilon_l1", "epsilon_linf", "l1_volume"]
+
+
+def label_columns(min_mu: bool = False, quality: bool = False) -> List[str]:
+    """The columns ``label`` writes, in ``check``'s order."""
+    return ["id", "force_closure"] + (MIN_MU if min_mu else []) + (QUALITY if quality else [])
+
+
+def _put_min_mu(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", r: Any) -> None:
+    """A ``MinFriction`` batch into the columns ``check --min-mu`` uses for its question."""
+    scale = np.asarray(r.question) == "scale_of_each_contacts_mu"
+    for which, names in ((~scale, MIN_MU[:2]), (scale, MIN_MU[2:])):
+        extra[names[0]][rows[which]] = np.asarray(r.lower)[which]
+        extra[names[1]][rows[which]] = np.asarray(r.upper)[which]
+
+
+def _put_quality(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", q: Any) -> None:
+    for name in QUALITY:
+        if hasattr(q, name):
+            extra[name][rows] = np.asarray(getattr(q, name))
+
+
+def label(frame: pd.DataFrame, min_mu: bool = False, quality: bool = False) -> pd.DataFrame:
+    """``label_columns(min_mu, quality)`` for one partition; invalid rows are marked
+    ``error`` (their other labels empty) and the rest decided in one call a label (one
+    per number of sides, for spatial rows)."""
     verdict = np.full(len(frame), "error", dtype=object)
+    extra = {name: np.full(len(frame), np.nan) for name in label_columns(min_mu, quality)[2:]}
     names = list(frame.columns)
     if "p1z" in names:
         cols = spatial_columns(names)
@@ -85,20 +120,37 @@ def label(frame: pd.DataFrame) -> pd.DataFrame:
         for k in np.unique(sides[whole]):
             ok = whole & (sides == k)
 
-            def call(rows: "np.ndarray[Any, Any]", k: float = float(k)) -> Any:
+            def args(rows: "np.ndarray[Any, Any]", k: float = float(k)) -> Dict[str, Any]:
                 m = mu[rows] if mu.shape[1] > 1 else mu[rows, 0]
-                return fs.is_force_closure(contacts[rows], m, sides=int(k), torsion=torsion[rows], threads=1)
+                return dict(contacts=contacts[rows], mu=m, sides=int(k), torsion=torsion[rows], threads=1)
 
-            decide(ok, verdict, call)
-        return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict})
+            decide(ok, verdict, lambda rows: fs.is_force_closure(**args(rows)))
+            rows = np.flatnonzero(ok)
+            if min_mu and len(rows):
+                _put_min_mu(extra, rows, fs.min_friction(**args(rows)))
+            if quality and len(rows):
+                _put_quality(extra, rows, fs.quality(**args(rows)))
+        return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict, **extra})
     planar = frame[COLUMNS].to_numpy(dtype=np.float64).reshape(-1, 3, 4)
     shared = frame["mu"].to_numpy(dtype=np.float64)
     ok = np.ones(len(frame), dtype=bool)
     decide(ok, verdict, lambda rows: fc.is_force_closure(planar[rows], shared[rows], threads=1))
-    return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict})
+    rows = np.flatnonzero(ok)
+    if min_mu and len(rows):
+        _put_min_mu(extra, rows, fc.min_friction(planar[rows], shared[rows], threads=1))
+    if quality and len(rows):
+        _put_quality(extra, rows, fc.quality(planar[rows], shared[rows], threads=1))
+    return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict, **extra})
 
 
-def run(source: str, out_dir: str, scheduler: Optional[str] = None, workers: int = 2) -> int:
+def run(
+    source: str,
+    out_dir: str,
+    scheduler: Optional[str] = None,
+    workers: int = 2,
+    min_mu: bool = False,
+    quality: bool = False,
+) -> int:
     """Labels `source` into `out_dir` on a cluster; returns the number of partitions."""
     import dask.dataframe as dd
     from dask.distributed import Client, LocalCluster
@@ -117,8 +169,14 @@ def run(source: str, out_dir: str, scheduler: Optional[str] = None, workers: int
             header = [c.strip() for c in f.readline().rstrip("\r\n").split(",")]
         frame = dd.read_csv(source, dtype={"id": str}, keep_default_na=False, assume_missing=True,
                             na_values={c: ["nan"] for c in header if c != "id"}, **exact)
-        meta = pd.DataFrame({"id": pd.Series(dtype=str), "force_closure": pd.Series(dtype=object)})
-        labelled = frame.map_partitions(label, meta=meta)
+        meta = pd.DataFrame(
+            {
+                "id": pd.Series(dtype=str),
+                "force_closure": pd.Series(dtype=object),
+                **{name: pd.Series(dtype=np.float64) for name in label_columns(min_mu, quality)[2:]},
+            }
+        )
+        labelled = frame.map_partitions(partial(label, min_mu=min_mu, quality=quality), meta=meta)
         labelled.to_csv(f"{out_dir}/part-*.csv", index=False)
         parts: int = frame.npartitions
         assert len(client.scheduler_info()["workers"]) >= (1 if scheduler else workers)
@@ -133,8 +191,10 @@ def main() -> None:
     ap.add_argument("out_dir")
     ap.add_argument("--scheduler")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--min-mu", action="store_true", help="also the certified minimal friction")
+    ap.add_argument("--quality", action="store_true", help="also the quality measures")
     a = ap.parse_args()
-    parts = run(a.source, a.out_dir, a.scheduler, a.workers)
+    parts = run(a.source, a.out_dir, a.scheduler, a.workers, a.min_mu, a.quality)
     print(f"{parts} partitions labelled into {a.out_dir}")
 
 

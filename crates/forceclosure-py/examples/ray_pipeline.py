@@ -1,10 +1,12 @@
 """Label a grasp file with force closure on a Ray cluster (Ray Data).
 
     python ray_pipeline.py IN.csv OUT_DIR [--address ray://HOST:10001] [--cpus 2]
+                           [--min-mu] [--quality]
 
 ``ray.data.read_csv`` reads the data-set layout (pyarrow parses float64 exactly),
 ``map_batches`` hands pandas batches to the same ``label`` as the Dask pipeline, and
-``write_csv`` writes ``id,force_closure`` per block (ids read as strings, as ``check``
+``write_csv`` writes ``id,force_closure`` (and with ``--min-mu``, ``--quality`` the
+same further labels, see ``dask_pipeline``) per block (ids read as strings, as ``check``
 reads them). Without ``--address`` Ray starts on this machine with ``--cpus`` CPUs (all of
 them when not given); with it, the same script runs on a multi-machine cluster (``ray
 start --head`` on one machine, ``ray start --address HOST:6379`` on the others, each with
@@ -23,7 +25,14 @@ import dask_pipeline
 from dask_pipeline import label
 
 
-def run(source: str, out_dir: str, address: Optional[str] = None, cpus: Optional[int] = None) -> None:
+def run(
+    source: str,
+    out_dir: str,
+    address: Optional[str] = None,
+    cpus: Optional[int] = None,
+    min_mu: bool = False,
+    quality: bool = False,
+) -> None:
     """Labels `source` into CSV files under `out_dir`."""
     import pyarrow as pa  # type: ignore[import-untyped, unused-ignore]
     import pyarrow.csv as pacsv  # type: ignore[import-untyped, unused-ignore]
@@ -42,7 +51,12 @@ def run(source: str, out_dir: str, address: Optional[str] = None, cpus: Optional
         convert = pacsv.ConvertOptions(column_types={"id": pa.string()})
         data = ray.data.read_csv(source, convert_options=convert)
         # (Ray's stub types a batch as any of its formats; `label` takes the pandas one.)
-        data.map_batches(label, batch_format="pandas").write_csv(out_dir)  # type: ignore[arg-type, unused-ignore]
+        labelled = data.map_batches(
+            label,  # type: ignore[arg-type, unused-ignore]
+            batch_format="pandas",
+            fn_kwargs={"min_mu": min_mu, "quality": quality},
+        )
+        labelled.write_csv(out_dir)
     finally:
         ray.shutdown()
 
@@ -53,8 +67,10 @@ def main() -> None:
     ap.add_argument("out_dir")
     ap.add_argument("--address")
     ap.add_argument("--cpus", type=int)
+    ap.add_argument("--min-mu", action="store_true", help="also the certified minimal friction")
+    ap.add_argument("--quality", action="store_true", help="also the quality measures")
     a = ap.parse_args()
-    run(a.source, a.out_dir, a.address, a.cpus)
+    run(a.source, a.out_dir, a.address, a.cpus, a.min_mu, a.quality)
 
 
 if __name__ == "__main__":

@@ -453,6 +453,38 @@ fn spatial_quality_batch<'py>(
     Ok((l1.into_pyarray(py), volume.into_pyarray(py)))
 }
 
+/// Minimal friction of `n` spatial grasps (`forceclosure::spatial::minimal_friction`, as
+/// `check --min-mu`): arrays as `min_friction_batch`. Arguments as
+/// `spatial_is_force_closure` (the coefficients only say which question: equal, the
+/// shared `mu*`; different, the scale).
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, sides, tangents=None, threads=None))]
+fn spatial_min_friction_batch<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    sides: usize,
+    tangents: Option<PyReadonlyArray4<'py, f64>>,
+    threads: Option<usize>,
+) -> PyResult<FrictionArrays<'py>> {
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
+    let out = run_batch(
+        py,
+        b.n,
+        threads,
+        SLOW_CHUNK,
+        |start, out: &mut [FrictionRow]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                let (question, m) = forceclosure::spatial::minimal_friction(&b.grasp(start + k)?);
+                *slot = friction_row(question, m);
+            }
+            Ok::<(), InvalidSpatialGrasp>(())
+        },
+    )?;
+    Ok(friction_arrays(py, &out))
+}
+
 /// Verdicts of `n` spatial grasps on true circular cones
 /// (`forceclosure::spatial::coulomb::decide`): `1` force closure, `0` not, `-1` undecided
 /// (no certificate either way: a grasp at its critical friction). `contacts` `(n, d, 6)`,
@@ -530,12 +562,7 @@ fn min_friction_batch<'py>(
     contacts: PyReadonlyArray3<'py, f64>,
     mu: Option<PyReadonlyArray2<'py, f64>>,
     threads: Option<usize>,
-) -> PyResult<(
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<u8>>,
-    Bound<'py, PyArray1<bool>>,
-)> {
+) -> PyResult<FrictionArrays<'py>> {
     let b = batch(&contacts, mu.as_ref())?;
     let given = mu.is_some();
     let out = run_batch(
@@ -543,7 +570,7 @@ fn min_friction_batch<'py>(
         b.len(),
         threads,
         SLOW_CHUNK,
-        |start, out: &mut [(f64, f64, u8, bool)]| {
+        |start, out: &mut [FrictionRow]| {
             for (k, slot) in out.iter_mut().enumerate() {
                 let i = start + k;
                 let (question, m) = if given {
@@ -552,31 +579,51 @@ fn min_friction_batch<'py>(
                 } else {
                     (FrictionQuestion::SharedMu, min_friction(&b.contacts(i)?))
                 };
-                let scale = question == FrictionQuestion::ScaleOfEachContactsMu;
-                let (lower, upper, code) = match m {
-                    MinFriction::Bracket { lower, upper } => (lower, upper, 0),
-                    MinFriction::Frictionless => (f64::NAN, 0.0, 1),
-                    MinFriction::Never(
-                        NoFrictionSuffices::BeyondF64 | NoFrictionSuffices::ScaleBeyondF64 { .. },
-                    ) => (f64::NAN, f64::NAN, 2),
-                    MinFriction::Never(_) => (f64::NAN, f64::NAN, 3),
-                    _ => (f64::NAN, f64::NAN, 255),
-                };
-                *slot = (lower, upper, code, scale);
+                *slot = friction_row(question, m);
             }
             Ok::<(), InvalidGrasp>(())
         },
     )?;
+    Ok(friction_arrays(py, &out))
+}
+
+/// One answer of the minimal friction as the Python side reads it: `lower`, `upper`, the
+/// outcome's code (0 bracket, 1 frictionless, 2 beyond `f64`, 3 no friction suffices) and
+/// whether the question is the scale.
+type FrictionRow = (f64, f64, u8, bool);
+
+fn friction_row(question: FrictionQuestion, m: MinFriction) -> FrictionRow {
+    let scale = question == FrictionQuestion::ScaleOfEachContactsMu;
+    let (lower, upper, code) = match m {
+        MinFriction::Bracket { lower, upper } => (lower, upper, 0),
+        MinFriction::Frictionless => (f64::NAN, 0.0, 1),
+        MinFriction::Never(
+            NoFrictionSuffices::BeyondF64 | NoFrictionSuffices::ScaleBeyondF64 { .. },
+        ) => (f64::NAN, f64::NAN, 2),
+        MinFriction::Never(_) => (f64::NAN, f64::NAN, 3),
+        _ => (f64::NAN, f64::NAN, 255),
+    };
+    (lower, upper, code, scale)
+}
+
+type FrictionArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<u8>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
+fn friction_arrays<'py>(py: Python<'py>, out: &[FrictionRow]) -> FrictionArrays<'py> {
     let lower: Vec<f64> = out.iter().map(|o| o.0).collect();
     let upper: Vec<f64> = out.iter().map(|o| o.1).collect();
     let outcome: Vec<u8> = out.iter().map(|o| o.2).collect();
     let scale: Vec<bool> = out.iter().map(|o| o.3).collect();
-    Ok((
+    (
         lower.into_pyarray(py),
         upper.into_pyarray(py),
         outcome.into_pyarray(py),
         scale.into_pyarray(py),
-    ))
+    )
 }
 
 /// Epsilon L1, epsilon Linf and the L1 volume of each grasp (the library's default frame).
@@ -779,6 +826,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(spatial_is_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_circular_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_quality_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(quality_batch, m)?)?;

@@ -116,3 +116,52 @@ def test_both_pipelines_label_spatial_files_as_check(cli: str, tmp_path: Path) -
     assert _labels(list((tmp_path / "dask").glob("part-*.csv"))) == expected
     ray_pipeline.run(str(source), str(tmp_path / "ray"), cpus=2)
     assert _labels(list((tmp_path / "ray").glob("*.csv"))) == expected
+
+
+def _columns(paths: list, names: list) -> dict:  # type: ignore[type-arg]
+    ours = {}
+    for path in sorted(paths):
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                assert r["id"] not in ours, r["id"]
+                ours[r["id"]] = [r[n] for n in names]
+    return ours
+
+
+def _same_labels(ours: dict, cli: str, source: Path, names: list) -> None:  # type: ignore[type-arg]
+    """Every label of every row equal to `check --min-mu --quality`'s: the verdict as text,
+    the numbers bit for bit (both empty, or the same float64)."""
+    expected = check_columns(cli, source, "--min-mu", "--quality")
+    assert len(ours) == len(expected)
+    filled = 0
+    for i, row in expected.items():
+        assert ours[i][0] == row["force_closure"], i
+        for name, got in zip(names[1:], ours[i][1:]):
+            want = row[name]
+            assert (got == "") == (want == ""), (i, name, got, want)
+            if want:
+                assert float(got) == float(want) or (float(got) != float(got) and float(want) != float(want)), (
+                    i,
+                    name,
+                    got,
+                    want,
+                )
+                filled += 1
+    assert filled > len(expected), filled
+
+
+def test_both_pipelines_label_min_mu_and_quality_as_check(cli: str, tmp_path: Path) -> None:
+    # Spatial rows (with their bad rows), fewer: their quality and minimal friction take
+    # milliseconds each. Then the planar fixtures.
+    full = _spatial_source(cli, tmp_path)
+    lines = full.read_text().splitlines(keepends=True)
+    spatial = tmp_path / "labels.csv"
+    spatial.write_text("".join(lines[:121]))
+    names = dask_pipeline.label_columns(True, True)[1:]
+    for source in (spatial, FIXTURES):
+        out = tmp_path / f"dask-{source.stem}"
+        dask_pipeline.run(str(source), str(out), workers=2, min_mu=True, quality=True)
+        _same_labels(_columns(list(out.glob("part-*.csv")), names), cli, source, names)
+        out = tmp_path / f"ray-{source.stem}"
+        ray_pipeline.run(str(source), str(out), cpus=2, min_mu=True, quality=True)
+        _same_labels(_columns(list(out.glob("*.csv")), names), cli, source, names)

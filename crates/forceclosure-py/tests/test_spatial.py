@@ -211,3 +211,37 @@ def test_bad_spatial_quality_input_names_grasp_contact_and_field() -> None:
     with pytest.raises(fc.InvalidGraspError) as e:
         fs.quality(good, -0.5)
     assert e.value.field == "mu"
+
+
+def test_spatial_min_friction_equals_check_min_mu_bit_for_bit(cli: str, tmp_path: Path) -> None:
+    # The shared question on sampled rows, then the scale on the same grasps with
+    # coefficients of their own (`mu1..mu4` columns): both as `check --min-mu` answers.
+    path, contacts, mu = _sampled(cli, tmp_path, 40)
+    expected = list(csv.DictReader(run(cli, "check", str(path), "--min-mu", "--format", "csv").splitlines()))
+    result = fs.min_friction(contacts)
+    assert np.asarray(result.lower).shape == (40,)
+    # Coefficients equal in a grasp ask the shared question too (they do not enter it).
+    assert np.array_equal(fs.min_friction(contacts, mu).lower, result.lower)
+    for k, e in enumerate(expected):
+        lo, hi = float(e["mu_star_lower"] or "nan"), float(e["mu_star_upper"] or "nan")
+        assert np.array_equal(result.lower[k], lo, equal_nan=True), k
+        assert np.array_equal(result.upper[k], hi, equal_nan=True), k
+        if result.outcome[k] == "bracket":
+            assert np.nextafter(lo, np.inf) == hi
+            # Not force closure at the lower end, force closure at the upper (the test).
+            assert not fs.is_force_closure(contacts[k], lo) and fs.is_force_closure(contacts[k], hi)
+    assert (result.outcome == "bracket").sum() >= 30 and (result.question == "shared_mu").all()
+    own = np.random.default_rng(3).uniform(0.2, 1.0, (12, 4))
+    lines = ["id,mu1,mu2,mu3,mu4," + ",".join(f"p{i}x,p{i}y,p{i}z,n{i}x,n{i}y,n{i}z" for i in range(1, 5))]
+    for k in range(12):
+        lines.append(f"g{k}," + ",".join(repr(float(x)) for x in [*own[k], *contacts[k].ravel()]))
+    scaled = tmp_path / "own.csv"
+    scaled.write_text("\n".join(lines) + "\n")
+    rows = list(csv.DictReader(run(cli, "check", str(scaled), "--min-mu", "--format", "csv").splitlines()))
+    ours = fs.min_friction(contacts[:12], own, threads=1)
+    assert (ours.question == "scale_of_each_contacts_mu").all()
+    for k, e in enumerate(rows):
+        assert (e["mu_star_lower"], e["mu_star_upper"]) == ("", "")
+        assert ours.lower[k] == float(e["mu_scale_lower"]) and ours.upper[k] == float(e["mu_scale_upper"])
+    one = fs.min_friction(contacts[5], threads=1)
+    assert (one.lower, one.upper) == (result.lower[5], result.upper[5]) and one.outcome == "bracket"

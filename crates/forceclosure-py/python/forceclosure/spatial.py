@@ -13,6 +13,8 @@ False
 >>> bool(q.epsilon_l1 > 0), float(fs.quality(squeeze, 0.5, sides=4).epsilon_l1)
 (True, 0.0)
 >>> offset = np.array([[0, 0, 0, 0, 0, 1], [0.5, 0, 1, 0, 0, -1]], dtype=float)
+>>> fs.min_friction(offset, sides=4, torsion=0.1)
+MinFriction(lower=0.5, upper=0.5000000000000001, outcome='bracket', question='shared_mu')
 >>> [fs.is_force_closure_circular(offset, mu, torsion=0.1) for mu in (0.4, 0.5, 0.6)]
 [False, None, True]
 """
@@ -24,9 +26,19 @@ from typing import NamedTuple, Optional, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import InvalidGraspError, _contacts, _float64, _native, _per_contact, _raise_from
+from . import (
+    _OUTCOMES,
+    _QUESTIONS,
+    InvalidGraspError,
+    MinFriction,
+    _contacts,
+    _float64,
+    _native,
+    _per_contact,
+    _raise_from,
+)
 
-__all__ = ["SpatialQuality", "is_force_closure", "is_force_closure_circular", "quality"]
+__all__ = ["SpatialQuality", "is_force_closure", "is_force_closure_circular", "min_friction", "quality"]
 
 
 def _pyramids(
@@ -168,3 +180,37 @@ def quality(
     if not batch:
         return SpatialQuality(float(l1[0]), float(volume[0]))
     return SpatialQuality(l1.reshape(batch), volume.reshape(batch))
+
+
+def min_friction(
+    contacts: ArrayLike,
+    mu: Optional[ArrayLike] = None,
+    *,
+    sides: int = 8,
+    tangents: Optional[ArrayLike] = None,
+    torsion: ArrayLike = 0.0,
+    threads: Optional[int] = None,
+) -> MinFriction:
+    """The certified minimal friction of each spatial grasp with pyramids
+    (``forceclosure::spatial::minimal_friction``, as ``forceclosure check --min-mu``, bit
+    for bit): force closure at ``upper``, not at ``lower``, adjacent float64 values, each
+    decided exactly; the outcomes and questions of :func:`forceclosure.min_friction`.
+
+    Without ``mu``, or with coefficients equal for a grasp, the shared ``mu*``; with
+    coefficients that differ per contact (shape ``(..., d)``), the smallest scale
+    ``lambda`` of them. The pyramids' directions (``sides`` or ``tangents``) and
+    ``torsion`` as :func:`is_force_closure`, whose errors it raises. Milliseconds a grasp
+    typically; grasps whose critical friction the floating-point stage cannot approach
+    (every normal through one point, ``mu*`` at the rounding level) take longer.
+    """
+    flat, batch, m, g, t = _pyramids(contacts, 1.0 if mu is None else mu, sides, tangents, torsion)
+    try:
+        lower, upper, code, scale = _native.spatial_min_friction_batch(flat, m, g, int(sides), t, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    outcome = _OUTCOMES[code]
+    question = _QUESTIONS[scale.astype(np.intp)]
+    if not batch:
+        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]), str(question[0]))
+    return MinFriction(lower.reshape(batch), upper.reshape(batch), outcome.reshape(batch), question.reshape(batch))
