@@ -397,24 +397,48 @@ fn decide_and_format(
 ) -> Result<(Vec<u8>, Summary)> {
     let mut w = VerdictWriter::rows_only(Vec::new(), format, extras)?;
     let mut summary = Summary::default();
-    // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the rows;
-    // on circular cones no pyramid verdict is wanted.
-    let valid: Vec<&Cones> = records
-        .iter()
-        .filter(|r| r.spatial.is_none() && !extras.circular)
-        .filter_map(|r| r.cones.as_ref().ok())
-        .collect();
-    let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
-    for r in records {
-        let v = if extras.circular {
-            circular_verdict(r)
-        } else {
-            let force_closure = match &r.spatial {
-                Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
-                None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
-            };
-            evaluate_with(r, force_closure, extras)
-        };
+    let spatial_extras =
+        (extras.min_mu || extras.quality) && records.iter().any(|r| r.spatial.is_some());
+    let rows: Vec<Verdict> = if extras.circular || spatial_extras {
+        // Milliseconds a row (circular cones, a spatial grasp's minimal friction or hull):
+        // the rows of a piece (about 2,000 of them, one task) spread over the threads too.
+        use rayon::prelude::*;
+        records
+            .into_par_iter()
+            .with_max_len(1)
+            .map(|r| {
+                if extras.circular {
+                    return circular_verdict(r);
+                }
+                let force_closure = match (&r.spatial, &r.cones) {
+                    (Some(contacts), _) => forceclosure::spatial::is_force_closure(contacts),
+                    (None, Ok(cones)) => forceclosure::batch::is_force_closure_all(&[cones])[0],
+                    (None, Err(_)) => false,
+                };
+                evaluate_with(r, force_closure, extras)
+            })
+            .collect()
+    } else {
+        // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the
+        // rows.
+        let valid: Vec<&Cones> = records
+            .iter()
+            .filter(|r| r.spatial.is_none())
+            .filter_map(|r| r.cones.as_ref().ok())
+            .collect();
+        let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
+        records
+            .into_iter()
+            .map(|r| {
+                let force_closure = match &r.spatial {
+                    Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
+                    None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
+                };
+                evaluate_with(r, force_closure, extras)
+            })
+            .collect()
+    };
+    for v in rows {
         match v.outcome {
             Ok(Some(true)) => summary.force_closure += 1,
             Ok(Some(false)) => summary.not_force_closure += 1,
