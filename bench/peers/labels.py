@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Labels a spatial grasp data set wants (force closure, the minimal friction, the L1
+quality), per second: `forceclosure check` on one thread and on all cores, the Dask and
+Ray pipelines of crates/forceclosure-py/examples on local two-worker clusters, and the
+field's way (Dex-Net / graspnetAPI): qhull's epsilon plus a friction sweep of six
+min-norm QP force-closure tests (cvxopt, threshold 1e-3) at mu = 0.2, 0.4, ..., 1.2.
+
+The grasps are `forceclosure sample --spatial` rows (4 contacts x 8 sides, seed
+`--seed`); the peers use rays about the same normals (`spatial.py`'s tangent formula,
+not the library's: the same cones up to a rotation about each normal, which changes
+neither the peers' time nor anything compared here). Times are end to end, process and
+cluster start included, one run each; the pipelines' own time is also printed without
+their start (a second run on a warm cluster is not attempted: each run starts its own).
+
+Run by hand, in an environment with the package's test extra (forceclosure, dask, ray,
+pandas) and scipy, cvxopt:
+  python3 bench/peers/labels.py [--grasps 300] [--seed 9]
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "crates", "forceclosure-py", "examples"))
+
+
+def peer_labels(rows, sides=8):
+    """qhull's epsilon and a six-value QP friction sweep per grasp, graspnetAPI-style: the
+    smallest mu of the grid that passes (or none)."""
+    import numpy as np
+    from spatial import qp_fc
+    from spatial_quality import qhull_quality, wrenches as unit_wrenches
+
+    out = []
+    for r in rows:
+        cs = []
+        for i in range(1, 5):
+            p = np.array([float(r[f"p{i}{a}"]) for a in "xyz"])
+            n = np.array([float(r[f"n{i}{a}"]) for a in "xyz"])
+            a = np.zeros(3)
+            a[int(np.argmin(np.abs(n)))] = 1.0
+            u = np.cross(n, a)
+            u = u * (np.linalg.norm(n) / np.linalg.norm(u))
+            w = np.cross(n, u) / np.linalg.norm(u)
+            ang = 2 * np.pi * np.arange(sides) / sides
+            t = np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * w
+            cs.append((p, n, t))
+        mu = float(r["mu"])
+        eps, _, _ = qhull_quality(unit_wrenches(mu, cs))
+        grid = None
+        for m in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2):
+            ws = np.array([np.concatenate([n + m * tj, np.cross(p, n + m * tj)]) for p, n, t in cs for tj in t])
+            if qp_fc(ws):
+                grid = m
+                break
+        out.append((eps, grid))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--grasps", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=9)
+    ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
+    a = ap.parse_args()
+    try:
+        import dask_pipeline
+        import ray_pipeline
+        import scipy  # noqa: F401
+        import cvxopt  # noqa: F401
+    except ImportError as e:
+        sys.exit(f"labels.py needs forceclosure, dask, ray, pandas, scipy and cvxopt importable: {e}")
+    work = tempfile.mkdtemp()
+    source = os.path.join(work, "grasps.csv")
+    subprocess.run([a.bin, "sample", "--spatial", "--grasps", str(a.grasps), "--seed", str(a.seed),
+                    "-o", source], check=True)
+    n = a.grasps
+    results = []
+
+    def check(name, *flags):
+        t0 = time.perf_counter()
+        out = subprocess.run([a.bin, "check", source, "--format", "csv", *flags],
+                             capture_output=True, text=True, check=True).stdout
+        secs = time.perf_counter() - t0
+        results.append((name, secs, None))
+        return {r["id"]: r for r in csv.DictReader(out.splitlines())}
+
+    check("check --threads 1: force closure", "--threads", "1")
+    check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
+    ours = check("check --threads 1: + --min-mu --quality", "--threads", "1", "--min-mu", "--quality")
+    check("check, all cores: + --min-mu --quality", "--min-mu", "--quality")
+    for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=True, quality=True)),
+                      ("Ray, 2 CPUs", lambda out: ray_pipeline.run(source, out, cpus=2, min_mu=True, quality=True))):
+        out = os.path.join(work, name.split(",")[0])
+        t0 = time.perf_counter()
+        run(out)
+        results.append((f"{name}: the three labels", time.perf_counter() - t0, "cluster start included"))
+    rows = list(csv.DictReader(open(source)))
+    t0 = time.perf_counter()
+    peers = peer_labels(rows)
+    results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", time.perf_counter() - t0, "one thread, Python"))
+    print(f"{n} spatial grasps (4 x 8, `sample --spatial --seed {a.seed}`), labels per second:")
+    for name, secs, note in results:
+        print(f"  {name:46} {n / secs:10.1f} grasps/s  ({secs:.2f} s{'; ' + note if note else ''})")
+    # The field's friction label beside the exact one: the grid value the sweep reports
+    # against the least grid value at or above the exact mu* (force closure at g iff
+    # g >= mu_star_upper).
+    grid = (0.2, 0.4, 0.6, 0.8, 1.0, 1.2)
+    same = 0
+    for p, r in zip(peers, rows):
+        upper = ours[r["id"]]["mu_star_upper"]
+        exact = next((g for g in grid if upper and g >= float(upper)), None)
+        same += p[1] == exact
+    failed = sum(p[0] is None for p in peers)
+    print(f"  the sweep's friction bin equals the exact mu*'s on {same} of {n}; qhull failed on {failed}")
+
+if __name__ == "__main__":
+    main()
