@@ -12,9 +12,13 @@ neither the peers' time nor anything compared here). Times are end to end, proce
 cluster start included, one run each; the pipelines' own time is also printed without
 their start (a second run on a warm cluster is not attempted: each run starts its own).
 
+With `--verdict-only` every front labels force closure alone (the peers: qhull's verdict
+on the first 1,000 grasps), for runs of a million rows; either way each pipeline's output
+is compared with `check`'s row for row and the mismatches counted.
+
 Run by hand, in an environment with the package's test extra (forceclosure, dask, ray,
 pandas) and scipy, cvxopt:
-  python3 bench/peers/labels.py [--grasps 300] [--seed 9]
+  python3 bench/peers/labels.py [--grasps 300] [--seed 9] [--verdict-only]
 """
 import argparse
 import csv
@@ -62,10 +66,33 @@ def peer_labels(rows, sides=8):
     return out
 
 
+def peer_labels_qhull_only(rows, sides=8):
+    """qhull's force-closure verdict on the wrenches `spatial.py` builds."""
+    import numpy as np
+    from spatial import qhull_fc
+
+    for r in rows:
+        ws = []
+        for i in range(1, 5):
+            p = np.array([float(r[f"p{i}{a}"]) for a in "xyz"])
+            n = np.array([float(r[f"n{i}{a}"]) for a in "xyz"])
+            a = np.zeros(3)
+            a[int(np.argmin(np.abs(n)))] = 1.0
+            u = np.cross(n, a)
+            u = u * (np.linalg.norm(n) / np.linalg.norm(u))
+            w = np.cross(n, u) / np.linalg.norm(u)
+            for k in range(sides):
+                t = np.cos(2 * np.pi * k / sides) * u + np.sin(2 * np.pi * k / sides) * w
+                e = n + float(r["mu"]) * t
+                ws.append(np.concatenate([e, np.cross(p, e)]))
+        qhull_fc(np.array(ws))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--grasps", type=int, default=300)
     ap.add_argument("--seed", type=int, default=9)
+    ap.add_argument("--verdict-only", action="store_true")
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
     try:
@@ -90,23 +117,54 @@ def main():
         results.append((name, secs, None))
         return {r["id"]: r for r in csv.DictReader(out.splitlines())}
 
-    check("check --threads 1: force closure", "--threads", "1")
-    check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
-    ours = check("check --threads 1: + --min-mu --quality", "--threads", "1", "--min-mu", "--quality")
-    check("check, all cores: + --min-mu --quality", "--min-mu", "--quality")
-    for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=True, quality=True)),
-                      ("Ray, 2 CPUs", lambda out: ray_pipeline.run(source, out, cpus=2, min_mu=True, quality=True))):
+    extras = not a.verdict_only
+    flags = ["--min-mu", "--quality"] if extras else []
+    what = "the three labels" if extras else "force closure"
+    ours = check("check --threads 1: force closure", "--threads", "1")
+    if extras:
+        check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
+        ours = check("check --threads 1: + --min-mu --quality", "--threads", "1", *flags)
+    check(f"check, all cores: {what}", *flags)
+    names = dask_pipeline.label_columns(extras, extras)
+    mismatches = {}
+    for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=extras, quality=extras)),
+                      ("Ray, 2 CPUs", lambda out: ray_pipeline.run(source, out, cpus=2, min_mu=extras, quality=extras))):
         out = os.path.join(work, name.split(",")[0])
         t0 = time.perf_counter()
         run(out)
-        results.append((f"{name}: the three labels", time.perf_counter() - t0, "cluster start included"))
+        results.append((f"{name}: {what}", time.perf_counter() - t0, "cluster start included"))
+        seen, bad = 0, 0
+        for part in sorted(os.listdir(out)):
+            with open(os.path.join(out, part), newline="") as f:
+                for r in csv.DictReader(f):
+                    seen += 1
+                    want = ours[r["id"]]
+                    for col in names[1:]:
+                        got, exp = r[col], want[col]
+                        if (got == "") != (exp == "") or (exp and col != "force_closure" and float(got) != float(exp)) \
+                                or (col == "force_closure" and got != exp):
+                            bad += 1
+                            break
+        mismatches[name] = (seen, bad)
     rows = list(csv.DictReader(open(source)))
-    t0 = time.perf_counter()
-    peers = peer_labels(rows)
-    results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", time.perf_counter() - t0, "one thread, Python"))
+    if extras:
+        t0 = time.perf_counter()
+        peers = peer_labels(rows)
+        results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", time.perf_counter() - t0, "one thread, Python"))
+    else:
+        from spatial_quality import qhull_quality  # noqa: F401
+        few = rows[:1000]
+        t0 = time.perf_counter()
+        peer_labels_qhull_only(few)
+        secs = (time.perf_counter() - t0) * n / len(few)
+        results.append(("qhull verdict alone (first 1,000, scaled)", secs, "one thread, Python"))
     print(f"{n} spatial grasps (4 x 8, `sample --spatial --seed {a.seed}`), labels per second:")
     for name, secs, note in results:
         print(f"  {name:46} {n / secs:10.1f} grasps/s  ({secs:.2f} s{'; ' + note if note else ''})")
+    for name, (seen, bad) in mismatches.items():
+        print(f"  {name}: {seen} rows written, {bad} differ from check's")
+    if not extras:
+        return
     # The field's friction label beside the exact one: the grid value the sweep reports
     # against the least grid value at or above the exact mu* (force closure at g iff
     # g >= mu_star_upper).
