@@ -29,7 +29,7 @@ pub(super) enum Decision {
 
 /// Whether the columns positively span `R^6`, with the certificate.
 pub(super) fn decide(columns: &[[IBig; 6]]) -> Decision {
-    decide_from(columns, &[])
+    decide_from(columns, &mut Vec::new())
 }
 
 /// [`decide`], the simplex starting from the basis of the wrench columns in `start` (the
@@ -37,8 +37,9 @@ pub(super) fn decide(columns: &[[IBig; 6]]) -> Decision {
 /// nonsingular and feasible, exactly, and from the artificial basis otherwise. Where it
 /// starts changes the pivots, never the verdict: near the boundary of force closure, where
 /// the floating-point stage cannot certify, its basis is at or next to the optimum, and
-/// the exact phase takes a few pivots instead of a few dozen.
-pub(super) fn decide_from(columns: &[[IBig; 6]], start: &[usize]) -> Decision {
+/// the exact phase takes a few pivots instead of a few dozen. `start` is left holding the
+/// final basis, where a decision on a nearby grasp may start.
+pub(super) fn decide_from(columns: &[[IBig; 6]], start: &mut Vec<usize>) -> Decision {
     match phase_one(columns, start) {
         PhaseOne::Infeasible(twist) => Decision::Twist(twist),
         // Six wrenches in the final basis: a nonsingular 6 x 6 submatrix, rank 6.
@@ -51,6 +52,75 @@ pub(super) fn decide_from(columns: &[[IBig; 6]], start: &[usize]) -> Decision {
             None => Decision::Weights(weights),
         },
     }
+}
+
+/// Whether the six wrench columns `basis` are a feasible basis of phase 1, exactly:
+/// nonsingular, with `B x = -W 1` solved by `x >= 0`. Then the weights `1 + x` on the
+/// basis and `1` elsewhere are strictly positive with `W lambda = 0`, and the basis spans
+/// `R^6`: force closure. Gauss-Jordan on `[B | -W 1]` alone (fraction-free, as the
+/// simplex pivots): six pivots on seven columns where the simplex carries every column.
+/// `false` says only that this basis is no proof.
+pub(super) fn feasible_basis(columns: &[[IBig; 6]], basis: &[usize]) -> bool {
+    let m = columns.len();
+    if basis.len() != 6 || basis.iter().any(|&j| j >= m) {
+        return false;
+    }
+    let mut t: Vec<Vec<IBig>> = (0..6)
+        .map(|i| {
+            let mut row: Vec<IBig> = basis.iter().map(|&j| columns[j][i].clone()).collect();
+            row.push(-columns.iter().map(|w| &w[i]).sum::<IBig>());
+            row
+        })
+        .collect();
+    let mut d = IBig::ONE;
+    let mut row_of = [usize::MAX; 6];
+    for k in 0..6 {
+        let Some(r) = (0..6).find(|&i| !row_of.contains(&i) && t[i][k] != IBig::ZERO) else {
+            return false; // Singular.
+        };
+        d = pivot(&mut t, r, k, &d);
+        row_of[k] = r;
+    }
+    // Column k's value is `t[row_of[k]][6] / d`, the last pivot `d` being `det B` up to
+    // sign.
+    row_of.iter().all(|&r| {
+        let x = &t[r][6];
+        *x == IBig::ZERO || is_negative(x) == is_negative(&d)
+    })
+}
+
+/// Whether the five wrench columns of `basis` (its sixth an artificial column) give a
+/// twist that separates, exactly: `c = cofactors(B_5)`, nonzero, with `c . w_j =
+/// det[B_5, w_j]` of one sign or zero for every column (statement 3: `c` or `-c`). The
+/// final basis of an infeasible phase has that shape; near it, on a nearby grasp, this
+/// costs 378 products where the simplex re-pivots every column. `false` says only that
+/// these five are no proof.
+pub(super) fn separating_five(columns: &[[IBig; 6]], basis: &[usize]) -> bool {
+    use crate::predicates::spatial::{cofactors, dot6};
+    use crate::predicates::{Dyadic, Sign};
+    let m = columns.len();
+    let five: Vec<usize> = basis.iter().copied().filter(|&j| j < m).collect();
+    if five.len() != 5 {
+        return false;
+    }
+    let exact = |j: usize| columns[j].clone().map(|x| Dyadic::from_parts(x, 0));
+    let cols: [[Dyadic; 6]; 5] = std::array::from_fn(|k| exact(five[k]));
+    let c = cofactors(std::array::from_fn(|k| &cols[k]));
+    if c.iter().all(|x| x.sign() == Sign::Zero) {
+        return false;
+    }
+    let (mut positive, mut negative) = (false, false);
+    for j in (0..m).filter(|j| !five.contains(j)) {
+        match dot6(&c, &exact(j)).sign() {
+            Sign::Positive => positive = true,
+            Sign::Negative => negative = true,
+            Sign::Zero => {}
+        }
+        if positive && negative {
+            return false;
+        }
+    }
+    true
 }
 
 enum PhaseOne {
@@ -75,7 +145,7 @@ fn is_positive(x: &IBig) -> bool {
 
 /// Phase 1 for `W mu = -W 1`, `mu >= 0` (module docs), from the basis `start` names when
 /// it can ([`decide_from`]).
-fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
+fn phase_one(columns: &[[IBig; 6]], start: &mut Vec<usize>) -> PhaseOne {
     let m = columns.len();
     // Rows flipped so that the right-hand side is non-negative.
     let b: Vec<IBig> = (0..6)
@@ -110,7 +180,8 @@ fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
             }
             let free = |i: usize| basis[i] >= m && !start.contains(&(m + i));
             let Some(r) = (0..6).find(|&i| free(i) && t[i][s] != IBig::ZERO) else {
-                return phase_one(columns, &[]);
+                start.clear();
+                return phase_one(columns, start);
             };
             d = pivot(&mut t, r, s, &d);
             basis[r] = s;
@@ -123,7 +194,8 @@ fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
             d = -d;
         }
         if (0..6).any(|i| is_negative(&t[i][rhs])) {
-            return phase_one(columns, &[]);
+            start.clear();
+            return phase_one(columns, start);
         }
     }
     // Dantzig's rule (the most negative reduced cost enters: few pivots from a basis near
@@ -173,6 +245,7 @@ fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
                 -y
             }
         });
+        *start = basis;
         return PhaseOne::Infeasible(twist);
     }
     // Feasible: `lambda = 1 + mu` times `d`.
@@ -182,10 +255,9 @@ fn phase_one(columns: &[[IBig; 6]], start: &[usize]) -> PhaseOne {
             weights[v] = &d + &t[i][rhs];
         }
     }
-    PhaseOne::Feasible {
-        weights,
-        spans: basis.iter().all(|&v| v < m),
-    }
+    let spans = basis.iter().all(|&v| v < m);
+    *start = basis;
+    PhaseOne::Feasible { weights, spans }
 }
 
 /// The fraction-free pivot on `(r, s)` of the whole tableau, whose last pivot was `d`;
@@ -251,7 +323,7 @@ fn pivot_on(row: &mut [IBig], pivot_row: &[IBig], s: usize, d: &IBig) {
 #[cfg(test)]
 mod tests {
     use super::super::{integer_columns, primitive_wrenches, SpatialContact};
-    use super::{decide, decide_from, Decision};
+    use super::{decide, decide_from, feasible_basis, separating_five, Decision};
     use rand::{Rng, SeedableRng};
 
     fn holds(d: &Decision) -> bool {
@@ -261,12 +333,15 @@ mod tests {
     /// Wherever the simplex starts (the floating-point phase's basis, a singular or an
     /// infeasible one, duplicates, artificial columns), the verdict is the artificial
     /// basis's: on random grasps and on grasps one `f64` either side of their critical
-    /// friction, where the warm start is used.
+    /// friction, where the warm start is used. And a final basis checked alone on the
+    /// grasp it came from and on its neighbours (`feasible_basis`, `separating_five`)
+    /// proves only that verdict.
     #[test]
     fn every_start_gives_the_verdict_of_the_artificial_basis() {
         use crate::friction::MinFriction;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
         let (mut positive, mut negative, mut candidates) = (0, 0, 0);
+        let (mut feasible, mut separating) = (0, 0);
         for _ in 0..16 {
             let mu = rng.random_range(0.2..1.0);
             let contacts: Vec<SpatialContact> = (0..4)
@@ -297,6 +372,7 @@ mod tests {
                     );
                 }
             }
+            let mut finals: Vec<Vec<usize>> = Vec::new();
             for g in &grasps {
                 let columns = integer_columns(&primitive_wrenches(g));
                 let m = columns.len();
@@ -318,11 +394,23 @@ mod tests {
                     candidates += 1;
                 }
                 for start in &starts {
-                    assert_eq!(
-                        holds(&decide_from(&columns, start)),
-                        cold,
-                        "{g:?} from {start:?}"
-                    );
+                    let from = holds(&decide_from(&columns, &mut start.clone()));
+                    assert_eq!(from, cold, "{g:?} from {start:?}");
+                }
+                // The final basis, and the other grasps' final bases, checked alone: what
+                // they prove is the verdict.
+                let mut last = Vec::new();
+                decide_from(&columns, &mut last);
+                finals.push(last);
+                for basis in &finals {
+                    if feasible_basis(&columns, basis) {
+                        assert!(cold, "{g:?}: {basis:?}");
+                        feasible += 1;
+                    }
+                    if separating_five(&columns, basis) {
+                        assert!(!cold, "{g:?}: {basis:?}");
+                        separating += 1;
+                    }
                 }
                 positive += usize::from(cold);
                 negative += usize::from(!cold);
@@ -332,6 +420,10 @@ mod tests {
         assert!(
             candidates > 5,
             "{candidates} floating-point bases, {positive} / {negative}"
+        );
+        assert!(
+            feasible > 10 && separating > 10,
+            "{feasible} / {separating} bases proved"
         );
     }
 }

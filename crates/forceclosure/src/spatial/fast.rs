@@ -140,7 +140,7 @@ fn decide_with(
         }
     };
     let finding = match tableau.phase_one(ENTERING, -1e-9) {
-        None => Finding::Nothing,
+        None => Finding::Candidate(tableau.basis),
         Some(feasible) if certify(&tableau, feasible) => Finding::Certified(feasible),
         Some(_) => match tableau.phase_one(POLISH_ENTERING, POLISH_FLOOR) {
             Some(feasible) if certify(&tableau, feasible) => Finding::Certified(feasible),

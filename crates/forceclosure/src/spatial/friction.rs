@@ -45,6 +45,16 @@ fn holds(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bo
     at(contacts, weights, lambda).map(|g| is_force_closure(&g))
 }
 
+/// [`holds`] for a search: the exact simplex starts where the search's last one ended.
+fn holds_from(
+    contacts: &[SpatialContact],
+    weights: &[f64],
+    lambda: f64,
+    hint: &mut Vec<usize>,
+) -> Option<bool> {
+    at(contacts, weights, lambda).map(|g| super::is_force_closure_from(&g, hint))
+}
+
 /// Whether the floating-point stage certifies the grasp at `lambda` not force closure
 /// (`Some(true)`), force closure (`Some(false)`), or neither (`None`). A coefficient that
 /// overflows counts as not force closure.
@@ -72,15 +82,35 @@ fn certified_not(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> O
 /// change the time, not the bracket's exactness (nor, more friction never losing force
 /// closure, the bracket).
 fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u64) -> (u64, u64) {
-    let exactly = |bits: u64| holds(contacts, weights, f64::from_bits(bits)) == Some(true);
+    let hint = std::cell::RefCell::new(Vec::new());
+    let exactly = |bits: u64| {
+        holds_from(
+            contacts,
+            weights,
+            f64::from_bits(bits),
+            &mut hint.borrow_mut(),
+        ) == Some(true)
+    };
     // A first "not" where the filter's leaves are in range: below it, the exact simplex
     // would steer (about the first dozen probes of a bisection on the bits are there).
     let small = 2f64.powi(-30).to_bits();
-    if lo < small
-        && small < hi
-        && certified_not(contacts, weights, f64::from_bits(small)) == Some(true)
-    {
-        lo = small;
+    if lo < small && small < hi {
+        match certified_not(contacts, weights, f64::from_bits(small)) {
+            Some(true) => lo = small,
+            Some(false) => hi = small,
+            None => {}
+        }
+    }
+    // Below that the stage rarely certifies, and the exact simplex's integers widen with
+    // the spread of exponents (about 500 bits more at a coefficient of 1e-150): one exact
+    // decision at 2^-64 keeps the search's exact steps above it when it can.
+    let tiny = 2f64.powi(-64).to_bits();
+    if lo < tiny && tiny < hi {
+        if exactly(tiny) {
+            hi = tiny;
+        } else {
+            lo = tiny;
+        }
     }
     let (mut guessed, mut up) = (hi, hi);
     while up - lo > 1 {

@@ -204,14 +204,40 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
 /// for force closure, the signs of `c . w` for a separating twist `c`); whatever it
 /// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
-    let start = match fast::find(contacts) {
+    is_force_closure_from(contacts, &mut Vec::new())
+}
+
+/// [`is_force_closure`], the exact simplex (when it is needed) starting from the basis in
+/// `hint` when there is one (else from the stage's) and leaving its final basis there: a
+/// search over nearby grasps (the minimal friction's) starts each exact decision where the
+/// last one ended, a few pivots instead of a dozen from the artificial basis.
+fn is_force_closure_from(contacts: &[SpatialContact], hint: &mut Vec<usize>) -> bool {
+    let candidate = match fast::find(contacts) {
         fast::Finding::Certified(verdict) => return verdict,
-        fast::Finding::Candidate(basis) => basis,
-        fast::Finding::Nothing => return explain(contacts).force_closure,
+        fast::Finding::Candidate(basis) => Some(basis),
+        fast::Finding::Nothing => None,
     };
     let columns = integer_columns(&primitive_wrenches(contacts));
+    // The last search step's final basis, when it is a proof here too (the usual case
+    // between two nearby grasps): checked alone, without the simplex.
+    if exact::feasible_basis(&columns, hint) {
+        return true;
+    }
+    if exact::separating_five(&columns, hint) {
+        return false;
+    }
+    if let Some(basis) = candidate {
+        // The stage's basis checked alone first: when it is feasible, exactly, that is the
+        // proof of force closure, for a small part of the simplex's work.
+        if exact::feasible_basis(&columns, &basis) {
+            return true;
+        }
+        if hint.is_empty() {
+            hint.extend(basis);
+        }
+    }
     matches!(
-        exact::decide_from(&columns, &start),
+        exact::decide_from(&columns, hint),
         exact::Decision::Weights(_)
     )
 }
