@@ -167,8 +167,13 @@ def run(
         first = sorted(glob.glob(source))[0]
         with open(first) as f:
             header = [c.strip() for c in f.readline().rstrip("\r\n").split(",")]
+        # Minimal friction and quality take milliseconds a row: partitions of about 500
+        # rows then, so that a file of a few thousand spreads over the workers (Dask's
+        # 64 MB blocks would be one partition).
+        blocksize = "256kB" if min_mu or quality else "64MB"
         frame = dd.read_csv(source, dtype={"id": str}, keep_default_na=False, assume_missing=True,
-                            na_values={c: ["nan"] for c in header if c != "id"}, **exact)
+                            na_values={c: ["nan"] for c in header if c != "id"}, blocksize=blocksize,
+                            **exact)
         meta = pd.DataFrame(
             {
                 "id": pd.Series(dtype=str),

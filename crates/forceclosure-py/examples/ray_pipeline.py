@@ -50,6 +50,10 @@ def run(
         # that the library reports it.
         convert = pacsv.ConvertOptions(column_types={"id": pa.string()})
         data = ray.data.read_csv(source, convert_options=convert)
+        if min_mu or quality:
+            # Milliseconds a row: blocks of about 500 rows, so that a file of a few
+            # thousand spreads over the CPUs (a file is read as one block).
+            data = data.repartition(max(2, data.count() // 500))
         # (Ray's stub types a batch as any of its formats; `label` takes the pandas one.)
         labelled = data.map_batches(
             label,  # type: ignore[arg-type, unused-ignore]
