@@ -407,20 +407,14 @@ fn decide_and_format(
             .into_par_iter()
             .with_max_len(1)
             .map(|r| {
-                if extras.circular {
-                    return circular_verdict(r);
-                }
-                let force_closure = match (&r.spatial, &r.cones) {
-                    (Some(contacts), _) => forceclosure::spatial::is_force_closure(contacts),
-                    (None, Ok(cones)) => forceclosure::batch::is_force_closure_all(&[cones])[0],
-                    (None, Err(_)) => false,
-                };
-                evaluate_with(r, force_closure, extras)
+                row_verdict(r, extras, |cones| {
+                    forceclosure::batch::is_force_closure_all(&[cones])[0]
+                })
             })
             .collect()
     } else {
-        // The valid rows' verdicts in one batch call (two grasps a kernel pass), then the
-        // rows.
+        // The valid planar rows' verdicts in one batch call (two grasps a kernel pass),
+        // then the rows.
         let valid: Vec<&Cones> = records
             .iter()
             .filter(|r| r.spatial.is_none())
@@ -429,13 +423,7 @@ fn decide_and_format(
         let mut verdicts = forceclosure::batch::is_force_closure_all(&valid).into_iter();
         records
             .into_iter()
-            .map(|r| {
-                let force_closure = match &r.spatial {
-                    Some(contacts) => forceclosure::spatial::is_force_closure(contacts),
-                    None => r.cones.is_ok() && verdicts.next().unwrap_or(false),
-                };
-                evaluate_with(r, force_closure, extras)
-            })
+            .map(|r| row_verdict(r, extras, |_| verdicts.next().unwrap_or(false)))
             .collect()
     };
     for v in rows {
@@ -448,6 +436,20 @@ fn decide_and_format(
         w.write(&v)?;
     }
     Ok((w.into_inner()?, summary))
+}
+
+/// One row's verdict with the extras asked for; `planar` gives a valid planar row's
+/// force-closure verdict (from the batch call, or computed alone).
+fn row_verdict(r: Record, extras: Extras, planar: impl FnOnce(&Cones) -> bool) -> Verdict {
+    if extras.circular {
+        return circular_verdict(r);
+    }
+    let force_closure = match (&r.spatial, &r.cones) {
+        (Some(contacts), _) => forceclosure::spatial::is_force_closure(contacts),
+        (None, Ok(cones)) => planar(cones),
+        (None, Err(_)) => false,
+    };
+    evaluate_with(r, force_closure, extras)
 }
 
 /// Counts for the summary line.

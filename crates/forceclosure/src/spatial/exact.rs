@@ -230,7 +230,6 @@ fn phase_one(columns: &[[IBig; 6]], start: &mut Vec<usize>) -> PhaseOne {
         }
         // Phase 1 is bounded below by 0, so some row limits the entering column.
         let Some(r) = leave else { break };
-
         d = pivot(&mut t, r, s, &d);
         basis[r] = s;
     }

@@ -53,12 +53,12 @@ const ENTERING: f64 = 1e-11;
 pub(super) enum Finding {
     /// The verdict, certified: exact.
     Certified(bool),
-    /// No certificate (a grasp near the boundary of force closure, typically), but the
-    /// basis the floating-point phase ended on (wrench columns, or `m + i` for the
+    /// No certificate (a grasp near the boundary of force closure, typically, or a phase
+    /// that did not end within its pivots), but the basis the floating-point phase ended on (wrench columns, or `m + i` for the
     /// artificial column of row `i`): where the exact simplex may start instead of at
     /// the artificial basis.
     Candidate([usize; 6]),
-    /// Neither (a leaf out of range, too many pivots, a degenerate final basis).
+    /// No tableau (a wrench entry not finite, every wrench zero).
     Nothing,
 }
 

@@ -55,13 +55,12 @@ fn holds_from(
     at(contacts, weights, lambda).map(|g| super::is_force_closure_from(&g, hint))
 }
 
-/// Whether the floating-point stage certifies the grasp at `lambda` not force closure
-/// (`Some(true)`), force closure (`Some(false)`), or neither (`None`). A coefficient that
-/// overflows counts as not force closure.
-fn certified_not(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bool> {
+/// The verdict at `lambda` when the floating-point stage certifies it (`None`: it does
+/// not). A coefficient that overflows counts as not force closure.
+fn certified(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bool> {
     match at(contacts, weights, lambda) {
-        None => Some(true),
-        Some(g) => super::fast::find(&g).certified().map(|holds| !holds),
+        None => Some(false),
+        Some(g) => super::fast::find(&g).certified(),
     }
 }
 
@@ -76,9 +75,9 @@ fn certified_not(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> O
 /// exact simplex decides, about a millisecond each. So near the boundary the bisection
 /// goes by the stage alone, taking "not certified not force closure" for force closure,
 /// and the exact simplex decides the one end that this guessed. When the guess was wrong
-/// (the stage could not certify a grasp below the critical friction either: about one
-/// random grasp in six), the exact verdict gallops up from there (1, 2, 4, ... steps) and
-/// bisects what it has bracketed. Either way both ends are decided exactly: the guesses
+/// (the stage could not certify a grasp below the critical friction either), the exact
+/// verdict gallops up from there (1, 2, 4, ... steps) and bisects what it has bracketed;
+/// its steps start from each other's final basis ([`holds_from`]). Either way both ends are decided exactly: the guesses
 /// change the time, not the bracket's exactness (nor, more friction never losing force
 /// closure, the bracket).
 fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u64) -> (u64, u64) {
@@ -95,9 +94,9 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
     // would steer (about the first dozen probes of a bisection on the bits are there).
     let small = 2f64.powi(-30).to_bits();
     if lo < small && small < hi {
-        match certified_not(contacts, weights, f64::from_bits(small)) {
-            Some(true) => lo = small,
-            Some(false) => hi = small,
+        match certified(contacts, weights, f64::from_bits(small)) {
+            Some(false) => lo = small,
+            Some(true) => hi = small,
             None => {}
         }
     }
@@ -115,9 +114,9 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
     let (mut guessed, mut up) = (hi, hi);
     while up - lo > 1 {
         let mid = lo + (up - lo) / 2;
-        match certified_not(contacts, weights, f64::from_bits(mid)) {
-            Some(true) => lo = mid,
-            Some(false) => (up, hi) = (mid, mid),
+        match certified(contacts, weights, f64::from_bits(mid)) {
+            Some(false) => lo = mid,
+            Some(true) => (up, hi) = (mid, mid),
             // Near a certified "not" (within 2^-8 relative, 2^44 units in the last place),
             // the boundary; elsewhere (a coefficient so small that the filter's leaves
             // leave its range, say) the exact simplex steers.
@@ -234,7 +233,7 @@ pub fn minimal_friction(contacts: &[SpatialContact]) -> (FrictionQuestion, MinFr
     // stage, is an upper end already; else the largest coefficient decides whether there
     // is one (exactly, on numbers so large that it is the exact simplex, milliseconds).
     let moderate = 2f64.powi(30);
-    if moderate < top && certified_not(contacts, &weights, moderate) == Some(false) {
+    if moderate < top && certified(contacts, &weights, moderate) == Some(true) {
         top = moderate;
     } else if holds(contacts, &weights, top) != Some(true) {
         let never = if !limit_holds(contacts) {
