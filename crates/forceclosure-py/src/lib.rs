@@ -386,6 +386,23 @@ impl<'a> SpatialBatch<'a> {
         }
         Ok(out)
     }
+
+    /// `f` of each pyramid grasp ([`SpatialBatch::grasp`]), in order, on the batch's
+    /// threads with the GIL released; the first invalid grasp's error.
+    fn each<T: Send + Clone + Default>(
+        &self,
+        py: Python<'_>,
+        threads: Option<usize>,
+        chunk: usize,
+        f: impl Fn(&[SpatialContact]) -> T + Sync,
+    ) -> PyResult<Vec<T>> {
+        run_batch(py, self.n, threads, chunk, |start, out: &mut [T]| {
+            for (k, slot) in out.iter_mut().enumerate() {
+                *slot = f(&self.grasp(start + k)?);
+            }
+            Ok::<(), InvalidSpatialGrasp>(())
+        })
+    }
 }
 
 /// Verdicts of `n` spatial grasps (`forceclosure::spatial::is_force_closure`), from
@@ -403,17 +420,11 @@ fn spatial_is_force_closure<'py>(
     threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
     let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
-    let out = run_batch(
+    let out = b.each(
         py,
-        b.n,
         threads,
         SPATIAL_CHUNK,
-        |start, out: &mut [bool]| {
-            for (k, slot) in out.iter_mut().enumerate() {
-                *slot = forceclosure::spatial::is_force_closure(&b.grasp(start + k)?);
-            }
-            Ok::<(), InvalidSpatialGrasp>(())
-        },
+        forceclosure::spatial::is_force_closure,
     )?;
     Ok(out.into_pyarray(py))
 }
@@ -436,19 +447,10 @@ fn spatial_quality_batch<'py>(
     use forceclosure::spatial::quality::{quality, SpatialQualityFrame};
     let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
     let frame = SpatialQualityFrame::default();
-    let out = run_batch(
-        py,
-        b.n,
-        threads,
-        SLOW_CHUNK,
-        |start, out: &mut [(f64, f64)]| {
-            for (k, slot) in out.iter_mut().enumerate() {
-                let q = quality(&b.grasp(start + k)?, &frame);
-                *slot = (q.epsilon_l1, q.l1_volume);
-            }
-            Ok::<(), InvalidSpatialGrasp>(())
-        },
-    )?;
+    let out = b.each(py, threads, SLOW_CHUNK, |g| {
+        let q = quality(g, &frame);
+        (q.epsilon_l1, q.l1_volume)
+    })?;
     let (l1, volume): (Vec<f64>, Vec<f64>) = out.into_iter().unzip();
     Ok((l1.into_pyarray(py), volume.into_pyarray(py)))
 }
@@ -469,19 +471,10 @@ fn spatial_min_friction_batch<'py>(
     threads: Option<usize>,
 ) -> PyResult<FrictionArrays<'py>> {
     let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
-    let out = run_batch(
-        py,
-        b.n,
-        threads,
-        SLOW_CHUNK,
-        |start, out: &mut [FrictionRow]| {
-            for (k, slot) in out.iter_mut().enumerate() {
-                let (question, m) = forceclosure::spatial::minimal_friction(&b.grasp(start + k)?);
-                *slot = friction_row(question, m);
-            }
-            Ok::<(), InvalidSpatialGrasp>(())
-        },
-    )?;
+    let out = b.each(py, threads, SLOW_CHUNK, |g| {
+        let (question, m) = forceclosure::spatial::minimal_friction(g);
+        friction_row(question, m)
+    })?;
     Ok(friction_arrays(py, &out))
 }
 
