@@ -33,59 +33,40 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "crates", "forceclosure-py", "examples"))
 
 
-def peer_labels(rows, sides=8):
+def peer_contacts(r, sides=8):
+    """A CSV row's contacts as `spatial.py`'s grasps hold them: `(p, n, tangents)`."""
+    import numpy as np
+    from spatial import tangents
+
+    cs = []
+    for i in range(1, 5):
+        p = np.array([float(r[f"p{i}{a}"]) for a in "xyz"])
+        n = np.array([float(r[f"n{i}{a}"]) for a in "xyz"])
+        cs.append((p, n, tangents(n, sides)))
+    return cs
+
+
+def peer_labels(rows):
     """qhull's epsilon and a six-value QP friction sweep per grasp, graspnetAPI-style: the
     smallest mu of the grid that passes (or none)."""
-    import numpy as np
-    from spatial import qp_fc
+    from spatial import qp_fc, wrenches
     from spatial_quality import qhull_quality, wrenches as unit_wrenches
 
     out = []
     for r in rows:
-        cs = []
-        for i in range(1, 5):
-            p = np.array([float(r[f"p{i}{a}"]) for a in "xyz"])
-            n = np.array([float(r[f"n{i}{a}"]) for a in "xyz"])
-            a = np.zeros(3)
-            a[int(np.argmin(np.abs(n)))] = 1.0
-            u = np.cross(n, a)
-            u = u * (np.linalg.norm(n) / np.linalg.norm(u))
-            w = np.cross(n, u) / np.linalg.norm(u)
-            ang = 2 * np.pi * np.arange(sides) / sides
-            t = np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * w
-            cs.append((p, n, t))
-        mu = float(r["mu"])
-        eps, _, _ = qhull_quality(unit_wrenches(mu, cs))
-        grid = None
-        for m in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2):
-            ws = np.array([np.concatenate([n + m * tj, np.cross(p, n + m * tj)]) for p, n, t in cs for tj in t])
-            if qp_fc(ws):
-                grid = m
-                break
+        cs = peer_contacts(r)
+        eps, _, _ = qhull_quality(unit_wrenches(float(r["mu"]), cs))
+        grid = next((m for m in (0.2, 0.4, 0.6, 0.8, 1.0, 1.2) if qp_fc(wrenches(m, cs))), None)
         out.append((eps, grid))
     return out
 
 
-def peer_labels_qhull_only(rows, sides=8):
+def peer_labels_qhull_only(rows):
     """qhull's force-closure verdict on the wrenches `spatial.py` builds."""
-    import numpy as np
-    from spatial import qhull_fc
+    from spatial import qhull_fc, wrenches
 
     for r in rows:
-        ws = []
-        for i in range(1, 5):
-            p = np.array([float(r[f"p{i}{a}"]) for a in "xyz"])
-            n = np.array([float(r[f"n{i}{a}"]) for a in "xyz"])
-            a = np.zeros(3)
-            a[int(np.argmin(np.abs(n)))] = 1.0
-            u = np.cross(n, a)
-            u = u * (np.linalg.norm(n) / np.linalg.norm(u))
-            w = np.cross(n, u) / np.linalg.norm(u)
-            for k in range(sides):
-                t = np.cos(2 * np.pi * k / sides) * u + np.sin(2 * np.pi * k / sides) * w
-                e = n + float(r["mu"]) * t
-                ws.append(np.concatenate([e, np.cross(p, e)]))
-        qhull_fc(np.array(ws))
+        qhull_fc(wrenches(float(r["mu"]), peer_contacts(r)))
 
 
 def main():
@@ -152,7 +133,6 @@ def main():
         peers = peer_labels(rows)
         results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", time.perf_counter() - t0, "one thread, Python"))
     else:
-        from spatial_quality import qhull_quality  # noqa: F401
         few = rows[:1000]
         t0 = time.perf_counter()
         peer_labels_qhull_only(few)

@@ -70,16 +70,22 @@ def grasps(n, seed, contacts=4, sides=8):
                     break
             p = v / np.sqrt(r2)
             n_ = -p * rng.uniform(0.5, 2.0)
-            a = np.zeros(3)
-            a[int(np.argmin(np.abs(n_)))] = 1.0
-            u = np.cross(n_, a)
-            u = u * (np.linalg.norm(n_) / np.linalg.norm(u))
-            w = np.cross(n_, u) / np.linalg.norm(u)
-            ang = 2 * np.pi * np.arange(sides) / sides
-            t = np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * w
-            cs.append((p.tolist(), n_.tolist(), t.tolist()))
+            cs.append((p.tolist(), n_.tolist(), tangents(n_, sides).tolist()))
         out.append((mu, cs))
     return out
+
+
+def tangents(n_, sides):
+    """`sides` tangents about the normal `n_`, each of its length, evenly spaced."""
+    import numpy as np
+
+    a = np.zeros(3)
+    a[int(np.argmin(np.abs(n_)))] = 1.0
+    u = np.cross(n_, a)
+    u = u * (np.linalg.norm(n_) / np.linalg.norm(u))
+    w = np.cross(n_, u) / np.linalg.norm(u)
+    ang = 2 * np.pi * np.arange(sides) / sides
+    return np.cos(ang)[:, None] * u + np.sin(ang)[:, None] * w
 
 
 def wrenches(mu, cs):
