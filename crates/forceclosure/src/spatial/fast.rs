@@ -189,16 +189,20 @@ fn certify_separation(
 }
 
 /// The largest magnitude of each coordinate (a row of the tableau), `None` when an entry
-/// is not finite. On the bits: the magnitudes of non-negative floats order as their bit
-/// patterns do, and every infinity or NaN lies above the finite ones, so integer maxima
-/// (which vectorise, where `f64::max` chains dependent comparisons) answer both.
+/// is not finite. Two branch-free passes that vectorise: the maxima by comparison (which
+/// a NaN never wins, hence the second pass), and finiteness as `0 * x`, which is zero
+/// for every finite `x` and NaN for an infinity or a NaN.
 fn row_scales(w: &[[f64; 6]]) -> Option<[f64; 6]> {
-    const MAGNITUDE: u64 = !(1 << 63);
-    let top = w.iter().fold([0u64; 6], |a, v| {
-        std::array::from_fn(|i| a[i].max(v[i].to_bits() & MAGNITUDE))
-    });
-    let top = top.map(f64::from_bits);
-    top.iter().all(|x| x.is_finite()).then_some(top)
+    let mut top = [0.0f64; 6];
+    let mut poison = [0.0f64; 6];
+    for v in w {
+        for i in 0..6 {
+            let x = v[i].abs();
+            top[i] = if x > top[i] { x } else { top[i] };
+            poison[i] += 0.0 * x;
+        }
+    }
+    poison.iter().all(|&p| p == 0.0).then_some(top)
 }
 
 /// The phase-1 tableau in `f64`: six constraint rows `S D W` (rows flipped by `S` so that
@@ -211,7 +215,8 @@ fn row_scales(w: &[[f64; 6]]) -> Option<[f64; 6]> {
 struct Tableau {
     /// Wrench columns.
     m: usize,
-    /// Entries a row: `m` wrenches, six artificial columns, the right-hand side.
+    /// Entries a row: `m` wrenches, six artificial columns, the right-hand side, zeros
+    /// up to a multiple of four.
     width: usize,
     /// Seven rows of `width`, the reduced costs last.
     t: Vec<f64>,
@@ -227,7 +232,9 @@ impl Tableau {
     /// The tableau of `w`, in `t` (a buffer of any contents: every entry is written).
     fn new(w: &[[f64; 6]], scales: [f64; 6], mut t: Vec<f64>) -> Option<Tableau> {
         let m = w.len();
-        let width = m + 7;
+        // Padded with zeros to whole groups of four, so that a pivot's loops have no
+        // scalar remainder (the padding is never read: no column of it can enter).
+        let width = (m + 7).next_multiple_of(4);
         if scales.iter().all(|&s| s == 0.0) {
             return None;
         }
@@ -270,14 +277,15 @@ impl Tableau {
         let (m, width) = (self.m, self.width);
         for _ in 0..MAX_PIVOTS {
             let objective = &self.t[6 * width..6 * width + m];
-            let mut entering = None;
-            let mut best = -threshold;
-            for (j, &r) in objective.iter().enumerate() {
-                if r < best {
-                    (entering, best) = (Some(j), r);
-                }
+            // The least reduced cost first, then its first column: two branch-free scans
+            // instead of one whose branch mispredicts.
+            let least = objective
+                .iter()
+                .fold(f64::INFINITY, |a, &r| if r < a { r } else { a });
+            if least >= -threshold {
+                return self.finish(floor);
             }
-            let Some(s) = entering else {
+            let Some(s) = objective.iter().position(|&r| r == least) else {
                 return self.finish(floor);
             };
             let mut leave: Option<(usize, f64)> = None;
@@ -357,7 +365,11 @@ impl Tableau {
     /// with the few other wrenches [`Tableau::few_others`] finds, then with all of them.
     fn certify_closure(&self, leaves: &[WrenchLeaves]) -> bool {
         let r: [[f64; 6]; 6] = std::array::from_fn(|row| self.inverse_row(row));
-        let basis = self.basis.map(|j| bounded_wrench(&leaves[j]));
+        // (Filled in place: `array::map` over 144-byte results copied each of them twice.)
+        let mut basis = [[Bounded::poisoned(); 6]; 6];
+        for (column, &j) in basis.iter_mut().zip(&self.basis) {
+            *column = bounded_wrench(&leaves[j]);
+        }
         let columns: [&[Bounded; 6]; 6] = std::array::from_fn(|k| &basis[k]);
         if let Some((others, y)) = self.few_others() {
             let b = negated_sum(others.iter().map(|&j| bounded_wrench(&leaves[j])));
