@@ -9,11 +9,13 @@
 //! cargo run --release -p forceclosure --features sampling --example spatial_quality_agreement -- 100000
 //! ```
 //!
-//! A second argument picks families (`1,5`). `.ci/run` runs it on a smaller number.
+//! A second argument picks families (`1,5`). `.ci/run` runs it on a smaller number. The
+//! epsilon alone ([`epsilon_l1`], the hull grown towards the origin only) is held to
+//! the whole hull's within `1e-14` relative on every grasp.
 
 use forceclosure::sampling::random_spatial_grasp;
 use forceclosure::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
-use forceclosure::spatial::quality::{quality, quality_wrenches, SpatialQualityFrame};
+use forceclosure::spatial::quality::{epsilon_l1, quality, quality_wrenches, SpatialQualityFrame};
 use forceclosure::spatial::SpatialContact;
 use forceclosure_reference::spatial_quality as reference;
 use rand::SeedableRng;
@@ -57,6 +59,13 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
     }
     let ours = quality(&g, &frame).epsilon_l1;
     let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
+    // The epsilon alone, from the hull grown towards the origin only: the same value.
+    let alone = epsilon_l1(&g, &frame);
+    if (alone - ours).abs() > 1e-14 * ours.max(alone) {
+        return Err(format!(
+            "family {f} grasp {i}: epsilon {ours:e} from the whole hull, {alone:e} alone"
+        ));
+    }
     // The largest wrench component, for the absolute tolerance near zero.
     let unit = 2f64.powi(-s);
     let diff = (ours - theirs).abs();

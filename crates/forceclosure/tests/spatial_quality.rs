@@ -3,7 +3,7 @@
 //! has (scale by a power of two, order of the contacts).
 
 use forceclosure::sampling::spatial_families::spatial_family_grasp;
-use forceclosure::spatial::quality::{quality, quality_wrenches, SpatialQualityFrame};
+use forceclosure::spatial::quality::{epsilon_l1, quality, quality_wrenches, SpatialQualityFrame};
 use forceclosure::spatial::{is_force_closure, SpatialContact};
 use forceclosure_reference::spatial_quality as reference;
 
@@ -82,11 +82,14 @@ fn the_families_agree_with_the_brute_force() {
             }
             let ours = quality(&g, &frame).epsilon_l1;
             let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
-            let diff = (ours - theirs).abs();
-            assert!(
-                diff <= 1e-12 * ours.max(theirs) || diff <= 1e-14 * 2f64.powi(-s),
-                "family {f} grasp {i}: {ours:e} against {theirs:e}"
-            );
+            let alone = epsilon_l1(&g, &frame);
+            for (how, ours) in [("whole hull", ours), ("alone", alone)] {
+                let diff = (ours - theirs).abs();
+                assert!(
+                    diff <= 1e-12 * ours.max(theirs) || diff <= 1e-14 * 2f64.powi(-s),
+                    "family {f} grasp {i}, {how}: {ours:e} against {theirs:e}"
+                );
+            }
             assert!(ours >= 0.0);
             if !is_force_closure(&g) {
                 assert_eq!(ours, 0.0, "family {f} grasp {i}");
@@ -142,4 +145,39 @@ fn invariances_and_the_verdict() {
             "grasp {i}"
         );
     }
+}
+
+/// The epsilon alone (a hull grown towards the origin only) against the whole hull's, on
+/// random grasps of 4, 12 and 30 contacts (where it leaves most of the hull unbuilt) and
+/// on every family of "Grasps in space" that is small enough: the same value to a few
+/// rounding errors, zero exactly where the whole hull's is.
+#[test]
+fn the_epsilon_alone_is_the_whole_hulls() {
+    let frame = SpatialQualityFrame::default();
+    let mut positive = 0;
+    let mut check = |g: &[SpatialContact], what: &str| {
+        let (alone, whole) = (epsilon_l1(g, &frame), quality(g, &frame).epsilon_l1);
+        assert!(
+            (alone - whole).abs() <= 1e-14 * whole,
+            "{what}: {alone:e} alone, {whole:e} from the whole hull"
+        );
+        positive += usize::from(whole > 0.0);
+    };
+    for (contacts, n) in [(4, 20), (12, 3), (30, 1)] {
+        for (i, g) in forceclosure::sampling::random_spatial_grasps(n, contacts, 8, 5)
+            .iter()
+            .enumerate()
+        {
+            check(g, &format!("random {contacts} x 8, grasp {i}"));
+        }
+    }
+    for f in 0..forceclosure::sampling::spatial_families::SPATIAL_FAMILIES.len() {
+        for i in 0..6u64 {
+            let g = spatial_family_grasp(f, i);
+            if quality_wrenches(&g, &frame).0.len() <= 40 {
+                check(&g, &format!("family {f} grasp {i}"));
+            }
+        }
+    }
+    assert!(positive > 15, "{positive} force-closure grasps compared");
 }

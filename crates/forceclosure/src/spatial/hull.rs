@@ -44,6 +44,88 @@ pub(super) fn hull_facets(points: &[Point6]) -> Option<Vec<Facet>> {
     )
 }
 
+/// An interval `(estimate, low, high)` around a facet's signed offset from the origin.
+pub(super) type Bracket = (f64, f64, f64);
+
+/// The hull grown only towards the origin (the expanding polytope of GJK's EPA, here on
+/// the conflict graph): while some face whose bracket could hold the least offset still
+/// has points beyond it, the farthest of those is added. The faces returned (with their
+/// brackets) are then conflict-free, so each lies on a facet of the whole hull, and
+/// they hold the least offset of the grown hull, which is at most the whole hull's (the
+/// grown hull is inside it) and at least it (a conflict-free face bounds the whole
+/// hull): the least offset of the whole hull is among them. A face with the origin
+/// beyond or on it always has points beyond it when the origin is inside the whole
+/// hull, so the growth never stops before the origin is inside. `None` when the points
+/// do not span `R^6`.
+pub(super) fn nearest_facets(
+    points: &[Point6],
+    bracket: impl Fn(&Hyperplane) -> Bracket,
+) -> Option<Vec<(Facet, Bracket)>> {
+    let simplex = first_simplex(points)?;
+    let mut hull = Hull::new(points, simplex);
+    let mut brackets: Vec<Bracket> = Vec::new();
+    let mut refined: Vec<bool> = Vec::new();
+    // The faces alive, kept as a list: most of the faces ever made are dead.
+    let mut alive: Vec<usize> = Vec::new();
+    let tight = |b: &Bracket| b.2 - b.1 <= 1e-12 * b.2.abs();
+    loop {
+        alive.retain(|&f| hull.faces[f].alive);
+        while brackets.len() < hull.faces.len() {
+            alive.push(brackets.len());
+            brackets.push(bracket(&hull.faces[brackets.len()].plane));
+            refined.push(false);
+        }
+        let ceiling = alive
+            .iter()
+            .map(|&f| brackets[f].2)
+            .fold(f64::INFINITY, f64::min);
+        // A candidate whose bracket is wide (a sliver: the filter's normal barely
+        // determined) is refined once from the precise normal first, so that slivers
+        // far from the origin do not pull their points in.
+        let mut any_refined = false;
+        for &f in &alive {
+            if brackets[f].1 <= ceiling && !refined[f] && !tight(&brackets[f]) {
+                let face = &mut hull.faces[f];
+                brackets[f] = match face.plane.precise_offset(vertices(points, &face.v)) {
+                    // Within 2^-50 relative (`Hyperplane::precise_offset`).
+                    Some(d) => (d, d - 1e-14 * d.abs(), d + 1e-14 * d.abs()),
+                    None => (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY),
+                };
+                refined[f] = true;
+                any_refined = true;
+            }
+        }
+        if any_refined {
+            continue;
+        }
+        let next = alive
+            .iter()
+            .copied()
+            .filter(|&f| brackets[f].1 <= ceiling && !hull.faces[f].conflicts.is_empty())
+            .min_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
+        if let Some(f) = next {
+            let p = hull.farthest(f);
+            hull.add_point(p);
+            continue;
+        }
+        alive.retain(|&f| brackets[f].1 <= ceiling);
+        let mut faces: Vec<Option<Face>> = hull.faces.into_iter().map(Some).collect();
+        return Some(
+            alive
+                .into_iter()
+                .filter_map(|f| {
+                    let face = faces[f].take()?;
+                    let facet = Facet {
+                        v: face.v,
+                        plane: face.plane,
+                    };
+                    Some((facet, brackets[f]))
+                })
+                .collect(),
+        );
+    }
+}
+
 /// The six points of a facet, in its order.
 pub(super) fn vertices<'a>(points: &'a [Point6], v: &[usize; 6]) -> [&'a Point6; 6] {
     v.map(|i| &points[i])

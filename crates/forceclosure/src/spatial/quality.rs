@@ -358,6 +358,67 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
     }
 }
 
+/// The L1 epsilon alone: [`quality`]'s `epsilon_l1` (the same definition, the same
+/// exact verdict, the same refinement of the nearest facets' offsets, so the same value
+/// to a few rounding errors), without the volume, from a hull grown towards the origin
+/// only: faces are added where they could be nearer the origin than every face so far
+/// (the expanding polytope of GJK's EPA, on the exact conflict graph), so a grasp of many
+/// contacts builds a fraction of its hull (about a quarter of the points of 100 contacts
+/// x 8 rays, and a third of the time). A grasp of few contacts, whose nearest facet
+/// involves most points, builds most of it.
+///
+/// ```
+/// use forceclosure::spatial::{quality::{epsilon_l1, quality, SpatialQualityFrame}, SpatialContact};
+/// let finger = |z: f64, nz: f64| {
+///     SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.5, 4)?.with_torsion(0.1)
+/// };
+/// let grasp = [finger(-1.0, 1.0)?, finger(1.0, -1.0)?];
+/// let frame = SpatialQualityFrame::default();
+/// let alone = epsilon_l1(&grasp, &frame);
+/// let both = quality(&grasp, &frame).epsilon_l1;
+/// assert!(alone > 0.0 && (alone - both).abs() <= 1e-14 * both);
+/// # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+/// ```
+pub fn epsilon_l1(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> f64 {
+    if !super::is_force_closure(contacts) {
+        return 0.0;
+    }
+    let (points, s) = quality_wrenches(contacts, frame);
+    let Some(nearest) = super::hull::nearest_facets(&points, signed_bracket) else {
+        return 0.0;
+    };
+    let mut facets: Vec<Facet> = nearest.into_iter().map(|(f, _)| f).collect();
+    times_power_of_two(least_distance(&points, &mut facets), -s)
+}
+
+/// A facet's signed offset `N . v_0 / |N|` bracketed from the filter's normal and its
+/// error bound (negative when the origin is beyond the facet).
+fn signed_bracket(plane: &crate::predicates::hyperplane::Hyperplane) -> super::hull::Bracket {
+    let (n, err) = plane.rounded_normal();
+    let b = plane.base();
+    let h: f64 = (0..6).map(|k| n[k] * b[k]).sum();
+    let h_err: f64 = (0..6)
+        .map(|k| err[k] * b[k].abs() + 8.0 * U * (n[k] * b[k]).abs())
+        .sum();
+    let len = hypot(
+        hypot(hypot(n[0], n[1]), hypot(n[2], n[3])),
+        hypot(n[4], n[5]),
+    );
+    let len_err = hypot(
+        hypot(hypot(err[0], err[1]), hypot(err[2], err[3])),
+        hypot(err[4], err[5]),
+    ) + 8.0 * U * len;
+    let estimate = h / len;
+    if !(len > len_err && h_err.is_finite()) {
+        return (estimate, f64::NEG_INFINITY, f64::INFINITY);
+    }
+    let (lo, hi) = (h - h_err, h + h_err);
+    let (short, long) = (len - len_err, len + len_err);
+    let low = lo / if lo >= 0.0 { long } else { short };
+    let high = hi / if hi >= 0.0 { short } else { long };
+    (estimate, low, high)
+}
+
 /// The hull's volume: the simplices from the points' centroid to its facets, `|N . (c -
 /// v_0)| / 6!` each.
 fn volume(points: &[Point6], facets: &[Facet]) -> f64 {
