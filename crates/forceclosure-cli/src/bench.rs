@@ -312,6 +312,21 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         .collect();
     quality_times.sort_by(f64::total_cmp);
     let spatial_quality_ms = median(quality_times);
+    // The epsilon alone (a hull grown towards the origin only): on the same grasps, and on
+    // one grasp of 100 contacts x 8 rays, where it leaves most of the hull unbuilt.
+    let epsilon_ms = |g: &[forceclosure::spatial::SpatialContact]| {
+        let t = Instant::now();
+        black_box(forceclosure::spatial::quality::epsilon_l1(
+            black_box(g),
+            &Default::default(),
+        ));
+        t.elapsed().as_secs_f64() * 1e3
+    };
+    let mut epsilon_times: Vec<f64> = spatial_few.iter().map(|g| epsilon_ms(g)).collect();
+    epsilon_times.sort_by(f64::total_cmp);
+    let spatial_epsilon_ms = median(epsilon_times);
+    let many = forceclosure::sampling::random_spatial_grasps(1, 100, 8, seed);
+    let epsilon_100_ms = many.first().map_or(f64::NAN, |g| epsilon_ms(g));
     let mut out = String::new();
     if json {
         writeln!(
@@ -333,6 +348,8 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "spatial_fallback_rate": spatial.fallback_rate,
                 "spatial_exact_median_us": spatial.exact_median_us,
                 "spatial_quality_median_ms": spatial_quality_ms,
+                "spatial_epsilon_median_ms": spatial_epsilon_ms,
+                "spatial_epsilon_100x8_ms": epsilon_100_ms,
             })
         )?;
     } else {
@@ -425,6 +442,10 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
             out,
             "  spatial quality {spatial_quality_ms:>10.2}   ms median: spatial::quality::quality (L1 epsilon and volume, a 6D hull), first {} of those grasps",
             spatial_few.len()
+        )?;
+        writeln!(
+            out,
+            "  spatial epsilon {spatial_epsilon_ms:>10.2}   ms median: spatial::quality::epsilon_l1 alone (the hull grown towards the origin), the same grasps; {epsilon_100_ms:.0} ms for one grasp of 100 contacts x 8",
         )?;
     }
     std::io::stdout().write_all(out.as_bytes())?;

@@ -561,6 +561,8 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
             "float_floor_ns",
             "grasps",
             "hull_over_dual",
+            "spatial_epsilon_100x8_ms",
+            "spatial_epsilon_median_ms",
             "spatial_exact_median_us",
             "spatial_fallback_rate",
             "spatial_median_us",
@@ -576,6 +578,7 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
     );
     assert!((0.0..=1.0).contains(&json["spatial_fallback_rate"].as_f64().unwrap()));
     assert_eq!(json["grasps"], 300);
+    assert!(json["spatial_epsilon_100x8_ms"].as_f64().unwrap() > 0.0);
     assert!(json["dual_plane_ns"].as_f64().unwrap() > 0.0);
 
     // With a file: one line on its grasps, the invalid rows counted, not dropped.
