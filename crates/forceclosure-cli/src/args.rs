@@ -224,9 +224,16 @@ pub struct CheckArgs {
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Add the minimal friction coefficient as columns mu_star_lower,mu_star_upper: the
-    /// adjacent f64 values between which force closure starts (both exact-checked).
+    /// adjacent f64 values between which force closure starts (both exact-checked). With
+    /// --circular: an interval of width at most 2^-K (--mu-bits) on circular cones, not
+    /// force closure at the lower end and force closure at the upper, both certified.
     #[arg(long)]
     pub min_mu: bool,
+    /// The width 2^-K of the minimal friction's interval on circular cones
+    /// (--circular --min-mu), K from 1 to 40.
+    #[arg(long, value_name = "K", default_value_t = crate::check::DEFAULT_MU_BITS,
+          value_parser = clap::value_parser!(u32).range(1..=40))]
+    pub mu_bits: u32,
     /// Add the Ferrari-Canny measures as columns epsilon_l1,epsilon_linf (centroid of the
     /// contacts as reference point, farthest contact distance as length), and the volume
     /// of the L1 wrench hull as l1_volume. Spatial rows: the L1 epsilon and volume in
@@ -237,7 +244,7 @@ pub struct CheckArgs {
     /// contact (its tangents or sides are not used), by exactly checked certificates; a
     /// row the search cannot certify either way (a grasp at its critical friction) is
     /// written `undecided` with how close it is.
-    #[arg(long, conflicts_with_all = ["min_mu", "quality"])]
+    #[arg(long, conflicts_with = "quality")]
     pub circular: bool,
     /// The grasp, from flags or by id.
     #[command(flatten)]

@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use forceclosure::friction::MinFriction;
 pub use forceclosure::friction::{minimal_friction, FrictionQuestion};
 use forceclosure::quality::{Quality, QualityFrame};
-use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact};
+use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact, CoulombFriction};
 use forceclosure::spatial::quality::{SpatialQuality, SpatialQualityFrame};
 use forceclosure::spatial::{ContactForces, SpatialContact};
 pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
@@ -36,7 +36,7 @@ impl std::fmt::Display for Interrupted {
 impl std::error::Error for Interrupted {}
 
 /// What `check` computes besides the verdict.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub struct Extras {
     /// The minimal friction coefficient (`--min-mu`).
     pub min_mu: bool,
@@ -44,6 +44,88 @@ pub struct Extras {
     pub quality: bool,
     /// Spatial rows on true circular cones (`--circular`).
     pub circular: bool,
+    /// The width `2^-mu_bits` of the minimal friction's interval on circular cones.
+    pub mu_bits: u32,
+}
+
+/// `--mu-bits` when not given.
+pub const DEFAULT_MU_BITS: u32 = 20;
+
+impl Default for Extras {
+    fn default() -> Self {
+        Extras {
+            min_mu: false,
+            quality: false,
+            circular: false,
+            mu_bits: DEFAULT_MU_BITS,
+        }
+    }
+}
+
+/// A row's minimal-friction cells: the question the row asks (which columns), the ends
+/// of the interval (empty where there is none) and a note.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MinMuCells {
+    /// The shared `mu*`, or the scale `lambda*` of the contacts' own coefficients.
+    pub question: FrictionQuestion,
+    /// Where the grasp is certified not force closure.
+    pub lower: Option<f64>,
+    /// Where it is certified force closure.
+    pub upper: Option<f64>,
+    /// Why an end is missing, in the fronts' words (empty otherwise).
+    pub note: String,
+}
+
+impl MinMuCells {
+    /// The cells of a pyramid grasp's minimal friction (adjacent `f64` values).
+    fn of_pyramids((question, m): (FrictionQuestion, MinFriction)) -> MinMuCells {
+        let (lower, upper, note) = min_mu_parts(&m);
+        MinMuCells {
+            question,
+            lower,
+            upper,
+            note,
+        }
+    }
+
+    /// The cells of the minimal friction on circular cones
+    /// ([`coulomb::minimal_friction`]): an interval of width at most `2^-bits`, each end
+    /// certified. It is the friction shared by every contact; a row whose contacts give
+    /// different coefficients gets a note instead.
+    fn of_circles(contacts: &[CoulombContact], bits: u32) -> MinMuCells {
+        let cells = |lower, upper, note: &str| MinMuCells {
+            question: FrictionQuestion::SharedMu,
+            lower,
+            upper,
+            note: note.to_string(),
+        };
+        let first = contacts.first().map(CoulombContact::mu);
+        if contacts.iter().any(|c| Some(c.mu()) != first) {
+            return cells(
+                None,
+                None,
+                "the minimal friction on circular cones is of a mu shared by every contact, \
+                 and this row gives contacts their own",
+            );
+        }
+        match coulomb::minimal_friction(contacts, bits) {
+            CoulombFriction::Interval { lower, upper, .. } => cells(Some(lower), Some(upper), ""),
+            CoulombFriction::Frictionless(_) => {
+                cells(None, Some(0.0), "force closure without friction")
+            }
+            CoulombFriction::NoFrictionSuffices(_) => cells(
+                None,
+                None,
+                "no finite mu suffices: a wrench is unresisted whatever the friction (certified)",
+            ),
+            _ => cells(
+                None,
+                None,
+                "not certified: not force closure up to mu = 2^64, or an end of the interval \
+                 could not be certified",
+            ),
+        }
+    }
 }
 
 /// Writes one CSV record exactly as the csv crate writes it. A record of two fields or
@@ -84,7 +166,7 @@ pub struct Verdict {
     pub note: Option<String>,
     /// The minimal friction, when asked for and the row is valid, with the question the
     /// library says the row asks (the shared `mu*`, or the scale `lambda*`).
-    pub min_mu: Option<(FrictionQuestion, MinFriction)>,
+    pub min_mu: Option<MinMuCells>,
     /// The epsilon measures, when asked for and the row is valid.
     pub quality: Option<QualityColumns>,
 }
@@ -157,8 +239,8 @@ pub fn circular_contacts(contacts: &[SpatialContact]) -> Result<Vec<CoulombConta
 
 /// The verdict of a spatial grasp on circular cones: certified, or undecided with how
 /// close it is.
-fn circular_verdict(record: Record) -> Verdict {
-    let answer = record
+fn circular_verdict(record: Record, extras: Extras) -> Verdict {
+    let contacts = record
         .cones
         .as_ref()
         .map_err(Clone::clone)
@@ -167,8 +249,12 @@ fn circular_verdict(record: Record) -> Verdict {
                 "--circular applies to spatial grasps (three coordinates a point)".to_string()
             })
         })
-        .and_then(circular_contacts)
-        .map(|contacts| coulomb::decide(&contacts));
+        .and_then(circular_contacts);
+    let min_mu = match (&contacts, extras.min_mu) {
+        (Ok(c), true) => Some(MinMuCells::of_circles(c, extras.mu_bits)),
+        _ => None,
+    };
+    let answer = contacts.map(|contacts| coulomb::decide(&contacts));
     let (outcome, note) = match answer {
         Err(e) => (Err(e), None),
         Ok(CoulombAnswer::Undecided(c)) => (
@@ -190,7 +276,7 @@ fn circular_verdict(record: Record) -> Verdict {
         id: record.id,
         outcome,
         note,
-        min_mu: None,
+        min_mu,
         quality: None,
     }
 }
@@ -203,9 +289,9 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
             id: record.id,
             outcome: Ok(Some(force_closure)),
             note: None,
-            min_mu: extras
-                .min_mu
-                .then(|| forceclosure::spatial::minimal_friction(contacts)),
+            min_mu: extras.min_mu.then(|| {
+                MinMuCells::of_pyramids(forceclosure::spatial::minimal_friction(contacts))
+            }),
             quality: extras.quality.then(|| {
                 forceclosure::spatial::quality::quality(contacts, &SpatialQualityFrame::default())
                     .into()
@@ -213,7 +299,7 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
         };
     }
     let min_mu = match (&record.cones, extras.min_mu) {
-        (Ok(cones), true) => Some(minimal_friction(cones)),
+        (Ok(cones), true) => Some(MinMuCells::of_pyramids(minimal_friction(cones))),
         _ => None,
     };
     let quality = match (&record.cones, extras.quality) {
@@ -311,18 +397,19 @@ impl<W: Write> VerdictWriter<W> {
         row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
         let mut n = 3;
         let (mut lo, mut hi) = (FloatText::default(), FloatText::default());
-        let note: String;
         if self.extras.min_mu {
-            if let Some((_, m)) = &v.min_mu {
-                (lo, hi, note) = min_mu_columns(m);
+            if let Some(m) = &v.min_mu {
+                let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
+                (lo, hi) = (column(m.lower), column(m.upper));
                 if msg.is_empty() {
-                    row[2] = note.as_str();
+                    row[2] = m.note.as_str();
                 }
             }
             // mu* for a shared coefficient, lambda* for coefficients per contact.
             let per_contact = v
                 .min_mu
-                .is_some_and(|(q, _)| q == FrictionQuestion::ScaleOfEachContactsMu);
+                .as_ref()
+                .is_some_and(|m| m.question == FrictionQuestion::ScaleOfEachContactsMu);
             let at = if per_contact { n + 2 } else { n };
             row[at] = lo.as_str();
             row[at + 1] = hi.as_str();
@@ -359,16 +446,15 @@ impl<W: Write> VerdictWriter<W> {
             obj["epsilon_linf"] = serde_json::json!(q.epsilon_linf);
             obj["l1_volume"] = serde_json::json!(q.l1_volume);
         }
-        if let Some((question, m)) = &v.min_mu {
-            let (lo, hi, note) = min_mu_parts(m);
-            let (lower, upper) = match question {
+        if let Some(m) = &v.min_mu {
+            let (lower, upper) = match m.question {
                 FrictionQuestion::SharedMu => ("mu_star_lower", "mu_star_upper"),
                 _ => ("mu_scale_lower", "mu_scale_upper"),
             };
-            obj[lower] = serde_json::json!(lo);
-            obj[upper] = serde_json::json!(hi);
-            if !note.is_empty() {
-                obj["note"] = serde_json::json!(note);
+            obj[lower] = serde_json::json!(m.lower);
+            obj[upper] = serde_json::json!(m.upper);
+            if !m.note.is_empty() {
+                obj["note"] = serde_json::json!(m.note);
             }
         }
         serde_json::to_writer(&mut self.out, &obj)?;
@@ -442,7 +528,7 @@ fn decide_and_format(
 /// force-closure verdict (from the batch call, or computed alone).
 fn row_verdict(r: Record, extras: Extras, planar: impl FnOnce(&Cones) -> bool) -> Verdict {
     if extras.circular {
-        return circular_verdict(r);
+        return circular_verdict(r, extras);
     }
     let force_closure = match (&r.spatial, &r.cones) {
         (Some(contacts), _) => forceclosure::spatial::is_force_closure(contacts),

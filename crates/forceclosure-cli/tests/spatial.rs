@@ -455,10 +455,49 @@ fn circular_rows_get_the_librarys_circular_verdicts() {
     assert_eq!(code, Some(0), "{err}");
     let marginal = csv.lines().nth(3).unwrap();
     assert!(marginal.starts_with("marginal,undecided,"), "{csv}");
-    // Not with the pyramids' extras.
-    let (code, _, err) = common::run("check", &[&path, "--circular", "--min-mu"]);
+    // Not with the pyramids' hull.
+    let (code, _, err) = common::run("check", &[&path, "--circular", "--quality"]);
     assert_ne!(code, Some(0));
-    assert!(err.contains("--min-mu"), "{err}");
+    assert!(err.contains("--quality"), "{err}");
+    // The minimal friction on circles: the library's interval, whose ends hold the closed
+    // form mu* = tan(alpha) = r between them, as wide as --mu-bits asks; the bad rows
+    // stay errors, with no friction columns.
+    use forceclosure::spatial::coulomb::{minimal_friction, CoulombFriction};
+    let pair = [([0.0, 0.0, 0.0], 1.0), ([r, 0.0, 1.0], -1.0)].map(|(p, z)| {
+        CoulombContact::new(p, [0.0, 0.0, z], 1.0)
+            .and_then(|c| c.with_torsion(0.25))
+            .unwrap()
+    });
+    for bits in [20u32, 33] {
+        let bits_text = bits.to_string();
+        let mut args = vec![path.as_str(), "--circular", "--min-mu"];
+        if bits != 20 {
+            args.extend(["--mu-bits", &bits_text]);
+        }
+        let (code, out, err) = common::run("check", &args);
+        assert_eq!(code, Some(0), "{err}");
+        let got = rows(&out);
+        let CoulombFriction::Interval { lower, upper, .. } = minimal_friction(&pair, bits) else {
+            panic!("the soft pair has an interval");
+        };
+        assert!(lower < r && r <= upper && upper - lower <= 2f64.powi(-(bits as i32)));
+        for row in &got[..3] {
+            assert_eq!(row["mu_star_lower"].as_f64(), Some(lower), "{row}");
+            assert_eq!(row["mu_star_upper"].as_f64(), Some(upper), "{row}");
+        }
+        for row in &got[3..] {
+            assert!(
+                row["error"].is_string() && row.get("mu_star_lower").is_none(),
+                "{row}"
+            );
+        }
+    }
+    let (code, _, err) = common::run(
+        "check",
+        &[&path, "--circular", "--min-mu", "--mu-bits", "41"],
+    );
+    assert_ne!(code, Some(0));
+    assert!(err.contains("--mu-bits"), "{err}");
 }
 
 /// `--quality` on spatial rows: the library's L1 epsilon and volume, bit for bit (CSV and

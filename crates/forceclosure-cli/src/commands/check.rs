@@ -48,6 +48,7 @@ pub fn command(a: CheckArgs) -> Result<()> {
         min_mu: a.min_mu,
         quality: a.quality,
         circular: a.circular,
+        mu_bits: a.mu_bits,
     };
     match a.output.as_deref() {
         None | Some("-") => {
