@@ -403,6 +403,27 @@ impl<'a> SpatialBatch<'a> {
             Ok::<(), InvalidSpatialGrasp>(())
         })
     }
+
+    /// [`SpatialBatch::each`] on the grasps as circular cones ([`SpatialBatch::circular_grasp`]).
+    fn each_circular<T: Send + Clone + Default>(
+        &self,
+        py: Python<'_>,
+        threads: Option<usize>,
+        f: impl Fn(&[CoulombContact]) -> T + Sync,
+    ) -> PyResult<Vec<T>> {
+        run_batch(
+            py,
+            self.n,
+            threads,
+            CIRCULAR_CHUNK,
+            |start, out: &mut [T]| {
+                for (k, slot) in out.iter_mut().enumerate() {
+                    *slot = f(&self.circular_grasp(start + k)?);
+                }
+                Ok::<(), InvalidSpatialGrasp>(())
+            },
+        )
+    }
 }
 
 /// Verdicts of `n` spatial grasps (`forceclosure::spatial::is_force_closure`), from
@@ -493,19 +514,62 @@ fn spatial_circular_force_closure<'py>(
 ) -> PyResult<Bound<'py, PyArray1<i8>>> {
     // Circles have no sides: any valid count, unused by `circular_grasp`.
     let b = SpatialBatch::new(&contacts, &mu, &torsion, 3, None)?;
-    let out = run_batch(py, b.n, threads, CIRCULAR_CHUNK, |start, out: &mut [i8]| {
-        for (k, slot) in out.iter_mut().enumerate() {
-            *slot = match forceclosure::spatial::coulomb::is_force_closure(
-                &b.circular_grasp(start + k)?,
-            ) {
-                Some(true) => 1,
+    let out =
+        b.each_circular(
+            py,
+            threads,
+            |g| match forceclosure::spatial::coulomb::is_force_closure(g) {
+                Some(true) => 1i8,
                 Some(false) => 0,
                 None => -1,
-            };
-        }
-        Ok::<(), InvalidSpatialGrasp>(())
-    })?;
+            },
+        )?;
     Ok(out.into_pyarray(py))
+}
+
+/// The minimal friction shared by every contact on circular cones
+/// (`forceclosure::spatial::coulomb::minimal_friction`) of `n` grasps, as `check
+/// --circular --min-mu --mu-bits bits`: `(lower, upper, outcome)`, outcome `0` an
+/// interval of width at most `2^-bits` (not force closure at `lower`, force closure at
+/// `upper`, both certified), `1` force closure without friction (`upper` 0), `2` no
+/// finite friction suffices (certified), `3` not certified (both ends NaN for 2 and 3).
+/// `mu` only passes validation: the friction is the unknown.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, bits, threads=None))]
+#[allow(clippy::type_complexity)]
+fn spatial_circular_min_friction<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    bits: u32,
+    threads: Option<usize>,
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<u8>>,
+)> {
+    use forceclosure::spatial::coulomb::{minimal_friction, CoulombFriction};
+    if !(1..=40).contains(&bits) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "bits: {bits} is not a whole number from 1 to 40"
+        )));
+    }
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, 3, None)?;
+    let out = b.each_circular(py, threads, |g| match minimal_friction(g, bits) {
+        CoulombFriction::Interval { lower, upper, .. } => (lower, upper, 0u8),
+        CoulombFriction::Frictionless(_) => (f64::NAN, 0.0, 1),
+        CoulombFriction::NoFrictionSuffices(_) => (f64::NAN, f64::NAN, 2),
+        _ => (f64::NAN, f64::NAN, 3),
+    })?;
+    let lower: Vec<f64> = out.iter().map(|o| o.0).collect();
+    let upper: Vec<f64> = out.iter().map(|o| o.1).collect();
+    let outcome: Vec<u8> = out.iter().map(|o| o.2).collect();
+    Ok((
+        lower.into_pyarray(py),
+        upper.into_pyarray(py),
+        outcome.into_pyarray(py),
+    ))
 }
 
 /// For `bench/python/bench.py`: the Rust spatial batch API's time a grasp, in ns, on the
@@ -818,6 +882,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_rust_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_is_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_circular_force_closure, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_circular_min_friction, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;

@@ -168,6 +168,38 @@ def test_circular_cones_equal_the_command(cli: str, tmp_path: Path) -> None:
     assert fs.is_force_closure_circular(pair, 0.4999999, torsion=0.1) is False
 
 
+def test_circular_min_friction_equals_the_command(cli: str, tmp_path: Path) -> None:
+    # `check --circular --min-mu` on the same rows, bit for bit; the closed form of the
+    # soft pair (mu* = tan(alpha)); the pyramids of 8 sides, inscribed in the circles and
+    # circumscribed about them, bracket the circles' mu* (an independent method).
+    path, contacts, mu = _sampled(cli, tmp_path, 6)
+    out = run(cli, "check", str(path), "--circular", "--min-mu", "--format", "csv")
+    rows = list(csv.DictReader(out.splitlines()))
+    ours = fs.min_friction_circular(contacts)
+    assert np.array_equal(ours.lower, [float(r["mu_star_lower"]) for r in rows])
+    assert np.array_equal(ours.upper, [float(r["mu_star_upper"]) for r in rows])
+    assert list(ours.outcome) == ["interval"] * 6
+    assert list(ours.question) == ["shared_mu"] * 6
+    assert np.all(np.asarray(ours.upper) - np.asarray(ours.lower) <= 2.0**-20)
+    pyramids = fs.min_friction(contacts)
+    assert np.all(np.asarray(ours.lower) < np.asarray(pyramids.upper))
+    assert np.all(np.asarray(pyramids.upper) * np.cos(np.pi / 8) <= np.asarray(ours.upper))
+    one = fs.min_friction_circular(contacts[2], threads=1, bits=20)
+    assert (one.lower, one.upper) == (ours.lower[2], ours.upper[2])
+    pair = np.array([[0, 0, 0, 0, 0, 1], [0.5, 0, 1, 0, 0, -1]], dtype=float)
+    fine = fs.min_friction_circular(pair, torsion=0.1, bits=30)
+    assert fine.outcome == "interval" and fine.lower < 0.5 <= fine.upper
+    assert fine.upper - fine.lower <= 2.0**-30
+    hard = fs.min_friction_circular(pair)
+    assert hard.outcome == "never" and np.isnan(hard.upper)
+    for bits in [0, 41, 2.5, True]:
+        with pytest.raises(ValueError, match="bits"):
+            fs.min_friction_circular(pair, bits=bits)  # type: ignore[arg-type]
+    with pytest.raises(fc.InvalidGraspError) as e:
+        fs.min_friction_circular([[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, 0]])
+    assert (e.value.contact, e.value.field) == (1, "n")
+
+
 def test_bad_circular_input_names_grasp_contact_and_field() -> None:
     good = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]]
     zero = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, 0]]

@@ -20,6 +20,7 @@ __all__ = [
     "plan_edges",
     "quality_batch",
     "spatial_circular_force_closure",
+    "spatial_circular_min_friction",
     "spatial_is_force_closure",
     "spatial_min_friction_batch",
     "spatial_quality_batch",
@@ -50,6 +51,13 @@ def spatial_circular_force_closure(
     torsion: NDArray[np.float64],
     threads: Optional[int] = None,
 ) -> NDArray[np.int8]: ...
+def spatial_circular_min_friction(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    bits: int,
+    threads: Optional[int] = None,
+) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.uint8]]: ...
 def spatial_quality_batch(
     contacts: NDArray[np.float64],
     mu: NDArray[np.float64],

@@ -38,7 +38,14 @@ from . import (
     _raise_from,
 )
 
-__all__ = ["SpatialQuality", "is_force_closure", "is_force_closure_circular", "min_friction", "quality"]
+__all__ = [
+    "SpatialQuality",
+    "is_force_closure",
+    "is_force_closure_circular",
+    "min_friction",
+    "min_friction_circular",
+    "quality",
+]
 
 
 def _pyramids(
@@ -146,6 +153,49 @@ def is_force_closure_circular(
     if not batch:
         return None if out[0] < 0 else bool(out[0])
     return out.reshape(batch)
+
+
+_CIRCULAR_OUTCOMES = np.array(["interval", "frictionless", "never", "not_certified"])
+
+
+def min_friction_circular(
+    contacts: ArrayLike,
+    *,
+    torsion: ArrayLike = 0.0,
+    bits: int = 20,
+    threads: Optional[int] = None,
+) -> MinFriction:
+    """The minimal friction shared by every contact on true circular cones, certified
+    (``forceclosure::spatial::coulomb::minimal_friction``, as ``forceclosure check
+    --circular --min-mu --mu-bits bits``): not force closure at ``lower``, force closure
+    at ``upper``, each end by an exactly checked certificate, ``upper - lower <=
+    2**-bits`` (``bits`` from 1 to 40).
+
+    ``contacts``: shape ``(..., d, 6)`` as :func:`is_force_closure_circular` (no ``mu``:
+    it is the unknown); ``torsion`` a scalar, shape ``(...)`` or ``(..., d)``. Returns a
+    :class:`forceclosure.MinFriction` whose ``outcome`` is ``"interval"``,
+    ``"frictionless"`` (``upper`` 0, ``lower`` NaN), ``"never"`` (no finite friction
+    suffices, certified; both NaN) or ``"not_certified"`` (both NaN), and whose
+    ``question`` is ``"shared_mu"``. Milliseconds to seconds a grasp.
+
+    Raises :class:`forceclosure.InvalidGraspError` as :func:`is_force_closure_circular`,
+    and ``ValueError`` for ``bits`` out of range.
+    """
+    if isinstance(bits, bool) or not isinstance(bits, int) or not 1 <= bits <= 40:
+        raise ValueError(f"bits: {bits!r} is not a whole number from 1 to 40")
+    flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
+    m = _per_contact(1.0, batch, n, d, "mu")
+    g = _per_contact(torsion, batch, n, d, "torsion")
+    try:
+        lower, upper, code = _native.spatial_circular_min_friction(flat, m, g, bits, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    outcome = _CIRCULAR_OUTCOMES[code]
+    question = np.full(outcome.shape, "shared_mu")
+    if not batch:
+        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]), str(question[0]))
+    return MinFriction(lower.reshape(batch), upper.reshape(batch), outcome.reshape(batch), question.reshape(batch))
 
 
 class SpatialQuality(NamedTuple):
