@@ -3,7 +3,9 @@
 //! has (scale by a power of two, order of the contacts).
 
 use forceclosure::sampling::spatial_families::spatial_family_grasp;
-use forceclosure::spatial::quality::{epsilon_l1, quality, quality_wrenches, SpatialQualityFrame};
+use forceclosure::spatial::quality::{
+    epsilon_l1, epsilon_linf, quality, quality_wrenches, SpatialQualityFrame,
+};
 use forceclosure::spatial::{is_force_closure, SpatialContact};
 use forceclosure_reference::spatial_quality as reference;
 
@@ -180,4 +182,101 @@ fn the_epsilon_alone_is_the_whole_hulls() {
         }
     }
     assert!(positive > 15, "{positive} force-closure grasps compared");
+}
+
+/// Three soft fingers at the origin, each pushing `+-e_k` with torsion 1 about `e_k`: each
+/// contact's set is the diamond `|f_k| + |tau_k| <= 1` of its plane, the sum of the three
+/// is their product, at `1 / sqrt(2)` from the origin in every such plane's diagonal;
+/// the L1 hull of the twelve `+-e_k` is the cross-polytope, at `1 / sqrt(6)`.
+#[test]
+fn the_product_of_diamonds_by_hand() {
+    let o = [0.0; 3];
+    let e =
+        |k: usize, s: f64| -> [f64; 3] { std::array::from_fn(|i| if i == k { s } else { 0.0 }) };
+    let grasp: Vec<SpatialContact> = (0..3)
+        .map(|k| {
+            SpatialContact::with_forces(o, vec![e(k, 1.0), e(k, -1.0)])
+                .and_then(|c| c.with_torsion(1.0))
+                .unwrap()
+        })
+        .collect();
+    let frame = SpatialQualityFrame::default()
+        .about(o)
+        .unwrap()
+        .with_length(1.0)
+        .unwrap();
+    assert!(is_force_closure(&grasp));
+    let linf = epsilon_linf(&grasp, &frame);
+    let expected = 1.0 / 2f64.sqrt();
+    assert!((linf - expected).abs() <= 4.0 * f64::EPSILON, "{linf:e}");
+    let l1 = epsilon_l1(&grasp, &frame);
+    assert!(
+        (l1 - 1.0 / 6f64.sqrt()).abs() <= 4.0 * f64::EPSILON,
+        "{l1:e}"
+    );
+}
+
+/// On random grasps and the families: zero exactly when not force closure; otherwise
+/// between the L1 epsilon (the L1 hull lies in the sum) and `d` times it (the sum lies
+/// in `d` times the L1 hull), and at most the support function of the sum over the
+/// direction's length for every direction tried (the sum's support written out here,
+/// contact by contact).
+#[test]
+fn the_linf_epsilon_is_bounded_as_the_sets_are() {
+    let frame = SpatialQualityFrame::default();
+    let mut grasps: Vec<Vec<SpatialContact>> =
+        forceclosure::sampling::random_spatial_grasps(12, 4, 8, 3);
+    for f in 0..forceclosure::sampling::spatial_families::SPATIAL_FAMILIES.len() {
+        for i in 0..4u64 {
+            let g = spatial_family_grasp(f, i);
+            if quality_wrenches(&g, &frame).0.len() <= 40 {
+                grasps.push(g);
+            }
+        }
+    }
+    let mut positive = 0;
+    for (i, g) in grasps.iter().enumerate() {
+        let linf = epsilon_linf(g, &frame);
+        let l1 = epsilon_l1(g, &frame);
+        if !is_force_closure(g) {
+            assert_eq!((linf, l1), (0.0, 0.0), "grasp {i}");
+            continue;
+        }
+        positive += 1;
+        let d = g.len() as f64;
+        assert!(
+            linf >= l1 * (1.0 - 1e-13) && linf <= d * l1 * (1.0 + 1e-13),
+            "grasp {i}: {linf:e}, l1 {l1:e}"
+        );
+        // The support of the sum, in the true units (the wrenches over 2^s).
+        let (w, s) = quality_wrenches(g, &frame);
+        let mut groups = Vec::new();
+        let mut from = 0;
+        for c in g {
+            let k = c.tangents().len().max(match c.forces() {
+                forceclosure::spatial::ContactForces::Given(f) => f.len(),
+                _ => 0,
+            }) + if c.torsion() > 0.0 { 2 } else { 0 };
+            groups.push(&w[from..from + k]);
+            from += k;
+        }
+        for t in 0..64u32 {
+            let u: [f64; 6] = std::array::from_fn(|k| ((t * 7 + k as u32 * 13) % 17) as f64 - 8.0);
+            let length = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let h: f64 = groups
+                .iter()
+                .map(|ws| {
+                    ws.iter()
+                        .map(|w| (0..6).map(|k| u[k] * w[k]).sum::<f64>())
+                        .fold(0.0, f64::max)
+                })
+                .sum();
+            let bound = h / length * 2f64.powi(-s);
+            assert!(
+                linf <= bound * (1.0 + 1e-12),
+                "grasp {i}, direction {t}: {linf:e} > {bound:e}"
+            );
+        }
+    }
+    assert!(positive > 10, "{positive} force-closure grasps");
 }

@@ -67,7 +67,7 @@ pub(super) fn nearest_facets(
     let mut refined: Vec<bool> = Vec::new();
     // The faces alive, kept as a list: most of the faces ever made are dead.
     let mut alive: Vec<usize> = Vec::new();
-    let tight = |b: &Bracket| b.2 - b.1 <= 1e-12 * b.2.abs();
+    let tight = |b: &Bracket| b.1.is_finite() && b.2 - b.1 <= 1e-12 * b.2.abs();
     loop {
         alive.retain(|&f| hull.faces[f].alive);
         while brackets.len() < hull.faces.len() {
@@ -126,6 +126,91 @@ pub(super) fn nearest_facets(
     }
 }
 
+/// The hull of a convex polytope `M` given by its support points, grown towards the
+/// origin only (GJK's EPA with exact side tests): from the hull of `start` (points of
+/// `M` that span `R^6`), while some face whose bracket could hold the least offset has not
+/// been checked against `M`, the support point of `M` in the direction of its normal,
+/// `support(normal)`, is added if it lies strictly beyond the face (exactly), and the
+/// face is checked otherwise. When every such face is checked, each lies on a supporting
+/// hyperplane of `M` up to the rounding of the support points, and they hold the least
+/// offset of the grown hull, which is inside `M` up to that rounding: the least offset of
+/// `M`. The points (the start's, then those added) and the faces, with their brackets;
+/// `None` when `start` does not span `R^6`.
+#[allow(clippy::type_complexity)]
+pub(super) fn nearest_facets_by_support(
+    start: &[Point6],
+    support: impl Fn(&[f64; 6]) -> Point6,
+    bracket: impl Fn(&Hyperplane) -> Bracket,
+) -> Option<(Vec<Point6>, Vec<(Facet, Bracket)>)> {
+    let simplex = first_simplex(start)?;
+    let mut hull = Hull::new(start, simplex);
+    hull.finish();
+    let mut brackets: Vec<Bracket> = Vec::new();
+    let mut refined: Vec<bool> = Vec::new();
+    let mut checked: Vec<bool> = Vec::new();
+    let mut alive: Vec<usize> = Vec::new();
+    let tight = |b: &Bracket| b.1.is_finite() && b.2 - b.1 <= 1e-12 * b.2.abs();
+    loop {
+        alive.retain(|&f| hull.faces[f].alive);
+        while brackets.len() < hull.faces.len() {
+            let f = brackets.len();
+            if hull.faces[f].alive {
+                alive.push(f);
+            }
+            brackets.push(bracket(&hull.faces[f].plane));
+            refined.push(false);
+            checked.push(false);
+        }
+        let ceiling = alive
+            .iter()
+            .map(|&f| brackets[f].2)
+            .fold(f64::INFINITY, f64::min);
+        let mut any_refined = false;
+        for &f in &alive {
+            if brackets[f].1 <= ceiling && !refined[f] && !tight(&brackets[f]) {
+                let face = &mut hull.faces[f];
+                brackets[f] = match face.plane.precise_offset(vertices(&hull.points, &face.v)) {
+                    Some(d) => (d, d - 1e-14 * d.abs(), d + 1e-14 * d.abs()),
+                    None => (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY),
+                };
+                refined[f] = true;
+                any_refined = true;
+            }
+        }
+        if any_refined {
+            continue;
+        }
+        let next = alive
+            .iter()
+            .copied()
+            .filter(|&f| brackets[f].1 <= ceiling && !checked[f])
+            .min_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
+        if let Some(f) = next {
+            let (normal, _) = hull.faces[f].plane.rounded_normal();
+            let q = support(&normal);
+            if !hull.add_new_point(q, f) {
+                checked[f] = true;
+            }
+            continue;
+        }
+        alive.retain(|&f| brackets[f].1 <= ceiling);
+        let points = std::mem::take(&mut hull.points);
+        let mut faces: Vec<Option<Face>> = hull.faces.into_iter().map(Some).collect();
+        let kept = alive
+            .into_iter()
+            .filter_map(|f| {
+                let face = faces[f].take()?;
+                let facet = Facet {
+                    v: face.v,
+                    plane: face.plane,
+                };
+                Some((facet, brackets[f]))
+            })
+            .collect();
+        return Some((points, kept));
+    }
+}
+
 /// The six points of a facet, in its order.
 pub(super) fn vertices<'a>(points: &'a [Point6], v: &[usize; 6]) -> [&'a Point6; 6] {
     v.map(|i| &points[i])
@@ -141,8 +226,9 @@ struct Face {
     conflicts: Vec<usize>,
 }
 
-struct Hull<'a> {
-    points: &'a [Point6],
+struct Hull {
+    /// The points, the ones added later by [`Hull::add_new_point`] included.
+    points: Vec<Point6>,
     faces: Vec<Face>,
     /// Per point, the faces it sees strictly (some dead by now).
     sees: Vec<Vec<usize>>,
@@ -152,11 +238,11 @@ struct Hull<'a> {
     point_mark: Vec<usize>,
 }
 
-impl<'a> Hull<'a> {
-    fn new(points: &'a [Point6], s: [usize; 7]) -> Hull<'a> {
+impl Hull {
+    fn new(points: &[Point6], s: [usize; 7]) -> Hull {
         let n = points.len();
         let mut hull = Hull {
-            points,
+            points: points.to_vec(),
             faces: Vec::new(),
             sees: vec![Vec::new(); n],
             done: vec![false; n],
@@ -216,7 +302,7 @@ impl<'a> Hull<'a> {
         let face = &mut self.faces[f];
         if face
             .plane
-            .side(vertices(self.points, &face.v), &self.points[q])
+            .side(vertices(&self.points, &face.v), &self.points[q])
             == Sign::Positive
         {
             face.conflicts.push(q);
@@ -261,6 +347,47 @@ impl<'a> Hull<'a> {
         best
     }
 
+    /// Adds `q`, a point not among the hull's, if it sees face `f` (alive) strictly: the
+    /// faces it sees strictly form a connected region of the boundary, found from `f`
+    /// across the faces' neighbours with the exact side test, and `q` is then joined to
+    /// its horizon as by [`Hull::add_point`]. `false` (and nothing changed but the point
+    /// list) when it does not see `f` strictly.
+    fn add_new_point(&mut self, q: Point6, f: usize) -> bool {
+        let p = self.points.len();
+        self.points.push(q);
+        self.sees.push(Vec::new());
+        self.done.push(false);
+        self.point_mark.push(usize::MAX);
+        let mut tested: rustc_hash::FxHashSet<usize> = Default::default();
+        let mut stack = vec![f];
+        tested.insert(f);
+        let mut visible = Vec::new();
+        while let Some(g) = stack.pop() {
+            let face = &mut self.faces[g];
+            if !face.alive
+                || face
+                    .plane
+                    .side(vertices(&self.points, &face.v), &self.points[p])
+                    != Sign::Positive
+            {
+                continue;
+            }
+            visible.push(g);
+            for &h in &self.faces[g].nbr {
+                if tested.insert(h) {
+                    stack.push(h);
+                }
+            }
+        }
+        if visible.is_empty() {
+            self.done[p] = true;
+            return false;
+        }
+        self.sees[p] = visible;
+        self.add_point(p);
+        true
+    }
+
     fn add_point(&mut self, p: usize) {
         self.done[p] = true;
         let visible: Vec<usize> = std::mem::take(&mut self.sees[p])
@@ -287,7 +414,7 @@ impl<'a> Hull<'a> {
             let mut v = self.faces[f].v;
             v[k] = p;
             let nf = self.faces.len();
-            let plane = Hyperplane::through(vertices(self.points, &v));
+            let plane = Hyperplane::through(vertices(&self.points, &v));
             let mut nbr = [usize::MAX; 6];
             nbr[k] = g;
             if let Some(slot) = self.faces[g].nbr.iter().position(|&x| x == f) {

@@ -21,7 +21,14 @@
 //!   closure, decided by the exact test ([`super::is_force_closure`]), never negative
 //!   (a grasp so near losing force closure that the rounded wrenches' hull misses the
 //!   origin has 0 too);
-//! * `l1_volume` is the hull's volume, for every grasp (a hull that spans no volume has 0).
+//! * `l1_volume` is the hull's volume, for every grasp (a hull that spans no volume has 0);
+//! * [`epsilon_linf`] is the same distance for the Minkowski sum over the contacts of
+//!   `conv{0, w_1, .., w_k}` (every contact's normal force at most 1 at once), exactly `0`
+//!   when not force closure, between the L1 epsilon and `d` times it otherwise.
+//!
+//! [`quality`] builds the whole hull (the volume needs it); [`epsilon_l1`] alone grows the
+//! hull towards the origin only, and [`epsilon_linf`] grows the sum's hull from its
+//! support points (it has up to `(k + 1)^d` vertices and is never written out).
 //!
 //! The hull (`spatial/hull.rs`) is built on exact side tests on the rounded wrenches, so
 //! its facets are those of the wrenches as rounded, coplanar wrenches, repeats and zero
@@ -391,6 +398,94 @@ pub fn epsilon_l1(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> f
     times_power_of_two(least_distance(&points, &mut facets), -s)
 }
 
+/// The L-infinity epsilon: the distance from the origin to the boundary of the Minkowski
+/// sum over the contacts of `conv{0, w_1, .., w_k}`, each contact's unit-normal-force
+/// wrenches (its rays or given forces and its torsion pair, as for
+/// [`quality`]): every contact's normal force at most 1 at once, where the L1 measure
+/// bounds their total. Exactly `0` when the grasp is not force closure (the exact test),
+/// never below the L1 epsilon otherwise.
+///
+/// The sum has up to `(k + 1)^d` vertices; it is never built. Its support point in a
+/// direction is the sum of each contact's best wrench (or nothing, when every wrench
+/// points away), and a hull of such points is grown towards the origin only
+/// (`hull::nearest_facets_by_support`, EPA on exact side tests) until the faces that could
+/// be nearest lie on supporting hyperplanes; their offsets are then refined as for the L1
+/// measure. The support points are rounded sums (components below `2^-60` of the
+/// wrenches' scale set to zero), so the value is the measure to within a few rounding
+/// errors of those sums.
+///
+/// ```
+/// use forceclosure::spatial::{quality::{epsilon_l1, epsilon_linf, SpatialQualityFrame}, SpatialContact};
+/// let finger = |z: f64, nz: f64| {
+///     SpatialContact::with_sides([0.0, 0.0, z], [0.0, 0.0, nz], 0.5, 4)?.with_torsion(0.1)
+/// };
+/// let grasp = [finger(-1.0, 1.0)?, finger(1.0, -1.0)?];
+/// let frame = SpatialQualityFrame::default();
+/// let (l1, linf) = (epsilon_l1(&grasp, &frame), epsilon_linf(&grasp, &frame));
+/// assert!(l1 > 0.0 && linf >= l1);
+/// # Ok::<(), forceclosure::spatial::SpatialInputError>(())
+/// ```
+pub fn epsilon_linf(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> f64 {
+    if !super::is_force_closure(contacts) {
+        return 0.0;
+    }
+    let (points, s) = quality_wrenches(contacts, frame);
+    // Each contact's wrenches, in `quality_wrenches`' order.
+    let mut groups: Vec<&[Point6]> = Vec::with_capacity(contacts.len());
+    let mut from = 0;
+    for c in contacts {
+        let k = match c.forces() {
+            ContactForces::Pyramid { tangents, .. } => tangents.len(),
+            ContactForces::Given(forces) => forces.len(),
+        } + if c.torsion() > 0.0 { 2 } else { 0 };
+        groups.push(&points[from..from + k]);
+        from += k;
+    }
+    let floor = 2f64.powi(-60);
+    let support = |x: &[f64; 6]| -> Point6 {
+        let dot = |w: &Point6| (0..6).map(|k| x[k] * w[k]).sum::<f64>();
+        let mut sum = [0.0f64; 6];
+        for group in &groups {
+            let best = group
+                .iter()
+                .map(|w| (dot(w), w))
+                .fold(
+                    (0.0, None),
+                    |a, (d, w)| if d > a.0 { (d, Some(w)) } else { a },
+                );
+            if let (_, Some(w)) = best {
+                for k in 0..6 {
+                    sum[k] += w[k];
+                }
+            }
+        }
+        sum.map(|y| if y.abs() < floor { 0.0 } else { y })
+    };
+    let axes: Vec<Point6> = (0..12)
+        .map(|i| {
+            let mut x = [0.0; 6];
+            x[i / 2] = if i % 2 == 0 { 1.0 } else { -1.0 };
+            support(&x)
+        })
+        .collect();
+    let grown =
+        super::hull::nearest_facets_by_support(&axes, support, signed_bracket).or_else(|| {
+            // The axes' support points may lie on one hyperplane: the wrenches' directions
+            // and their opposites too.
+            let mut start = axes.clone();
+            for w in &points {
+                start.push(support(w));
+                start.push(support(&w.map(|y| -y)));
+            }
+            super::hull::nearest_facets_by_support(&start, support, signed_bracket)
+        });
+    let Some((vertices, nearest)) = grown else {
+        return 0.0;
+    };
+    let mut facets: Vec<Facet> = nearest.into_iter().map(|(f, _)| f).collect();
+    times_power_of_two(least_distance(&vertices, &mut facets), -s)
+}
+
 /// A facet's signed offset `N . v_0 / |N|` bracketed from the filter's normal and its
 /// error bound (negative when the origin is beyond the facet).
 fn signed_bracket(plane: &crate::predicates::hyperplane::Hyperplane) -> super::hull::Bracket {
@@ -503,5 +598,63 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
                 0.0
             };
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The L-infinity epsilon grown from support points against the whole hull of the
+    /// Minkowski sum written out (every sum of one wrench or nothing per contact, the
+    /// hull of all of them, its least facet offset): another construction of the same
+    /// polytope, on random grasps of 3 contacts x 4 rays (125 sums) and 2 soft fingers.
+    #[test]
+    fn the_grown_sum_is_the_whole_sum() {
+        let frame = SpatialQualityFrame::default();
+        let mut grasps = crate::sampling::random_spatial_grasps(24, 3, 4, 21);
+        for k in 0..4 {
+            let r = 0.1 + 0.2 * f64::from(k);
+            let finger = |p: [f64; 3], nz: f64| {
+                SpatialContact::with_sides(p, [0.0, 0.0, nz], 0.9, 3)
+                    .and_then(|c| c.with_torsion(0.2))
+                    .unwrap()
+            };
+            grasps.push(vec![finger([0.0; 3], 1.0), finger([r, 0.0, 1.0], -1.0)]);
+        }
+        let mut positive = 0;
+        for (i, g) in grasps.iter().enumerate() {
+            let ours = epsilon_linf(g, &frame);
+            let (w, s) = quality_wrenches(g, &frame);
+            let per = w.len() / g.len();
+            let mut sums: Vec<Point6> = vec![[0.0; 6]];
+            for c in 0..g.len() {
+                let mut next = Vec::new();
+                for p in &sums {
+                    next.push(*p);
+                    for q in &w[c * per..(c + 1) * per] {
+                        next.push(std::array::from_fn(|t| p[t] + q[t]));
+                    }
+                }
+                sums = next;
+            }
+            let floor = 2f64.powi(-60);
+            let sums: Vec<Point6> = sums
+                .iter()
+                .map(|p| p.map(|y| if y.abs() < floor { 0.0 } else { y }))
+                .collect();
+            let whole = if super::super::is_force_closure(g) {
+                let mut facets = hull_facets(&sums).expect("a force-closure sum spans R^6");
+                times_power_of_two(least_distance(&sums, &mut facets), -s)
+            } else {
+                0.0
+            };
+            assert!(
+                (ours - whole).abs() <= 1e-13 * whole,
+                "grasp {i}: {ours:e} grown, {whole:e} whole"
+            );
+            positive += usize::from(ours > 0.0);
+        }
+        assert!(positive >= 6, "{positive} force-closure grasps compared");
     }
 }
