@@ -237,7 +237,7 @@ pub struct CheckArgs {
     /// Add the Ferrari-Canny measures as columns epsilon_l1,epsilon_linf (centroid of the
     /// contacts as reference point, farthest contact distance as length), and the volume
     /// of the L1 wrench hull as l1_volume. Spatial rows: the L1 epsilon and volume in
-    /// wrench space R^6; their epsilon_linf is left empty (null in JSON Lines).
+    /// wrench space R^6 (epsilon_linf that of the Minkowski sum of the contacts' sets).
     #[arg(long)]
     pub quality: bool,
     /// Decide spatial rows with true circular friction cones |f_t| <= mu f_n at each

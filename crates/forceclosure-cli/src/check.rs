@@ -171,14 +171,13 @@ pub struct Verdict {
     pub quality: Option<QualityColumns>,
 }
 
-/// The quality columns of a row: a planar grasp has all three, a spatial one no
-/// L-infinity measure (its column empty, `null` in JSON Lines).
+/// The quality columns of a row, planar or spatial.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct QualityColumns {
     /// The L1 epsilon.
     pub epsilon_l1: f64,
-    /// The L-infinity epsilon (planar grasps only).
-    pub epsilon_linf: Option<f64>,
+    /// The L-infinity epsilon.
+    pub epsilon_linf: f64,
     /// The L1 hull's volume.
     pub l1_volume: f64,
 }
@@ -187,7 +186,7 @@ impl From<Quality> for QualityColumns {
     fn from(q: Quality) -> Self {
         QualityColumns {
             epsilon_l1: q.epsilon_l1,
-            epsilon_linf: Some(q.epsilon_linf),
+            epsilon_linf: q.epsilon_linf,
             l1_volume: q.l1_volume,
         }
     }
@@ -197,7 +196,7 @@ impl From<SpatialQuality> for QualityColumns {
     fn from(q: SpatialQuality) -> Self {
         QualityColumns {
             epsilon_l1: q.epsilon_l1,
-            epsilon_linf: None,
+            epsilon_linf: q.epsilon_linf,
             l1_volume: q.l1_volume,
         }
     }
@@ -417,10 +416,7 @@ impl<W: Write> VerdictWriter<W> {
         }
         let quality = v
             .quality
-            .map(|q| {
-                [Some(q.epsilon_l1), q.epsilon_linf, Some(q.l1_volume)]
-                    .map(|x| x.map(FloatText::new).unwrap_or_default())
-            })
+            .map(|q| [q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(FloatText::new))
             .unwrap_or_default();
         if self.extras.quality {
             for (cell, text) in row[n..n + 3].iter_mut().zip(&quality) {

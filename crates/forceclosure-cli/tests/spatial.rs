@@ -126,12 +126,15 @@ fn bad_spatial_rows_name_the_line_contact_and_field() {
     let (code, out, _) = common::run("check", &[&path, "--quality", "--format", "csv"]);
     assert_eq!(code, Some(0), "{out}");
     let lines: Vec<&str> = out.lines().collect();
-    assert!(
-        lines[1].starts_with("good,true,,")
-            && lines[1].ends_with(&format!(",,{}", lines[1].rsplit(',').next().unwrap()))
-    );
-    let epsilon: f64 = lines[1].split(',').nth(3).unwrap().parse().unwrap();
-    assert!(epsilon > 0.0, "{out}");
+    assert!(lines[1].starts_with("good,true,,"), "{out}");
+    let cells: Vec<f64> = lines[1]
+        .split(',')
+        .skip(3)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(cells.len(), 3, "{out}");
+    let (epsilon, linf) = (cells[0], cells[1]);
+    assert!(epsilon > 0.0 && linf >= epsilon, "{out}");
     assert!(
         lines[2].starts_with("zero,error,") && lines[2].ends_with(",,,"),
         "{out}"
@@ -500,8 +503,8 @@ fn circular_rows_get_the_librarys_circular_verdicts() {
     assert!(err.contains("--mu-bits"), "{err}");
 }
 
-/// `--quality` on spatial rows: the library's L1 epsilon and volume, bit for bit (CSV and
-/// JSON Lines), the L-infinity column empty (`null`), and `--min-mu` beside it.
+/// `--quality` on spatial rows: the library's L1 and L-infinity epsilons and the volume,
+/// bit for bit (CSV and JSON Lines), and `--min-mu` beside them.
 #[test]
 fn quality_on_spatial_rows_is_the_librarys() {
     use forceclosure::spatial::quality::{quality, SpatialQualityFrame};
@@ -526,7 +529,8 @@ fn quality_on_spatial_rows_is_the_librarys() {
         let f: Vec<&str> = line.split(',').collect();
         assert_eq!(f[1], fc.to_string(), "row {i}");
         assert_eq!(f[3].parse::<f64>().unwrap(), q.epsilon_l1, "row {i}");
-        assert_eq!(f[4], "", "row {i}");
+        assert_eq!(f[4].parse::<f64>().unwrap(), q.epsilon_linf, "row {i}");
+        assert_eq!(q.epsilon_linf > 0.0, fc, "row {i}");
         assert_eq!(f[5].parse::<f64>().unwrap(), q.l1_volume, "row {i}");
     }
     assert!(positive > 3, "{positive} of 40 force closure");
@@ -538,7 +542,11 @@ fn quality_on_spatial_rows_is_the_librarys() {
     for (i, (row, g)) in rows(&out).iter().zip(&grasps).enumerate() {
         let q = quality(g, &SpatialQualityFrame::default());
         assert_eq!(row["epsilon_l1"].as_f64(), Some(q.epsilon_l1), "row {i}");
-        assert!(row["epsilon_linf"].is_null(), "row {i}");
+        assert_eq!(
+            row["epsilon_linf"].as_f64(),
+            Some(q.epsilon_linf),
+            "row {i}"
+        );
         assert_eq!(row["l1_volume"].as_f64(), Some(q.l1_volume), "row {i}");
         assert!(row["mu_star_upper"].is_number(), "row {i}: {row}");
     }

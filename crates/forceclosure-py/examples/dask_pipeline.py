@@ -18,8 +18,7 @@ labels a data set wants in the same pass, in ``check``'s columns and with its va
 for bit (empty where ``check`` leaves them empty): ``mu_star_lower, mu_star_upper,
 mu_scale_lower, mu_scale_upper`` (the certified minimal friction, ``forceclosure.
 min_friction`` / ``forceclosure.spatial.min_friction``) and ``epsilon_l1, epsilon_linf,
-l1_volume`` (``forceclosure.quality`` / ``forceclosure.spatial.quality``; no L-infinity
-measure for spatial rows yet). Spatial quality costs milliseconds a grasp, minimal
+l1_volume`` (``forceclosure.quality`` / ``forceclosure.spatial.quality``). Spatial quality costs milliseconds a grasp, minimal
 friction milliseconds too (more for grasps whose critical friction is at the rounding
 level): the cluster is for those.
 

@@ -464,16 +464,24 @@ fn spatial_quality_batch<'py>(
     sides: usize,
     tangents: Option<PyReadonlyArray4<'py, f64>>,
     threads: Option<usize>,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+)> {
     use forceclosure::spatial::quality::{quality, SpatialQualityFrame};
     let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
     let frame = SpatialQualityFrame::default();
     let out = b.each(py, threads, SLOW_CHUNK, |g| {
         let q = quality(g, &frame);
-        (q.epsilon_l1, q.l1_volume)
+        (q.epsilon_l1, q.epsilon_linf, q.l1_volume)
     })?;
-    let (l1, volume): (Vec<f64>, Vec<f64>) = out.into_iter().unzip();
-    Ok((l1.into_pyarray(py), volume.into_pyarray(py)))
+    let column = |f: fn(&(f64, f64, f64)) -> f64| out.iter().map(f).collect::<Vec<f64>>();
+    Ok((
+        column(|q| q.0).into_pyarray(py),
+        column(|q| q.1).into_pyarray(py),
+        column(|q| q.2).into_pyarray(py),
+    ))
 }
 
 /// Minimal friction of `n` spatial grasps (`forceclosure::spatial::minimal_friction`, as

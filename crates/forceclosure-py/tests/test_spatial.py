@@ -221,15 +221,19 @@ def test_spatial_quality_equals_the_command(cli: str, tmp_path: Path) -> None:
     rows = list(csv.DictReader(out.splitlines()))
     expected_l1 = np.array([float(r["epsilon_l1"]) for r in rows])
     expected_volume = np.array([float(r["l1_volume"]) for r in rows])
-    assert all(r["epsilon_linf"] == "" for r in rows)
+    expected_linf = np.array([float(r["epsilon_linf"]) for r in rows])
     q = fs.quality(contacts, mu)
     assert np.asarray(q.epsilon_l1).shape == (60,)
     assert np.array_equal(q.epsilon_l1, expected_l1)
+    assert np.array_equal(q.epsilon_linf, expected_linf)
     assert np.array_equal(q.l1_volume, expected_volume)
-    # Zero exactly when not force closure, positive when it is.
-    assert np.array_equal(q.epsilon_l1 > 0, fs.is_force_closure(contacts, mu))
+    # Zero exactly when not force closure, positive when it is; the sum holds the hull.
+    closure = np.asarray(fs.is_force_closure(contacts, mu))
+    assert np.array_equal(q.epsilon_l1 > 0, closure)
+    assert np.array_equal(q.epsilon_linf > 0, closure)
+    assert np.all(np.asarray(q.epsilon_linf) >= np.asarray(q.epsilon_l1) * (1 - 1e-12))
     one = fs.quality(contacts[3], mu[3], threads=1)
-    assert (one.epsilon_l1, one.l1_volume) == (expected_l1[3], expected_volume[3])
+    assert tuple(one) == (expected_l1[3], expected_linf[3], expected_volume[3])
 
 
 def test_bad_spatial_quality_input_names_grasp_contact_and_field() -> None:

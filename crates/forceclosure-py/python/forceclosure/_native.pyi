@@ -65,7 +65,7 @@ def spatial_quality_batch(
     sides: int,
     tangents: Optional[NDArray[np.float64]] = None,
     threads: Optional[int] = None,
-) -> Tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 def spatial_min_friction_batch(
     contacts: NDArray[np.float64],
     mu: NDArray[np.float64],

@@ -199,9 +199,11 @@ def min_friction_circular(
 
 
 class SpatialQuality(NamedTuple):
-    """The spatial quality measures: arrays of the batch's shape (floats for one grasp)."""
+    """The spatial quality measures, in the order of the planar :class:`forceclosure.Quality`:
+    arrays of the batch's shape (floats for one grasp)."""
 
     epsilon_l1: Union[float, NDArray[np.float64]]
+    epsilon_linf: Union[float, NDArray[np.float64]]
     l1_volume: Union[float, NDArray[np.float64]]
 
 
@@ -214,22 +216,23 @@ def quality(
     torsion: ArrayLike = 0.0,
     threads: Optional[int] = None,
 ) -> SpatialQuality:
-    """The Ferrari-Canny L1 epsilon in wrench space R^6 and the L1 hull's volume of each
-    spatial grasp (``forceclosure::spatial::quality``, as ``forceclosure check
-    --quality``): wrenches per unit normal force, moments about the contacts' centroid
-    over the largest distance from it to a contact; the epsilon exactly ``0`` when the
-    grasp is not force closure (the exact test). Arguments and errors as
-    :func:`is_force_closure`.
+    """The Ferrari-Canny L1 and L-infinity epsilons in wrench space R^6 and the L1 hull's
+    volume of each spatial grasp (``forceclosure::spatial::quality``, as ``forceclosure
+    check --quality``): wrenches per unit normal force, moments about the contacts'
+    centroid over the largest distance from it to a contact; the L1 hull of every
+    wrench, the L-infinity Minkowski sum of each contact's ``conv{0, its wrenches}``;
+    the epsilons exactly ``0`` when the grasp is not force closure (the exact test).
+    Arguments and errors as :func:`is_force_closure`.
     """
     flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
     try:
-        l1, volume = _native.spatial_quality_batch(flat, m, g, int(sides), t, threads)
+        l1, linf, volume = _native.spatial_quality_batch(flat, m, g, int(sides), t, threads)
     except _native.NativeInvalidGrasp as e:
         _raise_from(e, batch)
         raise
     if not batch:
-        return SpatialQuality(float(l1[0]), float(volume[0]))
-    return SpatialQuality(l1.reshape(batch), volume.reshape(batch))
+        return SpatialQuality(float(l1[0]), float(linf[0]), float(volume[0]))
+    return SpatialQuality(l1.reshape(batch), linf.reshape(batch), volume.reshape(batch))
 
 
 def min_friction(

@@ -135,13 +135,16 @@ impl SpatialQualityFrame {
     }
 }
 
-/// The L1 epsilon of a spatial grasp and its hull's volume. Each is `f64::INFINITY` when
-/// it exceeds the largest `f64`, and finite otherwise.
+/// The L1 and L-infinity epsilons of a spatial grasp and its L1 hull's volume. Each is
+/// `f64::INFINITY` when it exceeds the largest `f64`, and finite otherwise.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpatialQuality {
     /// Distance from the origin to the boundary of the hull of the unit-normal-force
     /// wrenches; 0 when not force closure.
     pub epsilon_l1: f64,
+    /// The same for the Minkowski sum of the contacts' wrench sets ([`epsilon_linf`]); 0
+    /// when not force closure.
+    pub epsilon_linf: f64,
     /// The volume of that hull, force closure or not.
     pub l1_volume: f64,
 }
@@ -350,17 +353,22 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
     let Some(mut facets) = hull_facets(&points) else {
         return SpatialQuality {
             epsilon_l1: 0.0,
+            epsilon_linf: 0.0,
             l1_volume: 0.0,
         };
     };
     let volume = volume(&points, &facets);
-    let epsilon = if super::is_force_closure(contacts) {
-        least_distance(&points, &mut facets)
+    let (epsilon, linf) = if super::is_force_closure(contacts) {
+        (
+            least_distance(&points, &mut facets),
+            linf_of_force_closure(contacts, &points, s),
+        )
     } else {
-        0.0
+        (0.0, 0.0)
     };
     SpatialQuality {
         epsilon_l1: times_power_of_two(epsilon, -s),
+        epsilon_linf: linf,
         l1_volume: times_power_of_two(volume, -6 * s),
     }
 }
@@ -430,6 +438,12 @@ pub fn epsilon_linf(contacts: &[SpatialContact], frame: &SpatialQualityFrame) ->
         return 0.0;
     }
     let (points, s) = quality_wrenches(contacts, frame);
+    linf_of_force_closure(contacts, &points, s)
+}
+
+/// [`epsilon_linf`] of a force-closure grasp, from its [`quality_wrenches`] `points`
+/// (scaled by `2^s`).
+fn linf_of_force_closure(contacts: &[SpatialContact], points: &[Point6], s: i32) -> f64 {
     // Each contact's wrenches, in `quality_wrenches`' order.
     let mut groups: Vec<&[Point6]> = Vec::with_capacity(contacts.len());
     let mut from = 0;
@@ -473,7 +487,7 @@ pub fn epsilon_linf(contacts: &[SpatialContact], frame: &SpatialQualityFrame) ->
             // The axes' support points may lie on one hyperplane: the wrenches' directions
             // and their opposites too.
             let mut start = axes.clone();
-            for w in &points {
+            for w in points {
                 start.push(support(w));
                 start.push(support(&w.map(|y| -y)));
             }
