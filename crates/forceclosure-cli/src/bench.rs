@@ -325,6 +325,19 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     let mut epsilon_times: Vec<f64> = spatial_few.iter().map(|g| epsilon_ms(g)).collect();
     epsilon_times.sort_by(f64::total_cmp);
     let spatial_epsilon_ms = median(epsilon_times);
+    let mut linf_times: Vec<f64> = spatial_few
+        .iter()
+        .map(|g| {
+            let t = Instant::now();
+            black_box(forceclosure::spatial::quality::epsilon_linf(
+                black_box(g),
+                &Default::default(),
+            ));
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    linf_times.sort_by(f64::total_cmp);
+    let spatial_linf_ms = median(linf_times);
     let many = forceclosure::sampling::random_spatial_grasps(1, 100, 8, seed);
     let epsilon_100_ms = many.first().map_or(f64::NAN, |g| epsilon_ms(g));
     let mut out = String::new();
@@ -350,6 +363,7 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
                 "spatial_quality_median_ms": spatial_quality_ms,
                 "spatial_epsilon_median_ms": spatial_epsilon_ms,
                 "spatial_epsilon_100x8_ms": epsilon_100_ms,
+                "spatial_epsilon_linf_median_ms": spatial_linf_ms,
             })
         )?;
     } else {
@@ -440,12 +454,16 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
         )?;
         writeln!(
             out,
-            "  spatial quality {spatial_quality_ms:>10.2}   ms median: spatial::quality::quality (L1 epsilon and volume, a 6D hull), first {} of those grasps",
+            "  spatial quality {spatial_quality_ms:>10.2}   ms median: spatial::quality::quality (L1 and L-infinity epsilons and the L1 volume), first {} of those grasps",
             spatial_few.len()
         )?;
         writeln!(
             out,
             "  spatial epsilon {spatial_epsilon_ms:>10.2}   ms median: spatial::quality::epsilon_l1 alone (the hull grown towards the origin), the same grasps; {epsilon_100_ms:.0} ms for one grasp of 100 contacts x 8",
+        )?;
+        writeln!(
+            out,
+            "  spatial linf    {spatial_linf_ms:>10.2}   ms median: spatial::quality::epsilon_linf alone (the Minkowski sum grown from support points), the same grasps",
         )?;
     }
     std::io::stdout().write_all(out.as_bytes())?;

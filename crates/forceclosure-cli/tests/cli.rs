@@ -562,6 +562,7 @@ fn bench_prints_the_issue_keys_and_times_a_file() {
             "grasps",
             "hull_over_dual",
             "spatial_epsilon_100x8_ms",
+            "spatial_epsilon_linf_median_ms",
             "spatial_epsilon_median_ms",
             "spatial_exact_median_us",
             "spatial_fallback_rate",
