@@ -180,17 +180,24 @@ pub(super) fn nearest_facets_by_support(
         if any_refined {
             continue;
         }
-        let next = alive
+        // The candidates not yet checked, nearest first: checked one after another until
+        // one's support point is added (then the brackets change).
+        let mut order: Vec<usize> = alive
             .iter()
             .copied()
             .filter(|&f| brackets[f].1 <= ceiling && !checked[f])
-            .min_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
-        if let Some(f) = next {
+            .collect();
+        order.sort_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
+        let mut grew = false;
+        for f in order {
             let (normal, _) = hull.faces[f].plane.rounded_normal();
-            let q = support(&normal);
-            if !hull.add_new_point(q, f) {
-                checked[f] = true;
+            if hull.add_new_point(support(&normal), f) {
+                grew = true;
+                break;
             }
+            checked[f] = true;
+        }
+        if grew {
             continue;
         }
         alive.retain(|&f| brackets[f].1 <= ceiling);
