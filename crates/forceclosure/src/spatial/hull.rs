@@ -49,81 +49,30 @@ pub(super) type Bracket = (f64, f64, f64);
 
 /// The hull grown only towards the origin (the expanding polytope of GJK's EPA, here on
 /// the conflict graph): while some face whose bracket could hold the least offset still
-/// has points beyond it, the farthest of those is added. The faces returned (with their
-/// brackets) are then conflict-free, so each lies on a facet of the whole hull, and
-/// they hold the least offset of the grown hull, which is at most the whole hull's (the
-/// grown hull is inside it) and at least it (a conflict-free face bounds the whole
-/// hull): the least offset of the whole hull is among them. A face with the origin
-/// beyond or on it always has points beyond it when the origin is inside the whole
-/// hull, so the growth never stops before the origin is inside. `None` when the points
-/// do not span `R^6`.
+/// has points beyond it, the farthest of those is added. The faces returned are then
+/// conflict-free, so each lies on a facet of the whole hull, and they hold the least
+/// offset of the grown hull, which is at most the whole hull's (the grown hull is inside
+/// it) and at least it (a conflict-free face bounds the whole hull): the least offset of
+/// the whole hull is among them. A face with the origin beyond or on it always has points
+/// beyond it when the origin is inside the whole hull, so the growth never stops before
+/// the origin is inside. `None` when the points do not span `R^6`.
 pub(super) fn nearest_facets(
     points: &[Point6],
     bracket: impl Fn(&Hyperplane) -> Bracket,
-) -> Option<Vec<(Facet, Bracket)>> {
+) -> Option<Vec<Facet>> {
     let simplex = first_simplex(points)?;
-    let mut hull = Hull::new(points, simplex);
-    let mut brackets: Vec<Bracket> = Vec::new();
-    let mut refined: Vec<bool> = Vec::new();
-    // The faces alive, kept as a list: most of the faces ever made are dead.
-    let mut alive: Vec<usize> = Vec::new();
-    let tight = |b: &Bracket| b.1.is_finite() && b.2 - b.1 <= 1e-12 * b.2.abs();
-    loop {
-        alive.retain(|&f| hull.faces[f].alive);
-        while brackets.len() < hull.faces.len() {
-            alive.push(brackets.len());
-            brackets.push(bracket(&hull.faces[brackets.len()].plane));
-            refined.push(false);
-        }
-        let ceiling = alive
-            .iter()
-            .map(|&f| brackets[f].2)
-            .fold(f64::INFINITY, f64::min);
-        // A candidate whose bracket is wide (a sliver: the filter's normal barely
-        // determined) is refined once from the precise normal first, so that slivers
-        // far from the origin do not pull their points in.
-        let mut any_refined = false;
-        for &f in &alive {
-            if brackets[f].1 <= ceiling && !refined[f] && !tight(&brackets[f]) {
-                let face = &mut hull.faces[f];
-                brackets[f] = match face.plane.precise_offset(vertices(points, &face.v)) {
-                    // Within 2^-50 relative (`Hyperplane::precise_offset`).
-                    Some(d) => (d, d - 1e-14 * d.abs(), d + 1e-14 * d.abs()),
-                    None => (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY),
-                };
-                refined[f] = true;
-                any_refined = true;
+    let hull = Hull::new(points, simplex);
+    let (_, facets) = grow_towards_origin(hull, bracket, |hull, near| {
+        match near.iter().find(|&&f| !hull.faces[f].conflicts.is_empty()) {
+            Some(&f) => {
+                let p = hull.farthest(f);
+                hull.add_point(p);
+                true
             }
+            None => false,
         }
-        if any_refined {
-            continue;
-        }
-        let next = alive
-            .iter()
-            .copied()
-            .filter(|&f| brackets[f].1 <= ceiling && !hull.faces[f].conflicts.is_empty())
-            .min_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
-        if let Some(f) = next {
-            let p = hull.farthest(f);
-            hull.add_point(p);
-            continue;
-        }
-        alive.retain(|&f| brackets[f].1 <= ceiling);
-        let mut faces: Vec<Option<Face>> = hull.faces.into_iter().map(Some).collect();
-        return Some(
-            alive
-                .into_iter()
-                .filter_map(|f| {
-                    let face = faces[f].take()?;
-                    let facet = Facet {
-                        v: face.v,
-                        plane: face.plane,
-                    };
-                    Some((facet, brackets[f]))
-                })
-                .collect(),
-        );
-    }
+    });
+    Some(facets)
 }
 
 /// The hull of a convex polytope `M` given by its support points, grown towards the
@@ -134,20 +83,46 @@ pub(super) fn nearest_facets(
 /// face is checked otherwise. When every such face is checked, each lies on a supporting
 /// hyperplane of `M` up to the rounding of the support points, and they hold the least
 /// offset of the grown hull, which is inside `M` up to that rounding: the least offset of
-/// `M`. The points (the start's, then those added) and the faces, with their brackets;
-/// `None` when `start` does not span `R^6`.
-#[allow(clippy::type_complexity)]
+/// `M`. The points (the start's, then those added) and the faces; `None` when `start`
+/// does not span `R^6`.
 pub(super) fn nearest_facets_by_support(
     start: &[Point6],
     support: impl Fn(&[f64; 6]) -> Point6,
     bracket: impl Fn(&Hyperplane) -> Bracket,
-) -> Option<(Vec<Point6>, Vec<(Facet, Bracket)>)> {
+) -> Option<(Vec<Point6>, Vec<Facet>)> {
     let simplex = first_simplex(start)?;
     let mut hull = Hull::new(start, simplex);
     hull.finish();
+    let mut checked: Vec<bool> = Vec::new();
+    Some(grow_towards_origin(hull, bracket, |hull, near| {
+        checked.resize(hull.faces.len(), false);
+        // Checked one after another, nearest first, until one's support point is added.
+        for &f in near {
+            if checked[f] {
+                continue;
+            }
+            let (normal, _) = hull.faces[f].plane.rounded_normal();
+            if hull.add_new_point(support(&normal), f) {
+                return true;
+            }
+            checked[f] = true;
+        }
+        false
+    }))
+}
+
+/// The growth both of the above share: every face bracketed once (and refined once from
+/// its precise normal while its bracket is wide and could hold the least: a sliver, the
+/// filter's normal barely determined), then `grow` given the faces whose brackets could
+/// hold the least, nearest first, until it adds nothing. The points and those faces.
+fn grow_towards_origin(
+    mut hull: Hull,
+    bracket: impl Fn(&Hyperplane) -> Bracket,
+    mut grow: impl FnMut(&mut Hull, &[usize]) -> bool,
+) -> (Vec<Point6>, Vec<Facet>) {
     let mut brackets: Vec<Bracket> = Vec::new();
     let mut refined: Vec<bool> = Vec::new();
-    let mut checked: Vec<bool> = Vec::new();
+    // The faces alive, kept as a list: most of the faces ever made are dead.
     let mut alive: Vec<usize> = Vec::new();
     let tight = |b: &Bracket| b.1.is_finite() && b.2 - b.1 <= 1e-12 * b.2.abs();
     loop {
@@ -159,7 +134,6 @@ pub(super) fn nearest_facets_by_support(
             }
             brackets.push(bracket(&hull.faces[f].plane));
             refined.push(false);
-            checked.push(false);
         }
         let ceiling = alive
             .iter()
@@ -170,6 +144,7 @@ pub(super) fn nearest_facets_by_support(
             if brackets[f].1 <= ceiling && !refined[f] && !tight(&brackets[f]) {
                 let face = &mut hull.faces[f];
                 brackets[f] = match face.plane.precise_offset(vertices(&hull.points, &face.v)) {
+                    // Within 2^-50 relative (`Hyperplane::precise_offset`).
                     Some(d) => (d, d - 1e-14 * d.abs(), d + 1e-14 * d.abs()),
                     None => (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY),
                 };
@@ -180,41 +155,28 @@ pub(super) fn nearest_facets_by_support(
         if any_refined {
             continue;
         }
-        // The candidates not yet checked, nearest first: checked one after another until
-        // one's support point is added (then the brackets change).
-        let mut order: Vec<usize> = alive
+        let mut near: Vec<usize> = alive
             .iter()
             .copied()
-            .filter(|&f| brackets[f].1 <= ceiling && !checked[f])
+            .filter(|&f| brackets[f].1 <= ceiling)
             .collect();
-        order.sort_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
-        let mut grew = false;
-        for f in order {
-            let (normal, _) = hull.faces[f].plane.rounded_normal();
-            if hull.add_new_point(support(&normal), f) {
-                grew = true;
-                break;
-            }
-            checked[f] = true;
-        }
-        if grew {
+        near.sort_by(|&a, &b| brackets[a].0.total_cmp(&brackets[b].0));
+        if grow(&mut hull, &near) {
             continue;
         }
-        alive.retain(|&f| brackets[f].1 <= ceiling);
         let points = std::mem::take(&mut hull.points);
         let mut faces: Vec<Option<Face>> = hull.faces.into_iter().map(Some).collect();
-        let kept = alive
+        let kept = near
             .into_iter()
             .filter_map(|f| {
                 let face = faces[f].take()?;
-                let facet = Facet {
+                Some(Facet {
                     v: face.v,
                     plane: face.plane,
-                };
-                Some((facet, brackets[f]))
+                })
             })
             .collect();
-        return Some((points, kept));
+        return (points, kept);
     }
 }
 

@@ -399,10 +399,9 @@ pub fn epsilon_l1(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> f
         return 0.0;
     }
     let (points, s) = quality_wrenches(contacts, frame);
-    let Some(nearest) = super::hull::nearest_facets(&points, signed_bracket) else {
+    let Some(mut facets) = super::hull::nearest_facets(&points, signed_bracket) else {
         return 0.0;
     };
-    let mut facets: Vec<Facet> = nearest.into_iter().map(|(f, _)| f).collect();
     times_power_of_two(least_distance(&points, &mut facets), -s)
 }
 
@@ -493,10 +492,9 @@ fn linf_of_force_closure(contacts: &[SpatialContact], points: &[Point6], s: i32)
             }
             super::hull::nearest_facets_by_support(&start, support, signed_bracket)
         });
-    let Some((vertices, nearest)) = grown else {
+    let Some((vertices, mut facets)) = grown else {
         return 0.0;
     };
-    let mut facets: Vec<Facet> = nearest.into_iter().map(|(f, _)| f).collect();
     times_power_of_two(least_distance(&vertices, &mut facets), -s)
 }
 
