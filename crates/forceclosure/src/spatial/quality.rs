@@ -377,10 +377,10 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
 /// exact verdict, the same refinement of the nearest facets' offsets, so the same value
 /// to a few rounding errors), without the volume, from a hull grown towards the origin
 /// only: faces are added where they could be nearer the origin than every face so far
-/// (the expanding polytope of GJK's EPA, on the exact conflict graph), so a grasp of many
-/// contacts builds a fraction of its hull (about a quarter of the points of 100 contacts
-/// x 8 rays, and a third of the time). A grasp of few contacts, whose nearest facet
-/// involves most points, builds most of it.
+/// (the expanding polytope of GJK's EPA, on the exact conflict graph), so a grasp builds
+/// a fraction of its hull: about a sixth of the whole hull's time for 4 contacts x 8
+/// rays (`forceclosure bench` prints both), and a grasp of 100 x 8 adds about a quarter
+/// of its points.
 ///
 /// ```
 /// use forceclosure::spatial::{quality::{epsilon_l1, quality, SpatialQualityFrame}, SpatialContact};
