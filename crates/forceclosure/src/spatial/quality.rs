@@ -379,8 +379,7 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
 /// only: faces are added where they could be nearer the origin than every face so far
 /// (the expanding polytope of GJK's EPA, on the exact conflict graph), so a grasp builds
 /// a fraction of its hull: about a sixth of the whole hull's time for 4 contacts x 8
-/// rays (`forceclosure bench` prints both), and a grasp of 100 x 8 adds about a quarter
-/// of its points.
+/// rays (`forceclosure bench` prints both).
 ///
 /// ```
 /// use forceclosure::spatial::{quality::{epsilon_l1, quality, SpatialQualityFrame}, SpatialContact};
