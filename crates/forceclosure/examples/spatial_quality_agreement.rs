@@ -11,7 +11,7 @@
 //!
 //! A second argument picks families (`1,5`). `.ci/run` runs it on a smaller number. The
 //! epsilon alone ([`epsilon_l1`], the hull grown towards the origin only) is held to
-//! the whole hull's within `1e-14` relative on every grasp.
+//! the whole hull's within `1e-14` relative (or `1e-14` absolute near zero) on every grasp.
 
 use forceclosure::sampling::random_spatial_grasp;
 use forceclosure::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
@@ -59,15 +59,18 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
     }
     let ours = quality(&g, &frame).epsilon_l1;
     let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
-    // The epsilon alone, from the hull grown towards the origin only: the same value.
+    // The largest wrench component, for the absolute tolerance near zero.
+    let unit = 2f64.powi(-s);
+    // The epsilon alone, from the hull grown towards the origin only: the same value,
+    // or both at the rounding level of the wrenches (a grasp whose rounded hull has the
+    // origin on its boundary: the two hulls' slivers there differ).
     let alone = epsilon_l1(&g, &frame);
-    if (alone - ours).abs() > 1e-14 * ours.max(alone) {
+    let apart = (alone - ours).abs();
+    if apart > 1e-14 * ours.max(alone) && apart > 1e-14 * unit {
         return Err(format!(
             "family {f} grasp {i}: epsilon {ours:e} from the whole hull, {alone:e} alone"
         ));
     }
-    // The largest wrench component, for the absolute tolerance near zero.
-    let unit = 2f64.powi(-s);
     let diff = (ours - theirs).abs();
     let relative = if ours.max(theirs) > 0.0 {
         diff / ours.max(theirs)

@@ -159,8 +159,12 @@ fn the_epsilon_alone_is_the_whole_hulls() {
     let mut positive = 0;
     let mut check = |g: &[SpatialContact], what: &str| {
         let (alone, whole) = (epsilon_l1(g, &frame), quality(g, &frame).epsilon_l1);
+        // Relative, or absolute at the wrenches' rounding level (the origin on the
+        // rounded hull's boundary, where the two hulls' slivers differ).
+        let unit = 2f64.powi(-quality_wrenches(g, &frame).1);
+        let apart = (alone - whole).abs();
         assert!(
-            (alone - whole).abs() <= 1e-14 * whole,
+            apart <= 1e-14 * whole.max(alone) || apart <= 1e-14 * unit,
             "{what}: {alone:e} alone, {whole:e} from the whole hull"
         );
         positive += usize::from(whole > 0.0);

@@ -373,13 +373,15 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
     }
 }
 
-/// The L1 epsilon alone: [`quality`]'s `epsilon_l1` (the same definition, the same
-/// exact verdict, the same refinement of the nearest facets' offsets, so the same value
-/// to a few rounding errors), without the volume, from a hull grown towards the origin
-/// only: faces are added where they could be nearer the origin than every face so far
-/// (the expanding polytope of GJK's EPA, on the exact conflict graph), so a grasp builds
-/// a fraction of its hull: about a sixth of the whole hull's time for 4 contacts x 8
-/// rays (`forceclosure bench` prints both).
+/// The L1 epsilon alone, without the volume: [`quality`]'s `epsilon_l1` (the same
+/// definition, exact verdict and refinement of the nearest facets' offsets, so the same
+/// value to a few rounding errors; where the origin lies within rounding of the rounded
+/// hull's boundary, both are at the wrenches' rounding level and may differ there, the
+/// two hulls' slivers differing). The hull is grown towards the origin only: faces are
+/// added where they could be nearer the origin than every face so far (the expanding
+/// polytope of GJK's EPA, on the exact conflict graph), so a grasp builds a fraction of
+/// its hull: about a sixth of the whole hull's time for 4 contacts x 8 rays
+/// (`forceclosure bench` prints both).
 ///
 /// ```
 /// use forceclosure::spatial::{quality::{epsilon_l1, quality, SpatialQualityFrame}, SpatialContact};
@@ -660,8 +662,9 @@ mod tests {
             } else {
                 0.0
             };
+            let apart = (ours - whole).abs();
             assert!(
-                (ours - whole).abs() <= 1e-13 * whole,
+                apart <= 1e-13 * whole || apart <= 1e-14 * 2f64.powi(-s),
                 "grasp {i}: {ours:e} grown, {whole:e} whole"
             );
             positive += usize::from(ours > 0.0);
