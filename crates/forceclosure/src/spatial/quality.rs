@@ -502,6 +502,21 @@ fn linf_of_force_closure(contacts: &[SpatialContact], points: &[Point6], s: i32)
 /// A facet's signed offset `N . v_0 / |N|` bracketed from the filter's normal and its
 /// error bound (negative when the origin is beyond the facet).
 fn signed_bracket(plane: &crate::predicates::hyperplane::Hyperplane) -> super::hull::Bracket {
+    let (h, h_err, len, len_err) = offset_parts(plane);
+    let estimate = h / len;
+    if !(len > len_err && h_err.is_finite()) {
+        return (estimate, f64::NEG_INFINITY, f64::INFINITY);
+    }
+    let (lo, hi) = (h - h_err, h + h_err);
+    let (short, long) = (len - len_err, len + len_err);
+    let low = lo / if lo >= 0.0 { long } else { short };
+    let high = hi / if hi >= 0.0 { short } else { long };
+    (estimate, low, high)
+}
+
+/// A facet's offset as `h / len` from the filter's normal `N`: `h = N . v_0` and `len =
+/// |N|` as rounded, each with a bound on its error (`(h, h_err, len, len_err)`).
+fn offset_parts(plane: &crate::predicates::hyperplane::Hyperplane) -> (f64, f64, f64, f64) {
     let (n, err) = plane.rounded_normal();
     let b = plane.base();
     let h: f64 = (0..6).map(|k| n[k] * b[k]).sum();
@@ -516,15 +531,7 @@ fn signed_bracket(plane: &crate::predicates::hyperplane::Hyperplane) -> super::h
         hypot(hypot(err[0], err[1]), hypot(err[2], err[3])),
         hypot(err[4], err[5]),
     ) + 8.0 * U * len;
-    let estimate = h / len;
-    if !(len > len_err && h_err.is_finite()) {
-        return (estimate, f64::NEG_INFINITY, f64::INFINITY);
-    }
-    let (lo, hi) = (h - h_err, h + h_err);
-    let (short, long) = (len - len_err, len + len_err);
-    let low = lo / if lo >= 0.0 { long } else { short };
-    let high = hi / if hi >= 0.0 { short } else { long };
-    (estimate, low, high)
+    (h, h_err, len, len_err)
 }
 
 /// The hull's volume: the simplices from the points' centroid to its facets, `|N . (c -
@@ -556,20 +563,7 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
     let mut brackets: Vec<(f64, f64, f64)> = facets
         .iter()
         .map(|f| {
-            let (n, err) = f.plane.rounded_normal();
-            let b = f.plane.base();
-            let h: f64 = (0..6).map(|k| n[k] * b[k]).sum();
-            let h_err: f64 = (0..6)
-                .map(|k| err[k] * b[k].abs() + 8.0 * U * (n[k] * b[k]).abs())
-                .sum();
-            let len = hypot(
-                hypot(hypot(n[0], n[1]), hypot(n[2], n[3])),
-                hypot(n[4], n[5]),
-            );
-            let len_err = hypot(
-                hypot(hypot(err[0], err[1]), hypot(err[2], err[3])),
-                hypot(err[4], err[5]),
-            ) + 8.0 * U * len;
+            let (h, h_err, len, len_err) = offset_parts(&f.plane);
             let estimate = h / len;
             let low = ((h - h_err) / (len + len_err)).max(0.0);
             let high = if len > len_err && h_err.is_finite() {
