@@ -319,25 +319,16 @@ impl Hull {
     /// Adds `q`, a point not among the hull's, if it sees face `f` (alive) strictly: the
     /// faces it sees strictly form a connected region of the boundary, found from `f`
     /// across the faces' neighbours with the exact side test, and `q` is then joined to
-    /// its horizon as by [`Hull::add_point`]. `false` (and nothing changed but the point
-    /// list) when it does not see `f` strictly.
+    /// its horizon as by [`Hull::add_point`]. `false` (and nothing changed) when it does
+    /// not see `f` strictly.
     fn add_new_point(&mut self, q: Point6, f: usize) -> bool {
-        let p = self.points.len();
-        self.points.push(q);
-        self.sees.push(Vec::new());
-        self.done.push(false);
-        self.point_mark.push(usize::MAX);
         let mut tested: rustc_hash::FxHashSet<usize> = Default::default();
         let mut stack = vec![f];
         tested.insert(f);
         let mut visible = Vec::new();
         while let Some(g) = stack.pop() {
             let face = &mut self.faces[g];
-            if !face.alive
-                || face
-                    .plane
-                    .side(vertices(&self.points, &face.v), &self.points[p])
-                    != Sign::Positive
+            if !face.alive || face.plane.side(vertices(&self.points, &face.v), &q) != Sign::Positive
             {
                 continue;
             }
@@ -349,10 +340,13 @@ impl Hull {
             }
         }
         if visible.is_empty() {
-            self.done[p] = true;
             return false;
         }
-        self.sees[p] = visible;
+        let p = self.points.len();
+        self.points.push(q);
+        self.sees.push(visible);
+        self.done.push(false);
+        self.point_mark.push(usize::MAX);
         self.add_point(p);
         true
     }
