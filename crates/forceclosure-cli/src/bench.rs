@@ -299,47 +299,28 @@ pub fn run(n: usize, seed: u64, json: bool, data: Option<&str>) -> Result<()> {
     let spatial = SpatialTimes::measure(n.min(20_000), seed);
     // The spatial L1 quality (a 6D hull a grasp), on the first few spatial grasps.
     let spatial_few = forceclosure::sampling::random_spatial_grasps(n.clamp(1, 100), 4, 8, seed);
-    let mut quality_times: Vec<f64> = spatial_few
-        .iter()
-        .map(|g| {
-            let t = Instant::now();
-            black_box(forceclosure::spatial::quality::quality(
-                black_box(g),
-                &Default::default(),
-            ));
-            t.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    quality_times.sort_by(f64::total_cmp);
-    let spatial_quality_ms = median(quality_times);
-    // The epsilon alone (a hull grown towards the origin only): on the same grasps, and on
-    // one grasp of 100 contacts x 8 rays, where it leaves most of the hull unbuilt.
-    let epsilon_ms = |g: &[forceclosure::spatial::SpatialContact]| {
+    use forceclosure::spatial::{quality as sq, SpatialContact};
+    // Milliseconds of one call of `f` on a grasp, and their median over `spatial_few`.
+    fn ms<T>(g: &[SpatialContact], f: impl Fn(&[SpatialContact]) -> T) -> f64 {
         let t = Instant::now();
-        black_box(forceclosure::spatial::quality::epsilon_l1(
-            black_box(g),
-            &Default::default(),
-        ));
+        black_box(f(black_box(g)));
         t.elapsed().as_secs_f64() * 1e3
+    }
+    let median_ms = |f: &dyn Fn(&[SpatialContact]) -> f64| {
+        let mut times: Vec<f64> = spatial_few.iter().map(|g| ms(g, f)).collect();
+        times.sort_by(f64::total_cmp);
+        median(times)
     };
-    let mut epsilon_times: Vec<f64> = spatial_few.iter().map(|g| epsilon_ms(g)).collect();
-    epsilon_times.sort_by(f64::total_cmp);
-    let spatial_epsilon_ms = median(epsilon_times);
-    let mut linf_times: Vec<f64> = spatial_few
-        .iter()
-        .map(|g| {
-            let t = Instant::now();
-            black_box(forceclosure::spatial::quality::epsilon_linf(
-                black_box(g),
-                &Default::default(),
-            ));
-            t.elapsed().as_secs_f64() * 1e3
-        })
-        .collect();
-    linf_times.sort_by(f64::total_cmp);
-    let spatial_linf_ms = median(linf_times);
+    let spatial_quality_ms = median_ms(&|g| sq::quality(g, &Default::default()).epsilon_l1);
+    // The epsilons alone (hulls grown towards the origin only): on the same grasps, and
+    // the L1 one on a grasp of 100 contacts x 8 rays, where it leaves most of the hull
+    // unbuilt.
+    let spatial_epsilon_ms = median_ms(&|g| sq::epsilon_l1(g, &Default::default()));
+    let spatial_linf_ms = median_ms(&|g| sq::epsilon_linf(g, &Default::default()));
     let many = forceclosure::sampling::random_spatial_grasps(1, 100, 8, seed);
-    let epsilon_100_ms = many.first().map_or(f64::NAN, |g| epsilon_ms(g));
+    let epsilon_100_ms = many.first().map_or(f64::NAN, |g| {
+        ms(g, |g| sq::epsilon_l1(g, &Default::default()))
+    });
     let mut out = String::new();
     if json {
         writeln!(
