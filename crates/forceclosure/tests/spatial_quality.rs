@@ -9,6 +9,16 @@ use forceclosure::spatial::quality::{
 use forceclosure::spatial::{is_force_closure, SpatialContact};
 use forceclosure_reference::spatial_quality as reference;
 
+/// Moments about the origin, torques over a length of 1: the frames of the hand-derived
+/// polytopes.
+fn about_origin_unit_length() -> SpatialQualityFrame {
+    SpatialQualityFrame::default()
+        .about([0.0; 3])
+        .unwrap()
+        .with_length(1.0)
+        .unwrap()
+}
+
 /// Forces `+-e_x, +-e_y, +-e_z` at the origin and three soft fingers there whose normals
 /// are the axes, torsion 1: the wrenches (moments about the origin, length 1) are `+-e_k`
 /// of `R^6`, the cross-polytope: its facets are `sum +-x_k = 1`, at `1 / sqrt(6)` from
@@ -35,11 +45,7 @@ fn the_cross_polytope_by_hand() {
             .with_torsion(1.0)
             .unwrap(),
     ];
-    let frame = SpatialQualityFrame::default()
-        .about(o)
-        .unwrap()
-        .with_length(1.0)
-        .unwrap();
+    let frame = about_origin_unit_length();
     assert!(is_force_closure(&grasp));
     let q = quality(&grasp, &frame);
     let expected = 1.0 / 6f64.sqrt();
@@ -204,11 +210,7 @@ fn the_product_of_diamonds_by_hand() {
                 .unwrap()
         })
         .collect();
-    let frame = SpatialQualityFrame::default()
-        .about(o)
-        .unwrap()
-        .with_length(1.0)
-        .unwrap();
+    let frame = about_origin_unit_length();
     assert!(is_force_closure(&grasp));
     let linf = epsilon_linf(&grasp, &frame);
     let expected = 1.0 / 2f64.sqrt();
