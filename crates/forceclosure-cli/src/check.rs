@@ -8,7 +8,7 @@ use forceclosure::quality::{Quality, QualityFrame};
 use forceclosure::spatial::coulomb::{self, CoulombAnswer, CoulombContact, CoulombFriction};
 use forceclosure::spatial::quality::{SpatialQuality, SpatialQualityFrame};
 use forceclosure::spatial::{ContactForces, SpatialContact};
-pub use forceclosure_report::friction::{min_mu_columns, min_mu_parts};
+pub use forceclosure_report::friction::min_mu_parts;
 use forceclosure_report::number::FloatText;
 use std::io::{IsTerminal, Read, Write};
 use std::time::Instant;

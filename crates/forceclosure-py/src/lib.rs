@@ -451,7 +451,8 @@ fn spatial_is_force_closure<'py>(
 }
 
 /// Spatial quality of `n` grasps (`forceclosure::spatial::quality::quality`, default
-/// frame): the L1 epsilon and the L1 hull's volume, as two arrays. Arguments as
+/// frame): the L1 epsilon, the L-infinity epsilon and the L1 hull's volume, as three
+/// arrays. Arguments as
 /// `spatial_is_force_closure`.
 #[pyfunction]
 #[pyo3(signature = (contacts, mu, torsion, sides, tangents=None, threads=None))]
