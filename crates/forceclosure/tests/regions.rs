@@ -196,95 +196,125 @@ fn regions_on_random_polygons_are_sound_and_maximal() {
 /// exactly as integers: `m^2 |t|^2`.
 #[test]
 fn the_widest_region_is_the_brute_force_optimum() {
-    use forceclosure::{is_force_closure_cones, Contact, FrictionCone};
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
     let (mut compared, mut empty) = (0, 0);
     for round in 0..90 {
-        let p = loop {
-            let p = polygon(&mut rng);
-            if p.vertices()
-                .iter()
-                .all(|q| q.x.fract() == 0.0 && q.y.fract() == 0.0)
-            {
-                break p;
-            }
-        };
         let d = 2 + round % 2;
         let bits: u32 = if d == 2 {
             3 + round as u32 % 3
         } else {
             3 + round as u32 % 2
         };
-        let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..p.len())).collect();
         let mu = [0.25, 0.5, 1.0, 0.125, 2.0][round % 5];
-        let e = on(&p, &edges, mu);
-        let scale = f64::from(1u32 << bits);
-        // The points a + s (b - a) are exact: small integers over 2^bits.
-        let holds = |s: &[f64]| {
-            let cones: Vec<FrictionCone> = e
-                .iter()
-                .zip(s)
-                .map(|(c, &s)| {
-                    let (a, b) = (c.start(), c.end());
-                    let t = [b.x - a.x, b.y - a.y];
-                    let k = Contact::new([a.x + s * t[0], a.y + s * t[1]], [-t[1], t[0]]).unwrap();
-                    FrictionCone::new(k, Friction::new(mu).unwrap())
-                })
-                .collect();
-            is_force_closure_cones(&cones)
-        };
-        let lengths: Vec<u128> = e
-            .iter()
-            .map(|c| {
-                let (a, b) = (c.start(), c.end());
-                ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)) as u128
-            })
-            .collect();
-        let points: Vec<Vec<u32>> = grid_points(&e, bits)
-            .into_iter()
-            .map(|(s, _)| s.iter().map(|&x| (x * scale) as u32).collect())
-            .filter(|m: &Vec<u32>| {
-                holds(&m.iter().map(|&m| f64::from(m) / scale).collect::<Vec<_>>())
-            })
-            .collect();
-        // The smallest width of [x, y] as (steps, edge); compare m |t_i| by m^2 |t_i|^2.
-        let square = |(m, i): (u32, usize)| u128::from(m).pow(2) * lengths[i];
-        let narrowest = |x: &[u32], y: &[u32]| {
-            (0..d)
-                .map(|i| (y[i] - x[i], i))
-                .min_by_key(|&w| square(w))
-                .unwrap()
-        };
-        let mut best: Option<u128> = None;
-        for x in &points {
-            for y in &points {
-                if x.iter().zip(y).all(|(a, b)| a <= b) {
-                    let w = square(narrowest(x, y));
-                    best = Some(best.map_or(w, |b| b.max(w)));
-                }
-            }
-        }
-        match (optimal_icr(&e, bits), best) {
-            (None, None) => empty += 1,
-            (Some(icr), Some(best)) => {
-                let m = |v: &[f64]| -> Vec<u32> { v.iter().map(|&x| (x * scale) as u32).collect() };
-                let (x, y) = (m(&icr.lower), m(&icr.upper));
-                assert!(
-                    points.contains(&x) && points.contains(&y),
-                    "{p:?} {edges:?}"
-                );
-                assert_eq!(
-                    square(narrowest(&x, &y)),
-                    best,
-                    "{p:?} {edges:?} mu {mu} bits {bits}"
-                );
-                compared += 1;
-            }
-            (found, best) => panic!("{found:?} against {best:?} on {p:?} {edges:?}"),
+        match widest_against_brute_force(&mut rng, d, bits, mu) {
+            true => compared += 1,
+            false => empty += 1,
         }
     }
     println!("compared {compared}, no grid point {empty}");
     assert!(compared > 40, "{compared} {empty}");
+}
+
+/// The same for four frictionless fingers, the fewest that can hold a polygon without
+/// friction: each finger's two cone edges are then one force, whose circuits the tuple
+/// keeps once.
+#[test]
+fn the_widest_frictionless_region_is_the_brute_force_optimum() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(23);
+    let (mut compared, mut empty) = (0, 0);
+    for round in 0..60 {
+        match widest_against_brute_force(&mut rng, 4, 2 + round % 2, 0.0) {
+            true => compared += 1,
+            false => empty += 1,
+        }
+    }
+    println!("compared {compared}, no grid point {empty}");
+    assert!(compared >= 10 && empty >= 10, "{compared} {empty}");
+}
+
+/// One round of the brute-force comparison on a random integer polygon and `d` random
+/// edges: `true` when a region was compared, `false` when neither side found a
+/// force-closure grid point.
+fn widest_against_brute_force(
+    rng: &mut rand_chacha::ChaCha8Rng,
+    d: usize,
+    bits: u32,
+    mu: f64,
+) -> bool {
+    use forceclosure::{is_force_closure_cones, Contact, FrictionCone};
+    let p = loop {
+        let p = polygon(rng);
+        if p.vertices()
+            .iter()
+            .all(|q| q.x.fract() == 0.0 && q.y.fract() == 0.0)
+        {
+            break p;
+        }
+    };
+    let edges: Vec<usize> = (0..d).map(|_| rng.random_range(0..p.len())).collect();
+    let e = on(&p, &edges, mu);
+    let scale = f64::from(1u32 << bits);
+    // The points a + s (b - a) are exact: small integers over 2^bits.
+    let holds = |s: &[f64]| {
+        let cones: Vec<FrictionCone> = e
+            .iter()
+            .zip(s)
+            .map(|(c, &s)| {
+                let (a, b) = (c.start(), c.end());
+                let t = [b.x - a.x, b.y - a.y];
+                let k = Contact::new([a.x + s * t[0], a.y + s * t[1]], [-t[1], t[0]]).unwrap();
+                FrictionCone::new(k, Friction::new(mu).unwrap())
+            })
+            .collect();
+        is_force_closure_cones(&cones)
+    };
+    let lengths: Vec<u128> = e
+        .iter()
+        .map(|c| {
+            let (a, b) = (c.start(), c.end());
+            ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)) as u128
+        })
+        .collect();
+    let points: Vec<Vec<u32>> = grid_points(&e, bits)
+        .into_iter()
+        .map(|(s, _)| s.iter().map(|&x| (x * scale) as u32).collect())
+        .filter(|m: &Vec<u32>| holds(&m.iter().map(|&m| f64::from(m) / scale).collect::<Vec<_>>()))
+        .collect();
+    // The smallest width of [x, y] as (steps, edge); compare m |t_i| by m^2 |t_i|^2.
+    let square = |(m, i): (u32, usize)| u128::from(m).pow(2) * lengths[i];
+    let narrowest = |x: &[u32], y: &[u32]| {
+        (0..d)
+            .map(|i| (y[i] - x[i], i))
+            .min_by_key(|&w| square(w))
+            .unwrap()
+    };
+    let mut best: Option<u128> = None;
+    for x in &points {
+        for y in &points {
+            if x.iter().zip(y).all(|(a, b)| a <= b) {
+                let w = square(narrowest(x, y));
+                best = Some(best.map_or(w, |b| b.max(w)));
+            }
+        }
+    }
+    match (optimal_icr(&e, bits), best) {
+        (None, None) => false,
+        (Some(icr), Some(best)) => {
+            let m = |v: &[f64]| -> Vec<u32> { v.iter().map(|&x| (x * scale) as u32).collect() };
+            let (x, y) = (m(&icr.lower), m(&icr.upper));
+            assert!(
+                points.contains(&x) && points.contains(&y),
+                "{p:?} {edges:?}"
+            );
+            assert_eq!(
+                square(narrowest(&x, &y)),
+                best,
+                "{p:?} {edges:?} mu {mu} bits {bits}"
+            );
+            true
+        }
+        (found, best) => panic!("{found:?} against {best:?} on {p:?} {edges:?}"),
+    }
 }
 
 /// Translating by a dyadic vector, quarter turns, scaling by 2 and relabelling the

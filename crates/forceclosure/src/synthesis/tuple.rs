@@ -69,19 +69,28 @@ impl<'a> EdgeTuple<'a> {
             let side = |s| (0..n).any(|j| c(i, j) == s);
             side(Sign::Positive) && side(Sign::Negative)
         });
+        // A frictionless finger's two cone edges are one force (`n + 0 t = n - 0 t`, the
+        // same vector at the same point): every circuit through its second edge is, as a
+        // function of the parameters, the circuit through its first (the crosses with every
+        // other force agree, so the orientation does too). Keeping one of each spares the
+        // search below its duplicates, whose crossing orders are exact zeros that only the
+        // last exact stage can decide (a frictionless 4-finger tuple had 56 candidate
+        // triples for 4 distinct ones).
+        let twin = |i: usize| i % 2 == 1 && edges[i / 2].mu() == 0.0;
+        let kept: Vec<usize> = (0..n).filter(|&i| !twin(i)).collect();
         let mut circuits = Vec::new();
         if spans {
-            for i in 0..n {
-                for j in i + 1..n {
+            for (a, &i) in kept.iter().enumerate() {
+                for &j in &kept[a + 1..] {
                     if c(i, j) == Sign::Zero && force_dot_sign(force(i), force(j)) == Sign::Negative
                     {
                         circuits.push(Circuit::Pair(i, j));
                     }
                 }
             }
-            for i in 0..n {
-                for j in i + 1..n {
-                    for k in j + 1..n {
+            for (a, &i) in kept.iter().enumerate() {
+                for (b, &j) in kept.iter().enumerate().skip(a + 1) {
+                    for &k in &kept[b + 1..] {
                         let signs = [c(j, k), c(k, i), c(i, j)];
                         for o in [Sign::Positive, Sign::Negative] {
                             if signs == [o; 3] {
