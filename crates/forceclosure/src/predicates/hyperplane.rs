@@ -25,6 +25,7 @@ use super::filter::Bounded;
 use super::spatial::{cofactors, dot6};
 use super::vocabulary::{Ring, Sign};
 use super::Dyadic;
+use dashu_int::IBig;
 
 /// A point of `R^6`.
 pub(crate) type Point6 = [f64; 6];
@@ -55,6 +56,38 @@ fn sign_of(x: &Dyadic) -> Sign {
     x.sign()
 }
 
+/// An integer, for the cofactors of [`Hyperplane::exact_normal`]: a ring whose only leaves
+/// are the cofactors' `0` and `1`.
+#[derive(Clone)]
+struct Integer(IBig);
+
+impl Ring for Integer {
+    fn leaf(x: f64) -> Self {
+        debug_assert!(x == 0.0 || x == 1.0, "{x}");
+        Integer(IBig::from(u8::from(x == 1.0)))
+    }
+    fn add(&self, o: &Self) -> Self {
+        Integer(&self.0 + &o.0)
+    }
+    fn sub(&self, o: &Self) -> Self {
+        Integer(&self.0 - &o.0)
+    }
+    fn mul(&self, o: &Self) -> Self {
+        Integer(&self.0 * &o.0)
+    }
+    fn neg(&self) -> Self {
+        Integer(-&self.0)
+    }
+    fn add_owned(mut self, o: &Self) -> Self {
+        self.0 += &o.0;
+        self
+    }
+    fn sub_owned(mut self, o: &Self) -> Self {
+        self.0 -= &o.0;
+        self
+    }
+}
+
 impl Hyperplane {
     /// Through `v[0] .. v[5]` (possibly dependent: then every side is `Zero`).
     pub(crate) fn through(v: [&Point6; 6]) -> Hyperplane {
@@ -71,8 +104,22 @@ impl Hyperplane {
     /// base and the filter's inputs again, so it needs the six points.
     fn exact_normal(&mut self, v: [&Point6; 6]) -> &[Dyadic; 6] {
         self.exact.get_or_insert_with(|| {
+            // The thirty differences as integers times one power of two `2^e` (the least
+            // exponent among them): the cofactors are then integer polynomials times
+            // `2^(5 e)`, with no exponents to align at each of their 186 sums.
             let d: [[Dyadic; 6]; 5] = std::array::from_fn(|k| exact_difference(v[k + 1], v[0]));
-            Box::new(cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]))
+            let e = d
+                .iter()
+                .flatten()
+                .filter(|x| x.sign() != Sign::Zero)
+                .map(Dyadic::exponent)
+                .min()
+                .unwrap_or(0);
+            let int = |x: &Dyadic| Integer(x.mantissa() << (x.exponent() - e) as usize);
+            let m: [[Integer; 6]; 5] =
+                std::array::from_fn(|k| std::array::from_fn(|r| int(&d[k][r])));
+            let n = cofactors([&m[0], &m[1], &m[2], &m[3], &m[4]]);
+            Box::new(n.map(|x| Dyadic::from_parts(x.0, 5 * e)))
         })
     }
 
@@ -218,5 +265,45 @@ mod tests {
         let (a, b) = (h.side(refs, &off), h.side(refs, &below));
         assert_ne!(a, Sign::Zero);
         assert_eq!(b, a.flip());
+    }
+
+    /// The exact normal from integers times one power of two is the cofactors evaluated
+    /// in dyadics directly (exponents aligned at every sum), on points whose coordinates
+    /// mix zeros, subnormals, ordinary values and huge ones: compared exactly, by the sign
+    /// of their difference.
+    #[test]
+    fn the_integer_normal_is_the_dyadic_one() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut nonzero = 0;
+        for round in 0..300 {
+            let coordinate = |rng: &mut rand_chacha::ChaCha8Rng| -> f64 {
+                let x: f64 = rng.random_range(-1.0..1.0);
+                match rng.random_range(0..8) {
+                    0 => 0.0,
+                    1 => x * 2f64.powi(-1070),
+                    2 => x * 2f64.powi(900),
+                    3 => (x * 8.0).round(),
+                    _ => x * 2f64.powi(rng.random_range(-80..80)),
+                }
+            };
+            let mut v: Vec<Point6> = (0..6)
+                .map(|_| std::array::from_fn(|_| coordinate(&mut rng)))
+                .collect();
+            if round % 5 == 0 {
+                // Dependent points: the normal is exactly zero.
+                v[5] = v[4];
+            }
+            let refs = [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]];
+            let mut h = Hyperplane::through(refs);
+            let d: [[Dyadic; 6]; 5] = std::array::from_fn(|k| exact_difference(&v[k + 1], &v[0]));
+            let direct: [Dyadic; 6] = cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]);
+            let ours = h.exact_normal(refs);
+            for (a, b) in ours.iter().zip(&direct) {
+                assert_eq!(a.sub(b).sign(), Sign::Zero, "round {round}");
+                nonzero += usize::from(b.sign() != Sign::Zero);
+            }
+        }
+        assert!(nonzero > 1000, "{nonzero}");
     }
 }

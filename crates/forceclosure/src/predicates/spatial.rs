@@ -219,8 +219,8 @@ fn add_column<T: Ring + Clone>(minors: &Level<T>, k: usize, col: &[T; 6]) -> Lev
             total = Some(match (total, (t + k).is_multiple_of(2)) {
                 (None, true) => term,
                 (None, false) => term.neg(),
-                (Some(s), true) => s.add(&term),
-                (Some(s), false) => s.sub(&term),
+                (Some(s), true) => s.add_owned(&term),
+                (Some(s), false) => s.sub_owned(&term),
             });
             t += 1;
         }

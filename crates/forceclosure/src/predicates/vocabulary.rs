@@ -69,6 +69,14 @@ pub(crate) trait Ring: Sized {
     fn neg(&self) -> Self {
         Self::leaf(0.0).sub(self)
     }
+    /// `self + o`, free to reuse `self`'s storage (the big integers' sums in place).
+    fn add_owned(self, o: &Self) -> Self {
+        self.add(o)
+    }
+    /// `self - o`, free to reuse `self`'s storage.
+    fn sub_owned(self, o: &Self) -> Self {
+        self.sub(o)
+    }
 }
 
 /// A coordinate axis of the dual plane.

@@ -102,7 +102,10 @@ pub(super) fn nearest_facets_by_support(
                 continue;
             }
             let (normal, _) = hull.faces[f].plane.rounded_normal();
-            if hull.add_new_point(support(&normal), f) {
+            // A support point already among the hull's (the sum's vertices recur from
+            // face to face) is inside or on it, so beyond no face: no side tests.
+            let q = support(&normal);
+            if !hull.points.contains(&q) && hull.add_new_point(q, f) {
                 return true;
             }
             checked[f] = true;
