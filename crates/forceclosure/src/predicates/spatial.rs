@@ -691,6 +691,68 @@ mod tests {
         ))
     }
 
+    /// The dyadic cofactors expand the determinant: `sum_r c_r v_r` is the 6 x 6
+    /// determinant by its 720 permutations, on columns mixing zeros, small integers, tiny
+    /// and ordinary values, some with a column repeated.
+    #[test]
+    fn the_cofactors_expand_the_determinant() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+        let pick = |rng: &mut rand_chacha::ChaCha8Rng| -> f64 {
+            let x: f64 = rng.random_range(-1.0..1.0);
+            match rng.random_range(0..10) {
+                0 => 0.0,
+                1 => x * 2f64.powi(-70),
+                2 => x * 2f64.powi(-500),
+                3 => f64::from(rng.random_range(-3i32..=3)),
+                _ => x * 2f64.powi(rng.random_range(-20..20)),
+            }
+        };
+        let mut permutations: Vec<([usize; 6], bool)> = Vec::new();
+        for n in 0..6usize.pow(6) {
+            let p: [usize; 6] = std::array::from_fn(|k| n / 6usize.pow(k as u32) % 6);
+            if (0..6).all(|x| p.contains(&x)) {
+                let inversions = (0..6)
+                    .flat_map(|i| (i + 1..6).map(move |j| (i, j)))
+                    .filter(|&(i, j)| p[i] > p[j])
+                    .count();
+                permutations.push((p, inversions % 2 == 0));
+            }
+        }
+        assert_eq!(permutations.len(), 720);
+        let mut nonzero = 0;
+        for round in 0..200 {
+            let mut cols: [[f64; 6]; 6] =
+                std::array::from_fn(|_| std::array::from_fn(|_| pick(&mut rng)));
+            if round % 7 == 0 {
+                cols[4] = cols[1];
+            }
+            let exact: Vec<[Dyadic; 6]> = cols
+                .iter()
+                .map(|c| c.map(|x| Dyadic::from_f64(x).unwrap()))
+                .collect();
+            let c: [&[Dyadic; 6]; 5] = std::array::from_fn(|k| &exact[k]);
+            // Entry (row i, column k) is cols[k][i].
+            let mut det = Dyadic::ZERO;
+            for (p, even) in &permutations {
+                let term = (0..6).fold(Dyadic::from_f64(1.0).unwrap(), |t, k| {
+                    t.mul(&exact[k][p[k]])
+                });
+                det = if *even {
+                    det.add(&term)
+                } else {
+                    det.sub(&term)
+                };
+            }
+            assert_eq!(
+                dot6(&cofactors(c), &exact[5]).sub(&det).sign(),
+                Sign::Zero,
+                "round {round}"
+            );
+            nonzero += usize::from(det.sign() != Sign::Zero);
+        }
+        assert!(nonzero > 100, "{nonzero}");
+    }
+
     /// The hand-kept wrench is the generic tree's, bit for bit, wherever the generic one
     /// is certifiable, and poisoned wherever a leaf is out of range.
     #[test]
