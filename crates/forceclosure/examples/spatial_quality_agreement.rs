@@ -11,7 +11,9 @@
 //!
 //! A second argument picks families (`1,5`). `.ci/run` runs it on a smaller number. The
 //! epsilon alone ([`epsilon_l1`], the hull grown towards the origin only) is held to
-//! the whole hull's within `1e-14` relative (or `1e-14` absolute near zero) on every grasp.
+//! the whole hull's within `1e-14` relative (or `1e-14` absolute near zero) on every grasp,
+//! and the L-infinity epsilon to its bounds by the L1 one: `eps_1 <= eps_inf <= d eps_1`
+//! for `d` contacts (up to `1e-13` relative).
 
 use forceclosure::sampling::random_spatial_grasp;
 use forceclosure::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
@@ -57,7 +59,8 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
     if w.len() > MAX_WRENCHES {
         return Ok(None);
     }
-    let ours = quality(&g, &frame).epsilon_l1;
+    let both = quality(&g, &frame);
+    let ours = both.epsilon_l1;
     let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
     // The largest wrench component, for the absolute tolerance near zero.
     let unit = 2f64.powi(-s);
@@ -69,6 +72,15 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
     if apart > 1e-14 * ours.max(alone) && apart > 1e-14 * unit {
         return Err(format!(
             "family {f} grasp {i}: epsilon {ours:e} from the whole hull, {alone:e} alone"
+        ));
+    }
+    // The L-infinity epsilon between the L1 one (the L1 hull lies in the sum) and `d`
+    // times it (the sum lies in `d` times the L1 hull), up to their rounding.
+    let (linf, d) = (both.epsilon_linf, g.len() as f64);
+    let slack = 1e-13 * ours + 1e-14 * unit;
+    if linf < ours - slack || linf > d * ours + d * slack {
+        return Err(format!(
+            "family {f} grasp {i}: L-infinity epsilon {linf:e} outside [{ours:e}, {d} x {ours:e}]"
         ));
     }
     let diff = (ours - theirs).abs();

@@ -232,6 +232,15 @@ fn the_linf_epsilon_is_bounded_as_the_sets_are() {
     let frame = SpatialQualityFrame::default();
     let mut grasps: Vec<Vec<SpatialContact>> =
         forceclosure::sampling::random_spatial_grasps(12, 4, 8, 3);
+    // Grasp 24 of these had its L-infinity epsilon 0 (below its L1 one, 3.49e-3) until
+    // the support searches took their directions from precise normals: a sliver face's
+    // filter normal pointed away from the sum, so the face passed as checked with the
+    // origin beyond it. (The whole written-out sum's hull: 7.0387e-3, the value now.)
+    grasps.extend(
+        forceclosure::sampling::random_spatial_grasps(30, 4, 8, 7)
+            .into_iter()
+            .skip(20),
+    );
     for f in 0..forceclosure::sampling::spatial_families::SPATIAL_FAMILIES.len() {
         for i in 0..4u64 {
             let g = spatial_family_grasp(f, i);

@@ -170,6 +170,35 @@ impl Hyperplane {
         (value, error)
     }
 
+    /// The normal's direction, each component within `2^-40` of the largest of their true
+    /// values: the filter's normal when its bound allows, else the double-double one's
+    /// when its bound does, else the exact one's, scaled by a power of two and rounded.
+    /// For a sliver (six points all but on a lower-dimensional plane) the filter's normal
+    /// can point anywhere; a search along the normal needs this one. `None` for a
+    /// degenerate hyperplane (`N = 0`).
+    pub(crate) fn direction(&mut self, v: [&Point6; 6]) -> Option<[f64; 6]> {
+        let accurate = |value: &[f64; 6], error: &[f64; 6]| {
+            let top = value.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            top > 0.0 && error.iter().all(|&e| e <= top * 2f64.powi(-40))
+        };
+        let (value, error) = self.rounded_normal();
+        if accurate(&value, &error) {
+            return Some(value);
+        }
+        if let Some(n) = self.double_normal(v) {
+            let value = n.map(|x| x.approximation());
+            let error = n.map(|x| x.error_bound().unwrap_or(f64::INFINITY));
+            if accurate(&value, &error) {
+                return Some(value);
+            }
+        }
+        let n = self.exact_normal(v);
+        let top = n.iter().filter_map(Dyadic::binary_exponent).max()?;
+        Some(std::array::from_fn(|i| {
+            n[i].times_power_of_two(-top).to_f64()
+        }))
+    }
+
     /// The point the hyperplane was built from first, `v_0`.
     pub(crate) fn base(&self) -> &Point6 {
         &self.base

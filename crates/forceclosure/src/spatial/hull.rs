@@ -80,7 +80,9 @@ pub(super) fn nearest_facets(
 /// `M` that span `R^6`), while some face whose bracket could hold the least offset has not
 /// been checked against `M`, the support point of `M` in the direction of its normal,
 /// `support(normal)`, is added if it lies strictly beyond the face (exactly), and the
-/// face is checked otherwise. When every such face is checked, each lies on a supporting
+/// face is checked otherwise. The direction is the precise one (`Hyperplane::direction`):
+/// a sliver's filter normal can point anywhere, and a support point in a wrong direction
+/// would pass the face as checked with `M` beyond it. When every such face is checked, each lies on a supporting
 /// hyperplane of `M` up to the rounding of the support points, and they hold the least
 /// offset of the grown hull, which is inside `M` up to that rounding: the least offset of
 /// `M`. The points (the start's, then those added) and the faces; `None` when `start`
@@ -101,7 +103,11 @@ pub(super) fn nearest_facets_by_support(
             if checked[f] {
                 continue;
             }
-            let (normal, _) = hull.faces[f].plane.rounded_normal();
+            let face = &mut hull.faces[f];
+            let Some(normal) = face.plane.direction(vertices(&hull.points, &face.v)) else {
+                checked[f] = true;
+                continue;
+            };
             // A support point already among the hull's (the sum's vertices recur from
             // face to face) is inside or on it, so beyond no face: no side tests.
             let q = support(&normal);
