@@ -169,7 +169,7 @@ impl Bounded {
 }
 
 #[inline]
-fn leaf_in_range(x: f64) -> bool {
+pub(crate) fn leaf_in_range(x: f64) -> bool {
     (x == 0.0) | nonzero_in_range(x)
 }
 

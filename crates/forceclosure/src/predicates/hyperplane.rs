@@ -13,16 +13,19 @@
 //! flips it, which is how a hull keeps its facets oriented without a further test.
 //!
 //! `N` is evaluated once per hyperplane in the filter (`Bounded`: differences, then the
-//! minors; 27 roundings on the deepest path of `N . (q - v_0)`, well inside the filter's
-//! proof), and each side test is one more dot product under the same bound. What the bound
+//! minors; 25 roundings on the deepest path of `N . (q - v_0)`, well inside the filter's
+//! proof), and each side test is one more dot product under the same bound; where every
+//! point is in the filter's range both are written out on plain `f64`s (the same trees,
+//! bit for bit: `filtered_cofactors_of_differences`, `Hyperplane::filtered_side`), the
+//! hulls' two most frequent evaluations. What the bound
 //! cannot certify (exact zeros: coplanar wrenches, repeated points) is decided on `N` in
 //! dyadic arithmetic, computed once per hyperplane when first needed. The points must be
 //! zero or of magnitude in `[2^-64, 2^64)` in every coordinate for the filter to apply;
 //! outside that every test is exact, and slow.
 
 use super::double::DoubleDouble;
-use super::filter::Bounded;
-use super::spatial::{cofactors, dot6};
+use super::filter::{leaf_in_range, Bounded};
+use super::spatial::{cofactors, dot6, filtered_cofactors_of_differences};
 use super::vocabulary::{Ring, Sign};
 use super::Dyadic;
 use dashu_int::IBig;
@@ -36,6 +39,9 @@ pub(crate) type Point6 = [f64; 6];
 pub(crate) struct Hyperplane {
     base: Point6,
     normal: [Bounded; 6],
+    /// The normal came from `filtered_cofactors_of_differences`: every component has the
+    /// rounding count 20 and every point it was built from is in the filter's range.
+    uniform: bool,
     double: Option<Box<[DoubleDouble; 6]>>,
     exact: Option<Box<[Dyadic; 6]>>,
 }
@@ -91,10 +97,16 @@ impl Ring for Integer {
 impl Hyperplane {
     /// Through `v[0] .. v[5]` (possibly dependent: then every side is `Zero`).
     pub(crate) fn through(v: [&Point6; 6]) -> Hyperplane {
-        let d: [[Bounded; 6]; 5] = std::array::from_fn(|k| bounded_difference(v[k + 1], v[0]));
+        let filtered = filtered_cofactors_of_differences(v);
+        let uniform = filtered.is_some();
+        let normal = filtered.unwrap_or_else(|| {
+            let d: [[Bounded; 6]; 5] = std::array::from_fn(|k| bounded_difference(v[k + 1], v[0]));
+            cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]])
+        });
         Hyperplane {
             base: *v[0],
-            normal: cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]),
+            normal,
+            uniform,
             double: None,
             exact: None,
         }
@@ -139,7 +151,11 @@ impl Hyperplane {
     /// The sign of `det[v_1 - v_0, .., v_5 - v_0, q - v_0]`, exactly; `v` are the points
     /// the hyperplane was built through (in the same order).
     pub(crate) fn side(&mut self, v: [&Point6; 6], q: &Point6) -> Sign {
-        let filtered = dot6(&self.normal, &bounded_difference(q, &self.base));
+        let filtered = if self.uniform {
+            self.filtered_side(q)
+        } else {
+            dot6(&self.normal, &bounded_difference(q, &self.base))
+        };
         if let Some(s) = filtered.certified_sign() {
             return s;
         }
@@ -155,6 +171,33 @@ impl Hyperplane {
         }
         let n = self.exact_normal(v);
         sign_of(&dot6(n, &exact_difference(q, &base)))
+    }
+
+    /// `dot6(N, q - v_0)` in the filter for a `uniform` normal, the same tree on plain
+    /// `f64`s: its value and magnitude bit for bit, and its rounding count, which is 25
+    /// (`20 + 2` for each product, three sums) unless a coordinate of `q` is out of the
+    /// filter's range or a product underflows, when the evaluation is poisoned (the base
+    /// is in range: the normal was built from it). The hulls' most frequent evaluation.
+    #[inline]
+    fn filtered_side(&self, q: &Point6) -> Bounded {
+        let (n, b) = (&self.normal, &self.base);
+        let mut fine = true;
+        let mut value = [0.0f64; 6];
+        let mut magnitude = [0.0f64; 6];
+        for k in 0..6 {
+            let (x, y) = (q[k], b[k]);
+            let (d, nv) = (x - y, n[k].value());
+            let p = nv * d;
+            fine &= leaf_in_range(x) & !((p.abs() <= f64::MIN_POSITIVE) & (nv != 0.0) & (d != 0.0));
+            value[k] = p;
+            magnitude[k] = n[k].magnitude() * (x.abs() + y.abs());
+        }
+        let tree = |t: &[f64; 6]| ((t[0] + t[1]) + (t[2] + t[3])) + (t[4] + t[5]);
+        if fine {
+            Bounded::from_parts(tree(&value), tree(&magnitude), 25)
+        } else {
+            Bounded::poisoned()
+        }
     }
 
     /// The normal as computed in `f64`, and a bound on each component's error.
@@ -334,5 +377,58 @@ mod tests {
             }
         }
         assert!(nonzero > 1000, "{nonzero}");
+    }
+
+    /// The side test written out for a uniform normal is the generic tree's: value,
+    /// magnitude and rounding count bit for bit where it is not poisoned, poisoned where
+    /// the generic one is (a coordinate of the point out of range).
+    #[test]
+    fn the_filtered_side_is_the_generic_tree() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(6);
+        let (mut compared, mut poisoned) = (0, 0);
+        for round in 0..2000 {
+            let pick = |rng: &mut rand_chacha::ChaCha8Rng, wide: bool| -> f64 {
+                let x: f64 = rng.random_range(-1.0..1.0);
+                match rng.random_range(0..10) {
+                    0 => 0.0,
+                    1 => f64::from(rng.random_range(-3i32..=3)),
+                    2 if wide => x * 2f64.powi(-80),
+                    _ => x * 2f64.powi(rng.random_range(-30..30)),
+                }
+            };
+            let v: Vec<Point6> = (0..6)
+                .map(|_| std::array::from_fn(|_| pick(&mut rng, false)))
+                .collect();
+            let refs = [&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]];
+            let h = Hyperplane::through(refs);
+            assert!(h.uniform, "round {round}");
+            let mut q: Point6 = std::array::from_fn(|_| pick(&mut rng, round % 4 == 0));
+            if round % 5 == 0 {
+                q = v[round % 6];
+            }
+            let ours = h.filtered_side(&q);
+            let generic = dot6(&h.normal, &bounded_difference(&q, &h.base));
+            if generic.is_poisoned() {
+                poisoned += 1;
+                assert!(ours.is_poisoned(), "round {round}");
+            } else {
+                compared += 1;
+                assert_eq!(
+                    (
+                        ours.value().to_bits(),
+                        ours.magnitude().to_bits(),
+                        ours.roundings()
+                    ),
+                    (
+                        generic.value().to_bits(),
+                        generic.magnitude().to_bits(),
+                        generic.roundings()
+                    ),
+                    "round {round}"
+                );
+            }
+        }
+        assert!(compared > 1000 && poisoned > 50, "{compared} {poisoned}");
     }
 }

@@ -6,7 +6,7 @@
 //! and leaves whatever the bound cannot certify to its exact integer path.
 
 use super::dyadic::{cross3, dot3, Dyadic};
-use super::filter::{Bounded, LEAF_BOUND, LEAF_MIN};
+use super::filter::{leaf_in_range, Bounded, LEAF_BOUND, LEAF_MIN};
 use super::vocabulary::{Ring, Sign};
 use dashu_int::IBig;
 
@@ -182,6 +182,122 @@ pub(crate) fn cofactors<T: Ring + Clone>(cols: [&[T; 6]; 5]) -> [T; 6] {
         }
     })
 }
+
+/// [`cofactors`] in the filter of the differences `v_1 - v_0, .., v_5 - v_0` (each
+/// `Bounded::leaf(v_k[r]).sub(&Bounded::leaf(v_0[r]))`), the same tree on plain `f64`s:
+/// values and magnitudes bit for bit those of the generic evaluation, and its rounding
+/// count, which on these leaves is the same for every minor of a size (`2, 5, 9, 14, 20`
+/// for one to five columns). `None` where the generic evaluation would be poisoned for
+/// some cofactor (a leaf out of the filter's range, a product underflowing): the caller
+/// takes the generic one. The 6D hulls build a hyperplane for every face, so this is
+/// their most frequent evaluation after the side test.
+pub(crate) fn filtered_cofactors_of_differences(v: [&[f64; 6]; 6]) -> Option<[Bounded; 6]> {
+    let mut value = [0.0f64; 32];
+    let mut magnitude = [0.0f64; 32];
+    let mut in_range = true;
+    for k in 0..5 {
+        for r in 0..6 {
+            let (a, b) = (v[k + 1][r], v[0][r]);
+            in_range &= leaf_in_range(a) & leaf_in_range(b);
+            value[k * 6 + r] = a - b;
+            magnitude[k * 6 + r] = a.abs() + b.abs();
+        }
+    }
+    if !in_range {
+        return None;
+    }
+    let mut minor = [0.0f64; 64];
+    let mut minor_magnitude = [0.0f64; 64];
+    (minor[0], minor_magnitude[0]) = (1.0, 1.0);
+    let mut underflow = false;
+    let (mut sum, mut sum_magnitude) = (0.0f64, 0.0f64);
+    for step in &FILTERED_LAPLACE {
+        let (entry, sub) = (usize::from(step.entry) & 31, usize::from(step.sub) & 63);
+        let (a, b) = (value[entry], minor[sub]);
+        let p = a * b;
+        underflow |= (p.abs() <= f64::MIN_POSITIVE) & (a != 0.0) & (b != 0.0);
+        let m = magnitude[entry] * minor_magnitude[sub];
+        // `sum ± p` (a first term alone): the multiplications by 0, 1 and -1 are exact.
+        (sum, sum_magnitude) = (
+            sum * step.keep + step.sign * p,
+            sum_magnitude * step.keep + m,
+        );
+        if step.last {
+            let target = usize::from(step.target) & 63;
+            (minor[target], minor_magnitude[target]) = (sum, sum_magnitude);
+        }
+    }
+    if underflow {
+        return None;
+    }
+    Some(std::array::from_fn(|r| {
+        let mask = 63 & !(1 << r);
+        let x = Bounded::from_parts(minor[mask], minor_magnitude[mask], 20);
+        if (r + 5) % 2 == 0 {
+            x
+        } else {
+            x.neg()
+        }
+    }))
+}
+
+/// One product of [`filtered_cofactors_of_differences`]: the minor on the rows `target`
+/// (a mask) gains the entry `entry` (`6 k + row`, `k` its last column) times the minor on
+/// the rows `sub` (the target's without `row`), as its first term or after those before,
+/// with the sign of its place; `last` when the minor is then complete.
+#[derive(Clone, Copy)]
+struct FilteredStep {
+    target: u8,
+    entry: u8,
+    sub: u8,
+    last: bool,
+    /// `0` for a minor's first term, else `1`.
+    keep: f64,
+    /// The sign of its place, `1` or `-1`.
+    sign: f64,
+}
+
+/// The products of [`cofactors`] in its order (the row masks by size, each mask's rows
+/// upwards; the `t`-th term of a minor of `k + 1` columns signed `(-1)^(t + k)`).
+const FILTERED_LAPLACE: [FilteredStep; 186] = {
+    let mut steps = [FilteredStep {
+        target: 0,
+        entry: 0,
+        sub: 0,
+        last: false,
+        keep: 0.0,
+        sign: 0.0,
+    }; 186];
+    let mut n = 0;
+    let mut size = 1;
+    while size <= 5 {
+        let mut i = 0;
+        while i < COUNT[size] {
+            let mask = BY_SIZE[size][i];
+            let mut t = 0;
+            let mut row = 0;
+            while row < 6 {
+                if mask >> row & 1 == 1 {
+                    steps[n] = FilteredStep {
+                        target: mask,
+                        entry: ((size - 1) * 6 + row) as u8,
+                        sub: mask & !(1 << row),
+                        last: t + 1 == size,
+                        keep: if t == 0 { 0.0 } else { 1.0 },
+                        sign: if (t + size - 1) % 2 == 0 { 1.0 } else { -1.0 },
+                    };
+                    n += 1;
+                    t += 1;
+                }
+                row += 1;
+            }
+            i += 1;
+        }
+        size += 1;
+    }
+    assert!(n == 186);
+    steps
+};
 
 /// The position of each row mask among the masks of its size (`BY_SIZE`).
 const INDEX: [u8; 64] = {
@@ -751,6 +867,66 @@ mod tests {
             nonzero += usize::from(det.sign() != Sign::Zero);
         }
         assert!(nonzero > 100, "{nonzero}");
+    }
+
+    /// The filtered cofactors of differences written out are the generic tree's: values
+    /// (but for the sign of a zero), magnitudes and rounding counts, and `None` exactly
+    /// where the generic evaluation has a poisoned cofactor (leaves out of range, tiny
+    /// products), on points mixing zeros, small integers and values of every size.
+    #[test]
+    fn the_filtered_cofactors_of_differences_are_the_generic_tree() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+        let (mut some, mut none) = (0, 0);
+        for round in 0..3000 {
+            let wide = round % 3 == 0;
+            let pick = |rng: &mut rand_chacha::ChaCha8Rng| -> f64 {
+                let x: f64 = rng.random_range(-1.0..1.0);
+                match rng.random_range(0..12) {
+                    0 => 0.0,
+                    1 => f64::from(rng.random_range(-3i32..=3)),
+                    2 if wide => x * 2f64.powi(-70),
+                    3 if wide => x * 2f64.powi(70),
+                    4 => x * 2f64.powi(-60),
+                    _ => x * 2f64.powi(rng.random_range(-30..30)),
+                }
+            };
+            let mut v: Vec<[f64; 6]> = (0..6)
+                .map(|_| std::array::from_fn(|_| pick(&mut rng)))
+                .collect();
+            if round % 11 == 0 {
+                v[3] = v[1];
+            }
+            let refs: [&[f64; 6]; 6] = std::array::from_fn(|k| &v[k]);
+            let d: [[Bounded; 6]; 5] = std::array::from_fn(|k| {
+                std::array::from_fn(|r| Bounded::leaf(v[k + 1][r]).sub(&Bounded::leaf(v[0][r])))
+            });
+            let generic = cofactors([&d[0], &d[1], &d[2], &d[3], &d[4]]);
+            match filtered_cofactors_of_differences(refs) {
+                Some(ours) => {
+                    some += 1;
+                    for (x, y) in ours.iter().zip(&generic) {
+                        assert!(
+                            x.value() == y.value()
+                                && (x.value() == 0.0 || x.value().to_bits() == y.value().to_bits())
+                                && x.magnitude().to_bits() == y.magnitude().to_bits()
+                                && x.roundings() == y.roundings(),
+                            "round {round}: {x:?} against {y:?}"
+                        );
+                    }
+                }
+                None => {
+                    none += 1;
+                    assert!(generic.iter().any(|y| y.is_poisoned()), "round {round}");
+                }
+            }
+            if generic.iter().any(|y| y.is_poisoned()) {
+                assert!(
+                    filtered_cofactors_of_differences(refs).is_none(),
+                    "round {round}"
+                );
+            }
+        }
+        assert!(some > 1000 && none > 100, "{some} {none}");
     }
 
     /// The hand-kept wrench is the generic tree's, bit for bit, wherever the generic one
