@@ -379,8 +379,9 @@ pub fn quality(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> Spat
 /// hull's boundary, both are at the wrenches' rounding level and may differ there, the
 /// two hulls' slivers differing). The hull is grown towards the origin only: faces are
 /// added where they could be nearer the origin than every face so far (the expanding
-/// polytope of GJK's EPA, on the exact conflict graph), so a grasp builds a fraction of
-/// its hull: about a sixth of the whole hull's time for 4 contacts x 8 rays
+/// polytope of GJK's EPA: on the exact conflict graph up to 48 wrenches, from the
+/// wrenches' support points along the faces' normals above), so a grasp builds a
+/// fraction of its hull: about a sixth of the whole hull's time for 4 contacts x 8 rays
 /// (`forceclosure bench` prints both).
 ///
 /// ```
@@ -400,10 +401,61 @@ pub fn epsilon_l1(contacts: &[SpatialContact], frame: &SpatialQualityFrame) -> f
         return 0.0;
     }
     let (points, s) = quality_wrenches(contacts, frame);
-    let Some(mut facets) = super::hull::nearest_facets(&points, signed_bracket) else {
-        return 0.0;
+    let by_support = points.len() > SUPPORT_GROWTH_ABOVE;
+    times_power_of_two(l1_grown(&points, by_support), -s)
+}
+
+/// Above this many wrenches [`epsilon_l1`] grows its hull from support points rather than
+/// on the conflict graph. Measured (callgrind, random grasps of `k` contacts x 8 rays):
+/// the conflict graph 2% fewer instructions at 4 x 8, even at 6 x 8, the support points
+/// 33% fewer at 10 x 8 and 40% at 100 x 8 (the conflict graph tests every point beyond a
+/// face against each face that replaces it; the support search tests one a face).
+const SUPPORT_GROWTH_ABOVE: usize = 48;
+
+/// The L1 epsilon of the wrenches `points` of a force-closure grasp (as scaled by
+/// [`quality_wrenches`]): their hull grown towards the origin on the exact conflict graph
+/// (`hull::nearest_facets`) or, `by_support`, from the support points of the wrenches
+/// along the faces' normals (`hull::nearest_facets_by_support`, as for the L-infinity
+/// measure), then the least offset refined. The same value either way to a few rounding
+/// errors.
+fn l1_grown(points: &[Point6], by_support: bool) -> f64 {
+    if !by_support {
+        return match super::hull::nearest_facets(points, signed_bracket) {
+            Some(mut facets) => least_distance(points, &mut facets),
+            None => 0.0,
+        };
+    }
+    let support = |x: &[f64; 6]| -> Point6 {
+        let dot = |w: &Point6| (0..6).map(|k| x[k] * w[k]).sum::<f64>();
+        points
+            .iter()
+            .copied()
+            .reduce(|best, w| if dot(&w) > dot(&best) { w } else { best })
+            .unwrap_or([0.0; 6])
     };
-    times_power_of_two(least_distance(&points, &mut facets), -s)
+    // The axes' support points may lie on one hyperplane: then all the wrenches.
+    let grown =
+        super::hull::nearest_facets_by_support(&axis_supports(support), support, signed_bracket)
+            .or_else(|| super::hull::nearest_facets_by_support(points, support, signed_bracket));
+    match grown {
+        Some((vertices, mut facets)) => least_distance(&vertices, &mut facets),
+        None => 0.0,
+    }
+}
+
+/// The support points along the twelve signed axes, each once: where the grown hulls
+/// start.
+fn axis_supports(support: impl Fn(&[f64; 6]) -> Point6) -> Vec<Point6> {
+    let mut start: Vec<Point6> = Vec::with_capacity(12);
+    for i in 0..12 {
+        let mut x = [0.0; 6];
+        x[i / 2] = if i % 2 == 0 { 1.0 } else { -1.0 };
+        let q = support(&x);
+        if !start.contains(&q) {
+            start.push(q);
+        }
+    }
+    start
 }
 
 /// The L-infinity epsilon: the distance from the origin to the boundary of the Minkowski
@@ -475,13 +527,7 @@ fn linf_of_force_closure(contacts: &[SpatialContact], points: &[Point6], s: i32)
         }
         sum.map(|y| if y.abs() < floor { 0.0 } else { y })
     };
-    let axes: Vec<Point6> = (0..12)
-        .map(|i| {
-            let mut x = [0.0; 6];
-            x[i / 2] = if i % 2 == 0 { 1.0 } else { -1.0 };
-            support(&x)
-        })
-        .collect();
+    let axes = axis_supports(support);
     let grown =
         super::hull::nearest_facets_by_support(&axes, support, signed_bracket).or_else(|| {
             // The axes' support points may lie on one hyperplane: the wrenches' directions
@@ -611,6 +657,47 @@ fn least_distance(points: &[Point6], facets: &mut [Facet]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Both growths of the L1 hull (the conflict graph, the support points) give the
+    /// whole hull's least offset, whichever [`epsilon_l1`] would pick by size: on every
+    /// family of "Grasps in space" (degenerate ones included) and random grasps of 4 to
+    /// 12 contacts.
+    #[test]
+    fn both_growths_are_the_whole_hull() {
+        use crate::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
+        let frame = SpatialQualityFrame::default();
+        let mut grasps: Vec<Vec<SpatialContact>> = Vec::new();
+        for f in 0..SPATIAL_FAMILIES.len() {
+            grasps.extend((0..8u64).map(|i| spatial_family_grasp(f, i)));
+        }
+        for contacts in [4, 8, 12] {
+            grasps.extend(crate::sampling::random_spatial_grasps(6, contacts, 8, 13));
+        }
+        let mut positive = 0;
+        for (i, g) in grasps.iter().enumerate() {
+            if !super::super::is_force_closure(g) {
+                continue;
+            }
+            let (points, s) = quality_wrenches(g, &frame);
+            if points.len() > 120 {
+                continue;
+            }
+            let whole = match hull_facets(&points) {
+                Some(mut facets) => least_distance(&points, &mut facets),
+                None => 0.0,
+            };
+            for by_support in [false, true] {
+                let grown = l1_grown(&points, by_support);
+                let apart = (grown - whole).abs();
+                assert!(
+                    apart <= 1e-14 * whole || apart <= 1e-14,
+                    "grasp {i}, by support {by_support}: {grown:e} grown, {whole:e} whole (scale 2^{s})"
+                );
+            }
+            positive += usize::from(whole > 0.0);
+        }
+        assert!(positive >= 30, "{positive}");
+    }
 
     /// The L-infinity epsilon grown from support points against the whole hull of the
     /// Minkowski sum written out (every sum of one wrench or nothing per contact, the
