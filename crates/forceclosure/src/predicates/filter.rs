@@ -182,6 +182,15 @@ pub(crate) fn nonzero_in_range(x: f64) -> bool {
     biased.wrapping_sub(1023 - LEAF_EXPONENT_LIMIT as u64) < 2 * LEAF_EXPONENT_LIMIT as u64
 }
 
+/// Whether the computed product `p = a * b` may have lost accuracy to underflow, which
+/// poisons a filtered evaluation (module docs). `<=`, not `<`: an exact product just below
+/// the smallest normal number can round up to it, with a relative error above `u`; one
+/// that rounds to more is normal and obeys the model (rounding is monotone).
+#[inline]
+pub(crate) fn product_underflows(p: f64, a: f64, b: f64) -> bool {
+    (p.abs() <= f64::MIN_POSITIVE) & (a != 0.0) & (b != 0.0)
+}
+
 impl Ring for Bounded {
     #[inline]
     fn leaf(x: f64) -> Self {
@@ -221,10 +230,7 @@ impl Ring for Bounded {
     #[inline]
     fn mul(&self, o: &Self) -> Self {
         let value = self.value * o.value;
-        // `<=`, not `<`: an exact product just below the smallest normal number can round up
-        // to it, with a relative error above `u`; one that rounds to more is normal and
-        // obeys the model (rounding is monotone).
-        let underflow = value.abs() <= f64::MIN_POSITIVE && self.value != 0.0 && o.value != 0.0;
+        let underflow = product_underflows(value, self.value, o.value);
         Bounded {
             value,
             magnitude: self.magnitude * o.magnitude,

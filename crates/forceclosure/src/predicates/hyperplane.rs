@@ -24,7 +24,7 @@
 //! outside that every test is exact, and slow.
 
 use super::double::DoubleDouble;
-use super::filter::{leaf_in_range, Bounded};
+use super::filter::{leaf_in_range, product_underflows, Bounded};
 use super::spatial::{cofactors, dot6, filtered_cofactors_of_differences};
 use super::vocabulary::{Ring, Sign};
 use super::Dyadic;
@@ -92,6 +92,23 @@ impl Ring for Integer {
         self.0 -= &o.0;
         self
     }
+}
+
+/// Whether every component of a normal is within `2^-bits` of the largest of its true
+/// values: `value` as computed, `error` bounds on each component's error (infinite where
+/// there is none).
+fn known_to(value: &[f64; 6], error: &[f64; 6], bits: i32) -> bool {
+    let top = value.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    top > 0.0 && error.iter().all(|&e| e <= top * 2f64.powi(-bits))
+}
+
+/// A double-double normal's high parts and the bounds on their errors (infinite where the
+/// stage gives none).
+fn double_parts(n: &[DoubleDouble; 6]) -> ([f64; 6], [f64; 6]) {
+    (
+        n.map(|x| x.approximation()),
+        n.map(|x| x.error_bound().unwrap_or(f64::INFINITY)),
+    )
 }
 
 impl Hyperplane {
@@ -188,7 +205,7 @@ impl Hyperplane {
             let (x, y) = (q[k], b[k]);
             let (d, nv) = (x - y, n[k].value());
             let p = nv * d;
-            fine &= leaf_in_range(x) & !((p.abs() <= f64::MIN_POSITIVE) & (nv != 0.0) & (d != 0.0));
+            fine &= leaf_in_range(x) & !product_underflows(p, nv, d);
             value[k] = p;
             magnitude[k] = n[k].magnitude() * (x.abs() + y.abs());
         }
@@ -220,26 +237,26 @@ impl Hyperplane {
     /// can point anywhere; a search along the normal needs this one. `None` for a
     /// degenerate hyperplane (`N = 0`).
     pub(crate) fn direction(&mut self, v: [&Point6; 6]) -> Option<[f64; 6]> {
-        let accurate = |value: &[f64; 6], error: &[f64; 6]| {
-            let top = value.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            top > 0.0 && error.iter().all(|&e| e <= top * 2f64.powi(-40))
-        };
         let (value, error) = self.rounded_normal();
-        if accurate(&value, &error) {
+        if known_to(&value, &error, 40) {
             return Some(value);
         }
         if let Some(n) = self.double_normal(v) {
-            let value = n.map(|x| x.approximation());
-            let error = n.map(|x| x.error_bound().unwrap_or(f64::INFINITY));
-            if accurate(&value, &error) {
+            let (value, error) = double_parts(n);
+            if known_to(&value, &error, 40) {
                 return Some(value);
             }
         }
+        Some(self.scaled_exact_normal(v)?.map(|x| x.to_f64()))
+    }
+
+    /// The exact normal times a power of two that makes its largest component about 1 (the
+    /// direction unchanged, and sums of its squares and products within `f64`); `None`
+    /// for `N = 0`.
+    fn scaled_exact_normal(&mut self, v: [&Point6; 6]) -> Option<[Dyadic; 6]> {
         let n = self.exact_normal(v);
         let top = n.iter().filter_map(Dyadic::binary_exponent).max()?;
-        Some(std::array::from_fn(|i| {
-            n[i].times_power_of_two(-top).to_f64()
-        }))
+        Some(std::array::from_fn(|i| n[i].times_power_of_two(-top)))
     }
 
     /// The point the hyperplane was built from first, `v_0`.
@@ -255,12 +272,9 @@ impl Hyperplane {
     pub(crate) fn precise_offset(&mut self, v: [&Point6; 6]) -> Option<f64> {
         let base = self.base;
         if let Some(n) = self.double_normal(v) {
-            let hi = n.map(|x| x.approximation());
-            let top = hi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            let precise = top > 0.0
-                && n.iter()
-                    .all(|x| x.error_bound().is_some_and(|e| e <= top * 2f64.powi(-80)));
-            if precise {
+            let (hi, error) = double_parts(n);
+            if known_to(&hi, &error, 80) {
+                let top = hi.iter().fold(0.0f64, |m, x| m.max(x.abs()));
                 // Every component within 2^-80 of the largest of its true value: the
                 // direction to about 2^-80, so that an offset far smaller than the points'
                 // size is still found to f64 precision. Scaled by a power of two (exact),
@@ -273,11 +287,9 @@ impl Hyperplane {
                 return Some(h / squares.sqrt());
             }
         }
-        let n = self.exact_normal(v);
-        // Scale N by a power of two so that its largest component is about 1: the ratio
-        // is unchanged and neither the sum of squares nor the dot product leaves f64.
-        let top = n.iter().filter_map(Dyadic::binary_exponent).max()?;
-        let n: [Dyadic; 6] = std::array::from_fn(|i| n[i].times_power_of_two(-top));
+        // Scaled so that the ratio is unchanged and neither the sum of squares nor the dot
+        // product leaves f64.
+        let n = self.scaled_exact_normal(v)?;
         let h = dot6(&n, &base.map(Dyadic::leaf));
         let squares = dot6(&n, &n);
         Some(h.to_f64() / squares.to_f64().sqrt())

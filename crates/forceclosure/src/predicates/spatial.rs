@@ -6,7 +6,7 @@
 //! and leaves whatever the bound cannot certify to its exact integer path.
 
 use super::dyadic::{cross3, dot3, Dyadic};
-use super::filter::{leaf_in_range, Bounded, LEAF_BOUND, LEAF_MIN};
+use super::filter::{leaf_in_range, product_underflows, Bounded, LEAF_BOUND, LEAF_MIN};
 use super::vocabulary::{Ring, Sign};
 use dashu_int::IBig;
 
@@ -215,7 +215,7 @@ pub(crate) fn filtered_cofactors_of_differences(v: [&[f64; 6]; 6]) -> Option<[Bo
         let (entry, sub) = (usize::from(step.entry) & 31, usize::from(step.sub) & 63);
         let (a, b) = (value[entry], minor[sub]);
         let p = a * b;
-        underflow |= (p.abs() <= f64::MIN_POSITIVE) & (a != 0.0) & (b != 0.0);
+        underflow |= product_underflows(p, a, b);
         let m = magnitude[entry] * minor_magnitude[sub];
         // `sum ± p` (a first term alone): the multiplications by 0, 1 and -1 are exact.
         (sum, sum_magnitude) = (
