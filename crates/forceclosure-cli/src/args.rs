@@ -238,8 +238,11 @@ pub struct CheckArgs {
     /// contacts as reference point, farthest contact distance as length), and the volume
     /// of the L1 wrench hull as l1_volume. Spatial rows: the L1 epsilon and volume in
     /// wrench space R^6 (epsilon_linf that of the Minkowski sum of the contacts' sets).
-    #[arg(long)]
-    pub quality: bool,
+    /// --quality=epsilon-l1: the column epsilon_l1 alone, a data set's quality label,
+    /// about 20 times cheaper on spatial rows (the other two need larger hulls).
+    #[arg(long, value_enum, value_name = "MEASURES", num_args = 0..=1,
+          require_equals = true, default_missing_value = "all")]
+    pub quality: Option<crate::check::QualityMeasures>,
     /// Decide spatial rows with true circular friction cones |f_t| <= mu f_n at each
     /// contact (its tangents or sides are not used), by exactly checked certificates; a
     /// row the search cannot certify either way (a grasp at its critical friction) is

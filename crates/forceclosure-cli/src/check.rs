@@ -40,12 +40,32 @@ impl std::error::Error for Interrupted {}
 pub struct Extras {
     /// The minimal friction coefficient (`--min-mu`).
     pub min_mu: bool,
-    /// The epsilon quality measures (`--quality`).
-    pub quality: bool,
+    /// The epsilon quality measures (`--quality`), when asked for.
+    pub quality: Option<QualityMeasures>,
     /// Spatial rows on true circular cones (`--circular`).
     pub circular: bool,
     /// The width `2^-mu_bits` of the minimal friction's interval on circular cones.
     pub mu_bits: u32,
+}
+
+/// Which quality measures `--quality` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum QualityMeasures {
+    /// The L1 and L-infinity epsilons and the L1 hull's volume.
+    All,
+    /// The L1 epsilon alone (a data set's quality label): on spatial rows the hull grown
+    /// towards the origin only, about 20 times cheaper than the three.
+    EpsilonL1,
+}
+
+impl QualityMeasures {
+    /// The columns, in order.
+    pub fn columns(self) -> &'static [&'static str] {
+        match self {
+            QualityMeasures::All => &["epsilon_l1", "epsilon_linf", "l1_volume"],
+            QualityMeasures::EpsilonL1 => &["epsilon_l1"],
+        }
+    }
 }
 
 /// `--mu-bits` when not given.
@@ -55,7 +75,7 @@ impl Default for Extras {
     fn default() -> Self {
         Extras {
             min_mu: false,
-            quality: false,
+            quality: None,
             circular: false,
             mu_bits: DEFAULT_MU_BITS,
         }
@@ -171,23 +191,35 @@ pub struct Verdict {
     pub quality: Option<QualityColumns>,
 }
 
-/// The quality columns of a row, planar or spatial.
+/// The quality columns of a row, planar or spatial: the L1 epsilon, and the other two
+/// measures when all three were asked for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct QualityColumns {
     /// The L1 epsilon.
     pub epsilon_l1: f64,
     /// The L-infinity epsilon.
-    pub epsilon_linf: f64,
+    pub epsilon_linf: Option<f64>,
     /// The L1 hull's volume.
-    pub l1_volume: f64,
+    pub l1_volume: Option<f64>,
+}
+
+impl QualityColumns {
+    /// The L1 epsilon alone (`--quality=epsilon-l1`).
+    pub fn epsilon_alone(epsilon_l1: f64) -> Self {
+        QualityColumns {
+            epsilon_l1,
+            epsilon_linf: None,
+            l1_volume: None,
+        }
+    }
 }
 
 impl From<Quality> for QualityColumns {
     fn from(q: Quality) -> Self {
         QualityColumns {
             epsilon_l1: q.epsilon_l1,
-            epsilon_linf: q.epsilon_linf,
-            l1_volume: q.l1_volume,
+            epsilon_linf: Some(q.epsilon_linf),
+            l1_volume: Some(q.l1_volume),
         }
     }
 }
@@ -196,8 +228,8 @@ impl From<SpatialQuality> for QualityColumns {
     fn from(q: SpatialQuality) -> Self {
         QualityColumns {
             epsilon_l1: q.epsilon_l1,
-            epsilon_linf: q.epsilon_linf,
-            l1_volume: q.l1_volume,
+            epsilon_linf: Some(q.epsilon_linf),
+            l1_volume: Some(q.l1_volume),
         }
     }
 }
@@ -291,9 +323,16 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
             min_mu: extras.min_mu.then(|| {
                 MinMuCells::of_pyramids(forceclosure::spatial::minimal_friction(contacts))
             }),
-            quality: extras.quality.then(|| {
-                forceclosure::spatial::quality::quality(contacts, &SpatialQualityFrame::default())
-                    .into()
+            quality: extras.quality.map(|measures| {
+                let frame = SpatialQualityFrame::default();
+                match measures {
+                    QualityMeasures::All => {
+                        forceclosure::spatial::quality::quality(contacts, &frame).into()
+                    }
+                    QualityMeasures::EpsilonL1 => QualityColumns::epsilon_alone(
+                        forceclosure::spatial::quality::epsilon_l1(contacts, &frame),
+                    ),
+                }
             }),
         };
     }
@@ -301,9 +340,14 @@ fn evaluate_with(record: Record, force_closure: bool, extras: Extras) -> Verdict
         (Ok(cones), true) => Some(MinMuCells::of_pyramids(minimal_friction(cones))),
         _ => None,
     };
+    // Planar measures cost microseconds together: the epsilon alone is the same call.
     let quality = match (&record.cones, extras.quality) {
-        (Ok(cones), true) => {
-            Some(forceclosure::quality::quality(cones, QualityFrame::default()).into())
+        (Ok(cones), Some(measures)) => {
+            let q = forceclosure::quality::quality(cones, QualityFrame::default());
+            Some(match measures {
+                QualityMeasures::All => q.into(),
+                QualityMeasures::EpsilonL1 => QualityColumns::epsilon_alone(q.epsilon_l1),
+            })
         }
         _ => None,
     };
@@ -355,8 +399,8 @@ impl<W: Write> VerdictWriter<W> {
                     "mu_scale_upper",
                 ]);
             }
-            if extras.quality {
-                names.extend(["epsilon_l1", "epsilon_linf", "l1_volume"]);
+            if let Some(measures) = extras.quality {
+                names.extend(measures.columns());
             }
             w.csv_row(&names)?;
         }
@@ -380,7 +424,7 @@ impl<W: Write> VerdictWriter<W> {
             Err(m) => ("error", m.as_str()),
         };
         let plain = |b: u8| !matches!(b, b',' | b'"' | b'\r' | b'\n');
-        let extras = self.extras.min_mu || self.extras.quality;
+        let extras = self.extras.min_mu || self.extras.quality.is_some();
         if !extras && msg.is_empty() && v.id.bytes().all(plain) {
             // Nothing to quote (the csv crate quotes a field only for a comma, a quote or
             // a line end in it, and writes `\n` after a record): the row as the crate
@@ -414,15 +458,18 @@ impl<W: Write> VerdictWriter<W> {
             row[at + 1] = hi.as_str();
             n += 4;
         }
-        let quality = v
-            .quality
-            .map(|q| [q.epsilon_l1, q.epsilon_linf, q.l1_volume].map(FloatText::new))
-            .unwrap_or_default();
-        if self.extras.quality {
-            for (cell, text) in row[n..n + 3].iter_mut().zip(&quality) {
+        let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
+        let quality = [
+            column(v.quality.map(|q| q.epsilon_l1)),
+            column(v.quality.and_then(|q| q.epsilon_linf)),
+            column(v.quality.and_then(|q| q.l1_volume)),
+        ];
+        if let Some(measures) = self.extras.quality {
+            let k = measures.columns().len();
+            for (cell, text) in row[n..n + k].iter_mut().zip(&quality) {
                 *cell = text.as_str();
             }
-            n += 3;
+            n += k;
         }
         self.csv_row(&row[..n])
     }
@@ -439,8 +486,12 @@ impl<W: Write> VerdictWriter<W> {
         };
         if let Some(q) = &v.quality {
             obj["epsilon_l1"] = serde_json::json!(q.epsilon_l1);
-            obj["epsilon_linf"] = serde_json::json!(q.epsilon_linf);
-            obj["l1_volume"] = serde_json::json!(q.l1_volume);
+            if let Some(x) = q.epsilon_linf {
+                obj["epsilon_linf"] = serde_json::json!(x);
+            }
+            if let Some(x) = q.l1_volume {
+                obj["l1_volume"] = serde_json::json!(x);
+            }
         }
         if let Some(m) = &v.min_mu {
             let (lower, upper) = match m.question {
@@ -480,7 +531,7 @@ fn decide_and_format(
     let mut w = VerdictWriter::rows_only(Vec::new(), format, extras)?;
     let mut summary = Summary::default();
     let spatial_extras =
-        (extras.min_mu || extras.quality) && records.iter().any(|r| r.spatial.is_some());
+        (extras.min_mu || extras.quality.is_some()) && records.iter().any(|r| r.spatial.is_some());
     let rows: Vec<Verdict> = if extras.circular || spatial_extras {
         // Milliseconds a row (circular cones, a spatial grasp's minimal friction or hull):
         // the rows of a piece (about 2,000 of them, one task) spread over the threads too.

@@ -536,6 +536,47 @@ fn quality_columns_are_zero_exactly_when_the_reference_says_not_force_closure() 
     }
 }
 
+/// `--quality=epsilon-l1`: the one column, the same numbers as `--quality`'s first (bad
+/// rows empty), and the flag without a value still before the file name.
+#[test]
+fn quality_epsilon_alone_is_the_first_of_the_three() {
+    let mut alone = examples_with_columns("--quality=epsilon-l1", &["epsilon_l1"]);
+    let mut all = examples_with_columns("--quality", &["epsilon_l1", "epsilon_linf", "l1_volume"]);
+    let mut rows = 0;
+    for (a, b) in alone.records().zip(all.records()) {
+        let (a, b) = (a.unwrap(), b.unwrap());
+        assert_eq!(a.len(), 4, "{a:?}");
+        assert_eq!((&a[0], &a[1], &a[2], &a[3]), (&b[0], &b[1], &b[2], &b[3]));
+        rows += 1;
+    }
+    assert!(rows > 10, "{rows} rows");
+    let before = stdout_of(bin().args(["check", "--quality", EXAMPLES]));
+    assert!(before.starts_with("id,force_closure,message,epsilon_l1,epsilon_linf,l1_volume\n"));
+    let text = stdout_of(bin().args([
+        "check",
+        EXAMPLES,
+        "--quality=epsilon-l1",
+        "--format",
+        "jsonl",
+    ]));
+    let first: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
+    assert!(first["epsilon_l1"].is_number(), "{first}");
+    assert!(
+        first.get("epsilon_linf").is_none() && first.get("l1_volume").is_none(),
+        "{first}"
+    );
+    let out = bin()
+        .args(["check", EXAMPLES, "--quality=volume"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("epsilon-l1") && err.contains("--quality"),
+        "{err}"
+    );
+}
+
 #[test]
 fn bench_prints_the_issue_keys_and_times_a_file() {
     let json: serde_json::Value = serde_json::from_str(&stdout_of(

@@ -551,3 +551,35 @@ fn quality_on_spatial_rows_is_the_librarys() {
         assert!(row["mu_star_upper"].is_number(), "row {i}: {row}");
     }
 }
+
+/// `--quality=epsilon-l1` on spatial rows: the library's `epsilon_l1` (the hull grown
+/// towards the origin) bit for bit, which is also `quality`'s (the whole hull): two
+/// computations of the library held to one number.
+#[test]
+fn the_epsilon_alone_on_spatial_rows_is_the_whole_hulls() {
+    use forceclosure::spatial::quality::{epsilon_l1, quality, SpatialQualityFrame};
+    let dir = tempfile::tempdir().unwrap();
+    let sampled = common::run("sample", &["--spatial", "--grasps", "40", "--seed", "12"]);
+    assert_eq!(sampled.0, Some(0), "{}", sampled.2);
+    let csv = write(&dir, "e.csv", &sampled.1);
+    let (code, out, err) = common::run("check", &[&csv, "--quality=epsilon-l1", "--min-mu"]);
+    assert_eq!(code, Some(0), "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("id,force_closure,message,mu_star_lower,mu_star_upper,mu_scale_lower,mu_scale_upper,epsilon_l1")
+    );
+    let frame = SpatialQualityFrame::default();
+    let grasps = forceclosure::sampling::random_spatial_grasps(40, 4, 8, 12);
+    let mut positive = 0;
+    for (i, (line, g)) in lines.zip(&grasps).enumerate() {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 8, "row {i}: {line}");
+        let e: f64 = f[7].parse().unwrap();
+        assert_eq!(e, epsilon_l1(g, &frame), "row {i}");
+        assert_eq!(e, quality(g, &frame).epsilon_l1, "row {i}");
+        assert_eq!(e > 0.0, is_force_closure(g), "row {i}");
+        positive += usize::from(e > 0.0);
+    }
+    assert!(positive > 3, "{positive} of 40 force closure");
+}

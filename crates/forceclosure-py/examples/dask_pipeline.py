@@ -1,7 +1,7 @@
 """Label a grasp file with force closure on a Dask cluster.
 
     python dask_pipeline.py 'parts/*.csv' OUT_DIR [--scheduler tcp://HOST:8786] [--workers 2]
-                            [--min-mu] [--quality]
+                            [--min-mu] [--quality[=epsilon-l1]]
 
 The input is CSV in the public data set's layout (``id,mu,p1x,...,n3y``; other columns
 are ignored), or spatial CSV as ``forceclosure check`` reads it (``id,mu,p1x,p1y,p1z,
@@ -18,7 +18,10 @@ labels a data set wants in the same pass, in ``check``'s columns and with its va
 for bit (empty where ``check`` leaves them empty): ``mu_star_lower, mu_star_upper,
 mu_scale_lower, mu_scale_upper`` (the certified minimal friction, ``forceclosure.
 min_friction`` / ``forceclosure.spatial.min_friction``) and ``epsilon_l1, epsilon_linf,
-l1_volume`` (``forceclosure.quality`` / ``forceclosure.spatial.quality``). Spatial quality costs milliseconds a grasp, minimal
+l1_volume`` (``forceclosure.quality`` / ``forceclosure.spatial.quality``); with
+``--quality=epsilon-l1`` the column ``epsilon_l1`` alone, as ``check
+--quality=epsilon-l1`` (``forceclosure.spatial.epsilon_l1``: a data set's quality label,
+about 20 times cheaper a spatial row). Spatial quality costs milliseconds a grasp, minimal
 friction milliseconds too (more for grasps whose critical friction is at the rounding
 level): the cluster is for those.
 
@@ -34,7 +37,7 @@ from __future__ import annotations
 import argparse
 import glob
 from functools import partial
-from typing import Any, Callable, Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional, Union
 
 import numpy as np
 import pandas as pd
@@ -75,11 +78,27 @@ def decide(ok: "np.ndarray[Any, Any]", verdict: "np.ndarray[Any, Any]",
 
 MIN_MU = ["mu_star_lower", "mu_star_upper", "mu_scale_lower", "mu_scale_upper"]
 QUALITY = ["epsilon_l1", "epsilon_linf", "l1_volume"]
+#: ``check --quality[=MEASURES]``'s choices and the columns each writes.
+QUALITY_MEASURES = {"all": QUALITY, "epsilon-l1": QUALITY[:1]}
+Quality = Union[bool, str, None]
 
 
-def label_columns(min_mu: bool = False, quality: bool = False) -> List[str]:
+def quality_columns(quality: Quality) -> List[str]:
+    """The quality columns asked for: none (``False``, ``None``), the three (``True``,
+    ``"all"``) or the L1 epsilon alone (``"epsilon-l1"``), as ``check --quality``,
+    ``--quality=epsilon-l1``."""
+    if quality is None or quality is False:
+        return []
+    if quality is True:
+        return QUALITY
+    if quality not in QUALITY_MEASURES:
+        raise ValueError(f"quality: {quality!r} is not one of {', '.join(QUALITY_MEASURES)}")
+    return QUALITY_MEASURES[quality]
+
+
+def label_columns(min_mu: bool = False, quality: Quality = False) -> List[str]:
     """The columns ``label`` writes, in ``check``'s order."""
-    return ["id", "force_closure"] + (MIN_MU if min_mu else []) + (QUALITY if quality else [])
+    return ["id", "force_closure"] + (MIN_MU if min_mu else []) + quality_columns(quality)
 
 
 def _put_min_mu(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", r: Any) -> None:
@@ -90,16 +109,18 @@ def _put_min_mu(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", r: Any) -> 
         extra[names[1]][rows[which]] = np.asarray(r.upper)[which]
 
 
-def _put_quality(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", q: Any) -> None:
-    for name in QUALITY:
-        if hasattr(q, name):
-            extra[name][rows] = np.asarray(getattr(q, name))
+def _put_quality(extra: Dict[str, Any], rows: "np.ndarray[Any, Any]", q: Dict[str, Any]) -> None:
+    """The measures of ``q`` (name to batch) that are columns of ``extra``."""
+    for name, values in q.items():
+        if name in extra:
+            extra[name][rows] = np.asarray(values)
 
 
-def label(frame: pd.DataFrame, min_mu: bool = False, quality: bool = False) -> pd.DataFrame:
+def label(frame: pd.DataFrame, min_mu: bool = False, quality: Quality = False) -> pd.DataFrame:
     """``label_columns(min_mu, quality)`` for one partition; invalid rows are marked
     ``error`` (their other labels empty) and the rest decided in one call a label (one
     per number of sides, for spatial rows)."""
+    epsilon_alone = quality_columns(quality) == QUALITY[:1]
     verdict = np.full(len(frame), "error", dtype=object)
     extra = {name: np.full(len(frame), np.nan) for name in label_columns(min_mu, quality)[2:]}
     names = list(frame.columns)
@@ -127,8 +148,10 @@ def label(frame: pd.DataFrame, min_mu: bool = False, quality: bool = False) -> p
             rows = np.flatnonzero(ok)
             if min_mu and len(rows):
                 _put_min_mu(extra, rows, fs.min_friction(**args(rows)))
-            if quality and len(rows):
-                _put_quality(extra, rows, fs.quality(**args(rows)))
+            if epsilon_alone and len(rows):
+                _put_quality(extra, rows, {"epsilon_l1": fs.epsilon_l1(**args(rows))})
+            elif quality and len(rows):
+                _put_quality(extra, rows, fs.quality(**args(rows))._asdict())
         return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict, **extra})
     planar = frame[COLUMNS].to_numpy(dtype=np.float64).reshape(-1, 3, 4)
     shared = frame["mu"].to_numpy(dtype=np.float64)
@@ -138,7 +161,8 @@ def label(frame: pd.DataFrame, min_mu: bool = False, quality: bool = False) -> p
     if min_mu and len(rows):
         _put_min_mu(extra, rows, fc.min_friction(planar[rows], shared[rows], threads=1))
     if quality and len(rows):
-        _put_quality(extra, rows, fc.quality(planar[rows], shared[rows], threads=1))
+        # (Microseconds a grasp for the three: the epsilon alone is the same call.)
+        _put_quality(extra, rows, fc.quality(planar[rows], shared[rows], threads=1)._asdict())
     return pd.DataFrame({"id": frame["id"].to_numpy(), "force_closure": verdict, **extra})
 
 
@@ -148,7 +172,7 @@ def run(
     scheduler: Optional[str] = None,
     workers: int = 2,
     min_mu: bool = False,
-    quality: bool = False,
+    quality: Quality = False,
 ) -> int:
     """Labels `source` into `out_dir` on a cluster; returns the number of partitions."""
     import dask.dataframe as dd
@@ -196,7 +220,8 @@ def main() -> None:
     ap.add_argument("--scheduler")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--min-mu", action="store_true", help="also the certified minimal friction")
-    ap.add_argument("--quality", action="store_true", help="also the quality measures")
+    ap.add_argument("--quality", nargs="?", const="all", choices=list(QUALITY_MEASURES),
+                    help="also the quality measures (=epsilon-l1: the L1 epsilon alone)")
     a = ap.parse_args()
     parts = run(a.source, a.out_dir, a.scheduler, a.workers, a.min_mu, a.quality)
     print(f"{parts} partitions labelled into {a.out_dir}")

@@ -1,7 +1,7 @@
 """Label a grasp file with force closure on a Ray cluster (Ray Data).
 
     python ray_pipeline.py IN.csv OUT_DIR [--address ray://HOST:10001] [--cpus 2]
-                           [--min-mu] [--quality]
+                           [--min-mu] [--quality[=epsilon-l1]]
 
 ``ray.data.read_csv`` reads the data-set layout (pyarrow parses float64 exactly),
 ``map_batches`` hands pandas batches to the same ``label`` as the Dask pipeline, and
@@ -31,7 +31,7 @@ def run(
     address: Optional[str] = None,
     cpus: Optional[int] = None,
     min_mu: bool = False,
-    quality: bool = False,
+    quality: dask_pipeline.Quality = False,
 ) -> None:
     """Labels `source` into CSV files under `out_dir`."""
     import pyarrow as pa  # type: ignore[import-untyped, unused-ignore]
@@ -72,7 +72,8 @@ def main() -> None:
     ap.add_argument("--address")
     ap.add_argument("--cpus", type=int)
     ap.add_argument("--min-mu", action="store_true", help="also the certified minimal friction")
-    ap.add_argument("--quality", action="store_true", help="also the quality measures")
+    ap.add_argument("--quality", nargs="?", const="all", choices=list(dask_pipeline.QUALITY_MEASURES),
+                    help="also the quality measures (=epsilon-l1: the L1 epsilon alone)")
     a = ap.parse_args()
     run(a.source, a.out_dir, a.address, a.cpus, a.min_mu, a.quality)
 

@@ -485,6 +485,28 @@ fn spatial_quality_batch<'py>(
     ))
 }
 
+/// The spatial L1 epsilon alone of `n` grasps (`forceclosure::spatial::quality::
+/// epsilon_l1`, default frame, as `check --quality=epsilon-l1`): the hull grown towards
+/// the origin only, about 20 times cheaper than the three measures. Arguments as
+/// `spatial_is_force_closure`.
+#[pyfunction]
+#[pyo3(signature = (contacts, mu, torsion, sides, tangents=None, threads=None))]
+fn spatial_epsilon_l1_batch<'py>(
+    py: Python<'py>,
+    contacts: PyReadonlyArray3<'py, f64>,
+    mu: PyReadonlyArray2<'py, f64>,
+    torsion: PyReadonlyArray2<'py, f64>,
+    sides: usize,
+    tangents: Option<PyReadonlyArray4<'py, f64>>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    use forceclosure::spatial::quality::{epsilon_l1, SpatialQualityFrame};
+    let b = SpatialBatch::new(&contacts, &mu, &torsion, sides, tangents.as_ref())?;
+    let frame = SpatialQualityFrame::default();
+    let out = b.each(py, threads, SLOW_CHUNK, |g| epsilon_l1(g, &frame))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// Minimal friction of `n` spatial grasps (`forceclosure::spatial::minimal_friction`, as
 /// `check --min-mu`): arrays as `min_friction_batch`. Arguments as
 /// `spatial_is_force_closure` (the coefficients only say which question: equal, the
@@ -893,6 +915,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(spatial_circular_force_closure, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_circular_min_friction, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_quality_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(spatial_epsilon_l1_batch, m)?)?;
     m.add_function(wrap_pyfunction!(spatial_min_friction_batch, m)?)?;
     m.add_function(wrap_pyfunction!(_rust_spatial_batch_ns, m)?)?;
     m.add_function(wrap_pyfunction!(min_friction_batch, m)?)?;

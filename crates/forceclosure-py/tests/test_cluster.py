@@ -128,10 +128,11 @@ def _columns(paths: list, names: list) -> dict:  # type: ignore[type-arg]
     return ours
 
 
-def _same_labels(ours: dict, cli: str, source: Path, names: list) -> None:  # type: ignore[type-arg]
-    """Every label of every row equal to `check --min-mu --quality`'s: the verdict as text,
-    the numbers bit for bit (both empty, or the same float64)."""
-    expected = check_columns(cli, source, "--min-mu", "--quality")
+def _same_labels(ours: dict, cli: str, source: Path, names: list, quality: str = "--quality") -> None:  # type: ignore[type-arg]
+    """Every label of every row equal to `check --min-mu --quality`'s (or the `quality`
+    flag given): the verdict as text, the numbers bit for bit (both empty, or the same
+    float64)."""
+    expected = check_columns(cli, source, "--min-mu", quality)
     assert len(ours) == len(expected)
     filled = 0
     for i, row in expected.items():
@@ -165,3 +166,27 @@ def test_both_pipelines_label_min_mu_and_quality_as_check(cli: str, tmp_path: Pa
         out = tmp_path / f"ray-{source.stem}"
         ray_pipeline.run(str(source), str(out), cpus=2, min_mu=True, quality=True)
         _same_labels(_columns(list(out.glob("*.csv")), names), cli, source, names)
+
+
+def test_the_epsilon_alone_labels_as_check_quality_epsilon_l1(cli: str, tmp_path: Path) -> None:
+    # The label a data set wants, L1 epsilon and minimal friction, on Dask: the columns of
+    # `check --min-mu --quality=epsilon-l1` and its numbers, spatial and planar rows.
+    full = _spatial_source(cli, tmp_path)
+    lines = full.read_text().splitlines(keepends=True)
+    spatial = tmp_path / "epsilon.csv"
+    spatial.write_text("".join(lines[:61]))
+    names = dask_pipeline.label_columns(True, "epsilon-l1")[1:]
+    assert names[-2:] == ["mu_scale_upper", "epsilon_l1"]
+    for source in (spatial, FIXTURES):
+        out = tmp_path / f"dask-epsilon-{source.stem}"
+        dask_pipeline.run(str(source), str(out), workers=2, min_mu=True, quality="epsilon-l1")
+        parts = list(out.glob("part-*.csv"))
+        with open(parts[0], newline="") as f:
+            assert next(csv.reader(f)) == ["id"] + names
+        _same_labels(_columns(parts, names), cli, source, names, "--quality=epsilon-l1")
+    try:
+        dask_pipeline.quality_columns("volume")
+    except ValueError as e:
+        assert "epsilon-l1" in str(e)
+    else:
+        raise AssertionError("an unknown measure passed")

@@ -236,6 +236,28 @@ def test_spatial_quality_equals_the_command(cli: str, tmp_path: Path) -> None:
     assert tuple(one) == (expected_l1[3], expected_linf[3], expected_volume[3])
 
 
+def test_spatial_epsilon_alone_equals_the_command_and_the_whole_hull(cli: str, tmp_path: Path) -> None:
+    # `check --quality=epsilon-l1` (the hull grown towards the origin, through the
+    # command) and `quality`'s first measure (the whole hull): one number three ways.
+    path, contacts, mu = _sampled(cli, tmp_path, 60)
+    out = run(cli, "check", str(path), "--quality=epsilon-l1", "--format", "csv")
+    rows = list(csv.DictReader(out.splitlines()))
+    assert list(rows[0]) == ["id", "force_closure", "message", "epsilon_l1"]
+    expected = np.array([float(r["epsilon_l1"]) for r in rows])
+    e = fs.epsilon_l1(contacts, mu)
+    assert np.asarray(e).shape == (60,)
+    assert np.array_equal(e, expected)
+    assert np.array_equal(e, fs.quality(contacts, mu).epsilon_l1)
+    assert np.array_equal(np.asarray(e) > 0, np.asarray(fs.is_force_closure(contacts, mu)))
+    one = fs.epsilon_l1(contacts[5], mu[5], threads=1)
+    assert isinstance(one, float) and one == expected[5]
+    bad = np.array(contacts[:3])
+    bad[2, 1, 3:] = 0.0
+    with pytest.raises(fc.InvalidGraspError) as err:
+        fs.epsilon_l1(bad, mu[:3])
+    assert (err.value.index, err.value.contact, err.value.field) == ((2,), 1, "n")
+
+
 def test_bad_spatial_quality_input_names_grasp_contact_and_field() -> None:
     good = np.array([[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]], dtype=float)
     bad = np.stack([good, good])

@@ -21,6 +21,7 @@ __all__ = [
     "quality_batch",
     "spatial_circular_force_closure",
     "spatial_circular_min_friction",
+    "spatial_epsilon_l1_batch",
     "spatial_is_force_closure",
     "spatial_min_friction_batch",
     "spatial_quality_batch",
@@ -66,6 +67,14 @@ def spatial_quality_batch(
     tangents: Optional[NDArray[np.float64]] = None,
     threads: Optional[int] = None,
 ) -> Tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def spatial_epsilon_l1_batch(
+    contacts: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    torsion: NDArray[np.float64],
+    sides: int,
+    tangents: Optional[NDArray[np.float64]] = None,
+    threads: Optional[int] = None,
+) -> NDArray[np.float64]: ...
 def spatial_min_friction_batch(
     contacts: NDArray[np.float64],
     mu: NDArray[np.float64],

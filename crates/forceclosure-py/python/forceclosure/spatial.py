@@ -40,6 +40,7 @@ from . import (
 
 __all__ = [
     "SpatialQuality",
+    "epsilon_l1",
     "is_force_closure",
     "is_force_closure_circular",
     "min_friction",
@@ -233,6 +234,37 @@ def quality(
     if not batch:
         return SpatialQuality(float(l1[0]), float(linf[0]), float(volume[0]))
     return SpatialQuality(l1.reshape(batch), linf.reshape(batch), volume.reshape(batch))
+
+
+def epsilon_l1(
+    contacts: ArrayLike,
+    mu: ArrayLike,
+    *,
+    sides: int = 8,
+    tangents: Optional[ArrayLike] = None,
+    torsion: ArrayLike = 0.0,
+    threads: Optional[int] = None,
+) -> Union[float, NDArray[np.float64]]:
+    """The L1 epsilon of :func:`quality` alone, bit for bit (``forceclosure::spatial::
+    quality::epsilon_l1``, as ``forceclosure check --quality=epsilon-l1``): the hull of
+    the wrenches grown towards the origin only, about 20 times cheaper than the three
+    measures, for a data set's quality label. An array of the batch's shape (a float for
+    one grasp); arguments and errors as :func:`is_force_closure`.
+
+    >>> import forceclosure.spatial as fs
+    >>> squeeze = [[0, 0, 0, 0, 0, 1], [0, 0, 1, 0, 0, -1]]
+    >>> fs.epsilon_l1(squeeze, 0.5, sides=4, torsion=0.1) == fs.quality(squeeze, 0.5, sides=4, torsion=0.1).epsilon_l1
+    True
+    """
+    flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
+    try:
+        l1 = _native.spatial_epsilon_l1_batch(flat, m, g, int(sides), t, threads)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+    if not batch:
+        return float(l1[0])
+    return l1.reshape(batch)
 
 
 def min_friction(
