@@ -19,6 +19,11 @@ is compared with `check`'s row for row and the mismatches counted.
 Run by hand, in an environment with the package's test extra (forceclosure, dask, ray,
 pandas) and scipy, cvxopt:
   python3 bench/peers/labels.py [--grasps 300] [--seed 9] [--verdict-only]
+                                [--quality {all,epsilon-l1}]
+
+`--quality epsilon-l1` labels the quality with the L1 epsilon alone (`check
+--quality=epsilon-l1`, the pipelines' `quality="epsilon-l1"`) instead of the three
+measures; the peers compute qhull's epsilon either way.
 """
 import argparse
 import csv
@@ -74,6 +79,7 @@ def main():
     ap.add_argument("--grasps", type=int, default=300)
     ap.add_argument("--seed", type=int, default=9)
     ap.add_argument("--verdict-only", action="store_true")
+    ap.add_argument("--quality", choices=["all", "epsilon-l1"], default="all")
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
     try:
@@ -99,17 +105,19 @@ def main():
         return {r["id"]: r for r in csv.DictReader(out.splitlines())}
 
     extras = not a.verdict_only
-    flags = ["--min-mu", "--quality"] if extras else []
+    quality_flag = "--quality" if a.quality == "all" else f"--quality={a.quality}"
+    quality = a.quality if extras else False
+    flags = ["--min-mu", quality_flag] if extras else []
     what = "the three labels" if extras else "force closure"
     ours = check("check --threads 1: force closure", "--threads", "1")
     if extras:
         check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
-        ours = check("check --threads 1: + --min-mu --quality", "--threads", "1", *flags)
+        ours = check(f"check --threads 1: + --min-mu {quality_flag}", "--threads", "1", *flags)
     check(f"check, all cores: {what}", *flags)
-    names = dask_pipeline.label_columns(extras, extras)
+    names = dask_pipeline.label_columns(extras, quality)
     mismatches = {}
-    for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=extras, quality=extras)),
-                      ("Ray, 2 CPUs", lambda out: ray_pipeline.run(source, out, cpus=2, min_mu=extras, quality=extras))):
+    for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=extras, quality=quality)),
+                      ("Ray, 2 CPUs", lambda out: ray_pipeline.run(source, out, cpus=2, min_mu=extras, quality=quality))):
         out = os.path.join(work, name.split(",")[0])
         t0 = time.perf_counter()
         run(out)
