@@ -392,3 +392,53 @@ fn minimal_friction_brackets_are_confirmed_by_the_reference() {
         "{brackets} brackets, {scales} scales"
     );
 }
+
+/// Minimal friction where the floating-point stage certifies neither side: four contacts
+/// whose normals all pass through the centre of the sphere they sit on, `mu*` at the
+/// rounding of `p x n` (about `1e-17`), where the search bisects on an estimate from
+/// wrenches with accurate moments and the exact simplex confirms it. Both ends' exact
+/// certificates hold on the reference's wrenches, checked by the reference (its brute
+/// force takes a minute a grasp here).
+#[test]
+fn minimal_friction_at_the_rounding_level_is_confirmed_by_the_reference() {
+    use forceclosure::friction::MinFriction;
+    use forceclosure::spatial::{explain, SpatialCertificate};
+    let grasps = forceclosure::sampling::random_spatial_grasps(169, 4, 8, 5);
+    for k in [15, 23, 168] {
+        let g = &grasps[k];
+        let (_, answer) = forceclosure::spatial::minimal_friction(g);
+        let MinFriction::Bracket { lower, upper } = answer else {
+            panic!("grasp {k}: {answer:?}");
+        };
+        assert!(
+            upper < 1e-16 && lower.next_up() == upper,
+            "grasp {k}: {answer:?}"
+        );
+        for (mu, holds) in [(lower, false), (upper, true)] {
+            let at: Vec<SpatialContact> = g
+                .iter()
+                .map(|c| {
+                    SpatialContact::pyramid(c.point(), c.normal(), mu, c.tangents().to_vec())
+                        .unwrap()
+                })
+                .collect();
+            let wrenches = reference::contact_wrenches(&at);
+            let e = explain(&at);
+            assert_eq!(e.force_closure, holds, "grasp {k} at {mu:e}");
+            let checked = match &e.certificate {
+                SpatialCertificate::Weights(w) => reference::is_positive_dependence(
+                    &wrenches,
+                    &w.iter().map(Exact::from_dyadic).collect::<Vec<_>>(),
+                ),
+                SpatialCertificate::Twist(c) => {
+                    reference::is_separating_twist(&wrenches, &c.each_ref().map(Exact::from_dyadic))
+                }
+                _ => false,
+            };
+            assert!(
+                checked,
+                "grasp {k} at {mu:e}: the certificate fails the checker"
+            );
+        }
+    }
+}

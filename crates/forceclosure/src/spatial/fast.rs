@@ -99,6 +99,58 @@ pub(super) fn find(contacts: &[super::SpatialContact]) -> Finding {
     finding
 }
 
+/// The floating-point phase's verdict alone, uncertified, on wrenches whose moments are
+/// accurate to a few units in their last place ([`accurate_wrench`]): a hint for a
+/// search, never a verdict. Where the rounded wrenches' moments are rounding only (every
+/// normal through one point and a coefficient at the rounding level, about `1e-17`: the
+/// moments `p x n` are then the rounding of the normals), the stage certifies neither
+/// side, and this still sees where the verdict changes. `None` when the phase does not
+/// end within its pivots.
+pub(super) fn estimate(contacts: &[super::SpatialContact]) -> Option<bool> {
+    let mut leaves = Vec::new();
+    super::wrench_leaves_into(contacts, &mut leaves);
+    if leaves.len() < 7 {
+        return Some(false);
+    }
+    let w: Vec<[f64; 6]> = leaves.iter().map(accurate_wrench).collect();
+    let mut tableau = Tableau::new(&w, row_scales(&w)?, Vec::new())?;
+    // The first phase alone: the polished one's floor is below the objective's rounding
+    // here (about 1e-12), where the first's jumps by ten across the boundary.
+    tableau.phase_one(ENTERING, -1e-9)
+}
+
+/// A wrench with its moment computed as `p x n + mu (p x t)` for a ray, each cross
+/// product's entries by Kahan's difference of products (`ab - cd` within about one unit
+/// in the last place, with two fused multiply-adds): when `p x n` is far below `|p| |n|`
+/// the rounded wrench's moment is noise, this one is not.
+fn accurate_wrench(w: &WrenchLeaves) -> [f64; 6] {
+    let difference = |a: f64, b: f64, c: f64, d: f64| {
+        let cd = c * d;
+        let error = (-c).mul_add(d, cd);
+        a.mul_add(b, -cd) + error
+    };
+    let cross = |p: &[f64; 3], e: &[f64; 3]| {
+        [
+            difference(p[1], e[2], p[2], e[1]),
+            difference(p[2], e[0], p[0], e[2]),
+            difference(p[0], e[1], p[1], e[0]),
+        ]
+    };
+    match w {
+        WrenchLeaves::Ray { p, n, mu, t } => {
+            let (pn, pt) = (cross(p, n), cross(p, t));
+            let f: [f64; 3] = std::array::from_fn(|i| mu.mul_add(t[i], n[i]));
+            let m: [f64; 3] = std::array::from_fn(|i| mu.mul_add(pt[i], pn[i]));
+            [f[0], f[1], f[2], m[0], m[1], m[2]]
+        }
+        WrenchLeaves::Force { p, f } => {
+            let m = cross(p, f);
+            [f[0], f[1], f[2], m[0], m[1], m[2]]
+        }
+        WrenchLeaves::Torsion { .. } => rounded_wrench(w),
+    }
+}
+
 /// Whether every number of a contact is zero or in the filter's range: checked once a
 /// contact instead of once a wrench, for the certificate in plain `f64`.
 fn leaves_in_range(c: &super::SpatialContact) -> bool {

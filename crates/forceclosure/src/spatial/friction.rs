@@ -77,7 +77,11 @@ fn certified(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Optio
 /// and the exact simplex decides the one end that this guessed. When the guess was wrong
 /// (the stage could not certify a grasp below the critical friction either), the exact
 /// verdict gallops up from there (1, 2, 4, ... steps) and bisects what it has bracketed;
-/// its steps start from each other's final basis ([`holds_from`]). Either way both ends are decided exactly: the guesses
+/// its steps start from each other's final basis ([`holds_from`]). The guess is made only
+/// near a "not" the stage certified; where the stage certifies neither side far from
+/// one (a critical friction at the rounding level), the floating-point phase on wrenches
+/// with accurate moments estimates the boundary once ([`estimated_ends`]), and the exact
+/// verdict bisects from what that confirmed. Either way both ends are decided exactly: the guesses
 /// change the time, not the bracket's exactness (nor, more friction never losing force
 /// closure, the bracket).
 fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u64) -> (u64, u64) {
@@ -112,15 +116,26 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
         }
     }
     let (mut guessed, mut up) = (hi, hi);
+    // Whether `lo` is a "not" the stage certified (the boundary is then near where it
+    // stops certifying), and whether the estimate on accurate wrenches has been tried.
+    let (mut near, mut estimated) = (lo == small, false);
     while up - lo > 1 {
         let mid = lo + (up - lo) / 2;
         match certified(contacts, weights, f64::from_bits(mid)) {
-            Some(false) => lo = mid,
+            Some(false) => (lo, near) = (mid, true),
             Some(true) => (up, hi) = (mid, mid),
             // Near a certified "not" (within 2^-8 relative, 2^44 units in the last place),
             // the boundary; elsewhere (a coefficient so small that the filter's leaves
             // leave its range, say) the exact simplex steers.
-            None if lo > 0 && up - lo < 1 << 44 => (up, guessed) = (mid, mid),
+            None if near && up - lo < 1 << 44 => (up, guessed) = (mid, mid),
+            None if !estimated => {
+                estimated = true;
+                let ends = estimated_ends(contacts, weights, lo, up, &exactly);
+                if ends.1 != up {
+                    hi = ends.1;
+                }
+                (lo, up) = ends;
+            }
             None if exactly(mid) => (up, hi) = (mid, mid),
             None => lo = mid,
         }
@@ -151,6 +166,56 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
         }
     }
     (lo, hi)
+}
+
+/// Where the stage certifies neither side of `lo..up` (not force closure at `lo`, force
+/// closure at `up`, both exactly), the ends moved towards the boundary that the
+/// floating-point phase on accurate wrenches estimates ([`super::fast::estimate`]): a
+/// bisection on that estimate, then one exact decision `2^10` units beyond each end of
+/// it. An end moves only where its decision says so, so both stay exact; a wrong estimate
+/// costs the two decisions (and moves an end anyway).
+fn estimated_ends(
+    contacts: &[SpatialContact],
+    weights: &[f64],
+    mut lo: u64,
+    mut up: u64,
+    exactly: &impl Fn(u64) -> bool,
+) -> (u64, u64) {
+    let (mut below, mut above) = (lo, up);
+    while above - below > 1 {
+        let mid = below + (above - below) / 2;
+        let guess = match at(contacts, weights, f64::from_bits(mid)) {
+            None => Some(false),
+            Some(g) => super::fast::estimate(&g),
+        };
+        // A phase that does not end is taken for force closure: a guess like the others.
+        if guess == Some(false) {
+            below = mid;
+        } else {
+            above = mid;
+        }
+    }
+    // Each side confirmed by an exact decision 2^10 units beyond the estimate, then 2^18,
+    // 2^26, ... while the decisions say the estimate was wrong on that side.
+    let mut margin = 1u64 << 10;
+    while above + margin < up {
+        if exactly(above + margin) {
+            up = above + margin;
+            break;
+        }
+        lo = above + margin;
+        margin <<= 8;
+    }
+    let mut margin = 1u64 << 10;
+    while below > lo + margin {
+        if !exactly(below - margin) {
+            lo = below - margin;
+            break;
+        }
+        up = below - margin;
+        margin <<= 8;
+    }
+    (lo, up)
 }
 
 /// The limit of every coefficient: each pyramid replaced by the forces `n` and `t_j`
