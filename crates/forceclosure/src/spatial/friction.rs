@@ -45,14 +45,15 @@ fn holds(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Option<bo
     at(contacts, weights, lambda).map(|g| is_force_closure(&g))
 }
 
-/// [`holds`] for a search: the exact simplex starts where the search's last one ended.
+/// [`holds`] for a search: the last proofs either way checked first, the exact simplex
+/// starting where the search's last one ended ([`super::SearchHints`]).
 fn holds_from(
     contacts: &[SpatialContact],
     weights: &[f64],
     lambda: f64,
-    hint: &mut Vec<usize>,
+    hints: &mut super::SearchHints,
 ) -> Option<bool> {
-    at(contacts, weights, lambda).map(|g| super::is_force_closure_from(&g, hint))
+    at(contacts, weights, lambda).map(|g| super::is_force_closure_from(&g, hints))
 }
 
 /// The verdict at `lambda` when the floating-point stage certifies it (`None`: it does
@@ -85,13 +86,13 @@ fn certified(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Optio
 /// change the time, not the bracket's exactness (nor, more friction never losing force
 /// closure, the bracket).
 fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u64) -> (u64, u64) {
-    let hint = std::cell::RefCell::new(Vec::new());
+    let hints = std::cell::RefCell::new(super::SearchHints::default());
     let exactly = |bits: u64| {
         holds_from(
             contacts,
             weights,
             f64::from_bits(bits),
-            &mut hint.borrow_mut(),
+            &mut hints.borrow_mut(),
         ) == Some(true)
     };
     // A first "not" where the filter's leaves are in range: below it, the exact simplex

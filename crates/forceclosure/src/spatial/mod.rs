@@ -204,42 +204,76 @@ pub fn explain(contacts: &[SpatialContact]) -> SpatialExplanation {
 /// for force closure, the signs of `c . w` for a separating twist `c`); whatever it
 /// cannot certify, the exact simplex decides, as [`explain`] does.
 pub fn is_force_closure(contacts: &[SpatialContact]) -> bool {
-    is_force_closure_from(contacts, &mut Vec::new())
+    is_force_closure_from(contacts, &mut SearchHints::default())
 }
 
-/// [`is_force_closure`], the exact simplex (when it is needed) starting from the basis in
-/// `hint` when there is one (else from the stage's) and leaving its final basis there: a
-/// search over nearby grasps (the minimal friction's) starts each exact decision where the
-/// last one ended, a few pivots instead of a dozen from the artificial basis.
-fn is_force_closure_from(contacts: &[SpatialContact], hint: &mut Vec<usize>) -> bool {
+/// The final bases of a search's exact decisions (the minimal friction's, over nearby
+/// grasps): the last one that proved force closure, the last one that proved the
+/// opposite, and which came last.
+#[derive(Default)]
+pub(super) struct SearchHints {
+    holds: Vec<usize>,
+    fails: Vec<usize>,
+    last_held: bool,
+}
+
+/// [`is_force_closure`], for a search over nearby grasps: each of the hints' two bases
+/// checked alone first (a proof here too, the usual case between two nearby grasps:
+/// near the boundary a bisection's verdicts alternate, and the basis of the other verdict
+/// is the one from two steps back), then the exact simplex (when it is needed) from the
+/// latest final basis (else the stage's), a few pivots instead of a dozen from the
+/// artificial basis; its final basis goes into the hints.
+fn is_force_closure_from(contacts: &[SpatialContact], hints: &mut SearchHints) -> bool {
     let candidate = match fast::find(contacts) {
         fast::Finding::Certified(verdict) => return verdict,
         fast::Finding::Candidate(basis) => Some(basis),
         fast::Finding::Nothing => None,
     };
     let columns = integer_columns(&primitive_wrenches(contacts));
-    // The last search step's final basis, when it is a proof here too (the usual case
-    // between two nearby grasps): checked alone, without the simplex.
-    if exact::feasible_basis(&columns, hint) {
-        return true;
+    let holds = || exact::feasible_basis(&columns, &hints.holds);
+    let fails = || exact::separating_five(&columns, &hints.fails);
+    // The latest basis first.
+    if hints.last_held {
+        if holds() {
+            return true;
+        }
+        if fails() {
+            return false;
+        }
+    } else {
+        if fails() {
+            return false;
+        }
+        if holds() {
+            return true;
+        }
     }
-    if exact::separating_five(&columns, hint) {
-        return false;
-    }
+    let mut start = if hints.last_held {
+        hints.holds.clone()
+    } else {
+        hints.fails.clone()
+    };
     if let Some(basis) = candidate {
         // The stage's basis checked alone first: when it is feasible, exactly, that is the
         // proof of force closure, for a small part of the simplex's work.
         if exact::feasible_basis(&columns, &basis) {
             return true;
         }
-        if hint.is_empty() {
-            hint.extend(basis);
+        if start.is_empty() {
+            start.extend(basis);
         }
     }
-    matches!(
-        exact::decide_from(&columns, hint),
+    let holds = matches!(
+        exact::decide_from(&columns, &mut start),
         exact::Decision::Weights(_)
-    )
+    );
+    if holds {
+        hints.holds = start;
+    } else {
+        hints.fails = start;
+    }
+    hints.last_held = holds;
+    holds
 }
 
 /// [`is_force_closure`] of each grasp, in order, on this thread.
