@@ -24,6 +24,7 @@
 //! shape, too many pivots) returns `None`, and the exact simplex decides. So the stage
 //! changes the time, never the verdict.
 
+use crate::predicates::double::DoubleDouble;
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
     bounded_wrench, certify_nonnegative_products, certify_positive_products,
@@ -608,6 +609,7 @@ fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5])
     // (A leaf out of the filter's range poisons every value it enters: no sign is then
     // certified, and the exact evaluation decides it.)
     let c = cofactors(five.map(|j| &w[j]));
+    let mut double: Option<[DoubleDouble; 6]> = None;
     let mut exact: Option<[Dyadic; 6]> = None;
     let (mut positive, mut negative) = (false, false);
     // Exact zeros known without arithmetic. The forces at one point form a space of
@@ -634,13 +636,25 @@ fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5])
         if leaves[j].point().is_some_and(|p| spanned.contains(&p)) {
             continue; // A force at a point where three of the five span the forces.
         }
-        let sign = dot6(&c, wj).certified_sign().unwrap_or_else(|| {
-            let c = exact.get_or_insert_with(|| {
-                let five: [[Dyadic; 6]; 5] = five.map(|k| wrench_entries::<Dyadic>(&leaves[k]));
-                cofactors(std::array::from_fn(|k| &five[k]))
+        // The filter, then double-double arithmetic (near the boundary of force closure a
+        // wrench is nearly tight: the minimal friction's search asks there), then exact.
+        let sign = dot6(&c, wj)
+            .certified_sign()
+            .or_else(|| {
+                let c = double.get_or_insert_with(|| {
+                    let five: [[DoubleDouble; 6]; 5] =
+                        five.map(|k| wrench_entries::<DoubleDouble>(&leaves[k]));
+                    cofactors(std::array::from_fn(|k| &five[k]))
+                });
+                dot6(c, &wrench_entries::<DoubleDouble>(&leaves[j])).certified_sign()
+            })
+            .unwrap_or_else(|| {
+                let c = exact.get_or_insert_with(|| {
+                    let five: [[Dyadic; 6]; 5] = five.map(|k| wrench_entries::<Dyadic>(&leaves[k]));
+                    cofactors(std::array::from_fn(|k| &five[k]))
+                });
+                dot6(c, &wrench_entries::<Dyadic>(&leaves[j])).sign()
             });
-            dot6(c, &wrench_entries::<Dyadic>(&leaves[j])).sign()
-        });
         match sign {
             Sign::Positive => positive = true,
             Sign::Negative => negative = true,
