@@ -315,8 +315,20 @@ fn pivot_on(row: &mut [IBig], pivot_row: &[IBig], s: usize, d: &IBig) {
         return;
     }
     for (x, q) in row.iter_mut().zip(pivot_row) {
-        *x = (&*x * pivot - &factor * q) / d;
+        *x = exact_quotient(&*x * pivot - &factor * q, d)
+            .unwrap_or_else(|| (&*x * pivot - &factor * q) / d);
     }
+}
+
+/// `n / d` when `d` divides `n`, by Hensel's 2-adic division (dashu's `DivExact`, about
+/// twice as fast as a general division: a fraction-free pivot's every division is exact);
+/// zero for `n = 0` (which `DivExact` declines). `None` never happens on an exact
+/// division; the caller then divides the general way.
+fn exact_quotient(n: IBig, d: &IBig) -> Option<IBig> {
+    if n == IBig::ZERO {
+        return Some(n);
+    }
+    dashu_base::DivExact::div_exact(n, d.clone(), &())
 }
 
 #[cfg(test)]
@@ -324,6 +336,37 @@ mod tests {
     use super::super::{integer_columns, primitive_wrenches, SpatialContact};
     use super::{decide, decide_from, feasible_basis, separating_five, Decision};
     use rand::{Rng, SeedableRng};
+
+    /// Hensel's exact quotient is the general division's on exact divisions of every
+    /// sign and width, zero included (which dashu's `DivExact` declines).
+    #[test]
+    fn the_exact_quotient_is_the_quotient() {
+        use super::exact_quotient;
+        use dashu_int::IBig;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        let mut big = |words: usize| -> IBig {
+            let mut x = IBig::from(rng.random_range(1u64..u64::MAX));
+            for _ in 1..words {
+                x = (x << 64) + IBig::from(rng.random::<u64>());
+            }
+            if rng.random_bool(0.5) {
+                -x
+            } else {
+                x
+            }
+        };
+        for (a, b) in [(1, 1), (1, 3), (2, 2), (4, 3), (5, 1), (3, 6)] {
+            for _ in 0..50 {
+                // Divisors with many factors of two too (Hensel's division strips them).
+                let (q, d, shift) = (big(a), big(b), (a * 37 + b * 11) % 130);
+                let d = d << shift;
+                let n = &q * &d;
+                assert_eq!(exact_quotient(n.clone(), &d), Some(&n / &d));
+                assert_eq!(exact_quotient(n, &d), Some(q.clone()));
+                assert_eq!(exact_quotient(IBig::ZERO, &d), Some(IBig::ZERO));
+            }
+        }
+    }
 
     fn holds(d: &Decision) -> bool {
         matches!(d, Decision::Weights(_))
