@@ -80,6 +80,13 @@ pub(super) fn decide(contacts: &[super::SpatialContact]) -> Option<bool> {
 
 /// The stage's [`Finding`] on a grasp.
 pub(super) fn find(contacts: &[super::SpatialContact]) -> Finding {
+    find_with_basis(contacts).0
+}
+
+/// [`find`], with the basis of a certified "force closure" (six wrench columns, whose
+/// exact feasibility Krawczyk's bound proved): on a nearby grasp the same basis is often
+/// exactly feasible too, which the exact stage checks for a small part of a simplex.
+pub(super) fn find_with_basis(contacts: &[super::SpatialContact]) -> (Finding, Option<[usize; 6]>) {
     // The thread's buffers, taken for the call and given back after it: a grasp of 32
     // wrenches allocated (and zeroed) about five kilobytes each time.
     type Buffers = (Vec<WrenchLeaves>, Vec<[f64; 6]>, Vec<f64>);
@@ -89,15 +96,15 @@ pub(super) fn find(contacts: &[super::SpatialContact]) -> Finding {
     }
     let (mut leaves, mut rounded, table) = BUFFERS.with(|b| b.take());
     super::wrench_leaves_into(contacts, &mut leaves);
-    let (finding, table) = if leaves.len() < 7 {
+    let (finding, basis, table) = if leaves.len() < 7 {
         // Fewer than seven vectors never positively span R^6.
-        (Finding::Certified(false), table)
+        (Finding::Certified(false), None, table)
     } else {
         let in_range = contacts.iter().all(leaves_in_range);
         decide_with(&leaves, in_range, &mut rounded, table)
     };
     BUFFERS.with(|b| b.set((leaves, rounded, table)));
-    finding
+    (finding, basis)
 }
 
 /// The floating-point phase's verdict alone, uncertified, on wrenches whose moments are
@@ -168,22 +175,22 @@ fn leaves_in_range(c: &super::SpatialContact) -> bool {
         }
 }
 
-/// [`find`] on the caller's buffers, which it gives back.
+/// [`find_with_basis`] on the caller's buffers, which it gives back.
 fn decide_with(
     leaves: &[WrenchLeaves],
     in_range: bool,
     rounded: &mut Vec<[f64; 6]>,
     table: Vec<f64>,
-) -> (Finding, Vec<f64>) {
+) -> (Finding, Option<[usize; 6]>, Vec<f64>) {
     // The rounded wrenches for the tableau; the bounded ones where a certificate needs
     // them (for force closure, those of the basis and of a few more).
     rounded.clear();
     rounded.extend(leaves.iter().map(rounded_wrench));
     let Some(scales) = row_scales(rounded) else {
-        return (Finding::Nothing, table);
+        return (Finding::Nothing, None, table);
     };
     let Some(mut tableau) = Tableau::new(rounded, scales, table) else {
-        return (Finding::Nothing, Vec::new());
+        return (Finding::Nothing, None, Vec::new());
     };
     let certify = |tableau: &Tableau, feasible: bool| {
         if feasible {
@@ -200,7 +207,8 @@ fn decide_with(
             _ => Finding::Candidate(tableau.basis),
         },
     };
-    (finding, tableau.t)
+    let basis = (finding == Finding::Certified(true)).then_some(tableau.basis);
+    (finding, basis, tableau.t)
 }
 
 /// Whether a twist the infeasible phase's duals give is certified to separate: `c . w > 0`

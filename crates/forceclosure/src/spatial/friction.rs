@@ -65,6 +65,25 @@ fn certified(contacts: &[SpatialContact], weights: &[f64], lambda: f64) -> Optio
     }
 }
 
+/// [`certified`] for a search: the basis of a certified "force closure" goes into the
+/// hints, where the exact decision at the search's end (force closure with no margin
+/// left for the stage's bound, usually on the same basis) checks it first.
+fn certified_keeping(
+    contacts: &[SpatialContact],
+    weights: &[f64],
+    lambda: f64,
+    hints: &std::cell::RefCell<super::SearchHints>,
+) -> Option<bool> {
+    let Some(grasp) = at(contacts, weights, lambda) else {
+        return Some(false);
+    };
+    let (finding, basis) = super::fast::find_with_basis(&grasp);
+    if let Some(basis) = basis {
+        hints.borrow_mut().stage_held(basis);
+    }
+    finding.certified()
+}
+
 /// The adjacent bit patterns `(lower, upper)` of `lambda` in `lo..=hi` with the grasp not
 /// force closure at `lower` and force closure at `upper`, each exactly, given those
 /// verdicts at `lo` and `hi`.
@@ -122,7 +141,7 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
     let (mut near, mut estimated) = (lo == small, false);
     while up - lo > 1 {
         let mid = lo + (up - lo) / 2;
-        match certified(contacts, weights, f64::from_bits(mid)) {
+        match certified_keeping(contacts, weights, f64::from_bits(mid), &hints) {
             Some(false) => (lo, near) = (mid, true),
             Some(true) => (up, hi) = (mid, mid),
             // Near a certified "not" (within 2^-8 relative, 2^44 units in the last place),

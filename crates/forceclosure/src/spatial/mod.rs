@@ -217,6 +217,15 @@ pub(super) struct SearchHints {
     last_held: bool,
 }
 
+impl SearchHints {
+    /// A basis the floating-point stage certified feasible on a nearby grasp: the next
+    /// exact decision checks it first.
+    pub(super) fn stage_held(&mut self, basis: [usize; 6]) {
+        self.holds.clear();
+        self.holds.extend(basis);
+    }
+}
+
 /// [`is_force_closure`], for a search over nearby grasps: each of the hints' two bases
 /// checked alone first (a proof here too, the usual case between two nearby grasps:
 /// near the boundary a bisection's verdicts alternate, and the basis of the other verdict
