@@ -19,11 +19,13 @@ is compared with `check`'s row for row and the mismatches counted.
 Run by hand, in an environment with the package's test extra (forceclosure, dask, ray,
 pandas) and scipy, cvxopt:
   python3 bench/peers/labels.py [--grasps 300] [--seed 9] [--verdict-only]
-                                [--quality {all,epsilon-l1}]
+                                [--quality {all,epsilon-l1}] [--peer-sample K]
 
 `--quality epsilon-l1` labels the quality with the L1 epsilon alone (`check
 --quality=epsilon-l1`, the pipelines' `quality="epsilon-l1"`) instead of the three
-measures; the peers compute qhull's epsilon either way.
+measures; the peers compute qhull's epsilon either way. `--peer-sample K` times the
+peers on the first K grasps only and scales their time to all of them (the friction-bin
+comparison then covers those K): for runs of many rows.
 """
 import argparse
 import csv
@@ -80,6 +82,7 @@ def main():
     ap.add_argument("--seed", type=int, default=9)
     ap.add_argument("--verdict-only", action="store_true")
     ap.add_argument("--quality", choices=["all", "epsilon-l1"], default="all")
+    ap.add_argument("--peer-sample", type=int, default=0, help="peers on the first K grasps only, time scaled")
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
     try:
@@ -137,9 +140,12 @@ def main():
         mismatches[name] = (seen, bad)
     rows = list(csv.DictReader(open(source)))
     if extras:
+        sample = rows[:a.peer_sample] if a.peer_sample else rows
         t0 = time.perf_counter()
-        peers = peer_labels(rows)
-        results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", time.perf_counter() - t0, "one thread, Python"))
+        peers = peer_labels(sample)
+        secs = (time.perf_counter() - t0) * n / len(sample)
+        note = "one thread, Python" + (f"; first {len(sample):,}, scaled" if len(sample) < n else "")
+        results.append(("qhull epsilon + 6 QP calls (mu 0.2..1.2)", secs, note))
     else:
         few = rows[:1000]
         t0 = time.perf_counter()
@@ -163,7 +169,7 @@ def main():
         exact = next((g for g in grid if upper and g >= float(upper)), None)
         same += p[1] == exact
     failed = sum(p[0] is None for p in peers)
-    print(f"  the sweep's friction bin equals the exact mu*'s on {same} of {n}; qhull failed on {failed}")
+    print(f"  the sweep's friction bin equals the exact mu*'s on {same} of {len(peers)}; qhull failed on {failed}")
 
 if __name__ == "__main__":
     main()
