@@ -191,9 +191,10 @@ fn bracket(contacts: &[SpatialContact], weights: &[f64], mut lo: u64, mut hi: u6
 /// Where the stage certifies neither side of `lo..up` (not force closure at `lo`, force
 /// closure at `up`, both exactly), the ends moved towards the boundary that the
 /// floating-point phase on accurate wrenches estimates ([`super::fast::estimate`]): a
-/// bisection on that estimate, then one exact decision `2^10` units beyond each end of
-/// it. An end moves only where its decision says so, so both stay exact; a wrong estimate
-/// costs the two decisions (and moves an end anyway).
+/// bisection on that estimate, then an exact decision `2^10` units beyond each end of it,
+/// and `2^18`, `2^26`, ... while those say the estimate was wrong on that side. An end
+/// moves only where a decision says so, so both stay exact; a wrong estimate costs
+/// decisions, not the bracket.
 fn estimated_ends(
     contacts: &[SpatialContact],
     weights: &[f64],
@@ -218,22 +219,22 @@ fn estimated_ends(
     // Each side confirmed by an exact decision 2^10 units beyond the estimate, then 2^18,
     // 2^26, ... while the decisions say the estimate was wrong on that side.
     let mut margin = 1u64 << 10;
-    while above + margin < up {
+    while above < up && margin < up - above {
         if exactly(above + margin) {
             up = above + margin;
             break;
         }
         lo = above + margin;
-        margin <<= 8;
+        margin = margin.saturating_mul(1 << 8);
     }
     let mut margin = 1u64 << 10;
-    while below > lo + margin {
+    while below > lo && margin < below - lo {
         if !exactly(below - margin) {
             lo = below - margin;
             break;
         }
         up = below - margin;
-        margin <<= 8;
+        margin = margin.saturating_mul(1 << 8);
     }
     (lo, up)
 }
