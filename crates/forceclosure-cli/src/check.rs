@@ -439,10 +439,11 @@ impl<W: Write> VerdictWriter<W> {
         let mut row = [""; 10];
         row[..3].copy_from_slice(&[v.id.as_str(), fc, msg]);
         let mut n = 3;
+        // A number's cell, empty where there is none.
+        let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
         let (mut lo, mut hi) = (FloatText::default(), FloatText::default());
         if self.extras.min_mu {
             if let Some(m) = &v.min_mu {
-                let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
                 (lo, hi) = (column(m.lower), column(m.upper));
                 if msg.is_empty() {
                     row[2] = m.note.as_str();
@@ -458,7 +459,6 @@ impl<W: Write> VerdictWriter<W> {
             row[at + 1] = hi.as_str();
             n += 4;
         }
-        let column = |x: Option<f64>| x.map(FloatText::new).unwrap_or_default();
         let quality = [
             column(v.quality.map(|q| q.epsilon_l1)),
             column(v.quality.and_then(|q| q.epsilon_linf)),

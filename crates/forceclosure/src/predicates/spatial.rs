@@ -67,6 +67,13 @@ pub(crate) fn wrench_entries<T: Ring>(w: &WrenchLeaves) -> [T; 6] {
     }
 }
 
+/// `cofactors` of five wrenches, from their leaves, in the ring `T` (a twist orthogonal
+/// to all five: `c . w = det[w_1..w_5, w]`).
+pub(crate) fn wrench_cofactors<T: Ring + Clone>(wrenches: [&WrenchLeaves; 5]) -> [T; 6] {
+    let entries: [[T; 6]; 5] = wrenches.map(wrench_entries::<T>);
+    cofactors(std::array::from_fn(|k| &entries[k]))
+}
+
 /// [`wrench_entries`] in plain rounded `f64` (the same trees, so the values of
 /// [`bounded_wrench`]), written out for the spatial stage's tableau: a candidate only.
 #[inline]

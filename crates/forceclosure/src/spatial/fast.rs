@@ -28,8 +28,8 @@ use crate::predicates::double::DoubleDouble;
 use crate::predicates::filter::Bounded;
 use crate::predicates::spatial::{
     bounded_wrench, certify_nonnegative_products, certify_positive_products,
-    certify_positive_solution, cofactors, dot6, negated_sum, rounded_wrench, wrench_entries,
-    wrench_magnitudes, WrenchLeaves,
+    certify_positive_solution, cofactors, dot6, negated_sum, rounded_wrench, wrench_cofactors,
+    wrench_entries, wrench_magnitudes, WrenchLeaves,
 };
 use crate::predicates::{Dyadic, Sign};
 
@@ -649,18 +649,11 @@ fn certify_twist(leaves: &[WrenchLeaves], w: &[[Bounded; 6]], five: &[usize; 5])
         let sign = dot6(&c, wj)
             .certified_sign()
             .or_else(|| {
-                let c = double.get_or_insert_with(|| {
-                    let five: [[DoubleDouble; 6]; 5] =
-                        five.map(|k| wrench_entries::<DoubleDouble>(&leaves[k]));
-                    cofactors(std::array::from_fn(|k| &five[k]))
-                });
+                let c = double.get_or_insert_with(|| wrench_cofactors(five.map(|k| &leaves[k])));
                 dot6(c, &wrench_entries::<DoubleDouble>(&leaves[j])).certified_sign()
             })
             .unwrap_or_else(|| {
-                let c = exact.get_or_insert_with(|| {
-                    let five: [[Dyadic; 6]; 5] = five.map(|k| wrench_entries::<Dyadic>(&leaves[k]));
-                    cofactors(std::array::from_fn(|k| &five[k]))
-                });
+                let c = exact.get_or_insert_with(|| wrench_cofactors(five.map(|k| &leaves[k])));
                 dot6(c, &wrench_entries::<Dyadic>(&leaves[j])).sign()
             });
         match sign {

@@ -239,23 +239,13 @@ fn is_force_closure_from(contacts: &[SpatialContact], hints: &mut SearchHints) -
         fast::Finding::Nothing => None,
     };
     let columns = integer_columns(&primitive_wrenches(contacts));
-    let holds = || exact::feasible_basis(&columns, &hints.holds);
-    let fails = || exact::separating_five(&columns, &hints.fails);
-    // The latest basis first.
-    if hints.last_held {
-        if holds() {
-            return true;
-        }
-        if fails() {
-            return false;
-        }
-    } else {
-        if fails() {
-            return false;
-        }
-        if holds() {
-            return true;
-        }
+    // The verdict a kept basis proves here, if it does: the latest one first.
+    let proof = |held: bool| match held {
+        true => exact::feasible_basis(&columns, &hints.holds).then_some(true),
+        false => exact::separating_five(&columns, &hints.fails).then_some(false),
+    };
+    if let Some(verdict) = proof(hints.last_held).or_else(|| proof(!hints.last_held)) {
+        return verdict;
     }
     let mut start = if hints.last_held {
         hints.holds.clone()
