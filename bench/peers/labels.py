@@ -20,12 +20,15 @@ Run by hand, in an environment with the package's test extra (forceclosure, dask
 pandas) and scipy, cvxopt:
   python3 bench/peers/labels.py [--grasps 300] [--seed 9] [--verdict-only]
                                 [--quality {all,epsilon-l1}] [--peer-sample K]
+                                [--no-one-thread]
 
 `--quality epsilon-l1` labels the quality with the L1 epsilon alone (`check
 --quality=epsilon-l1`, the pipelines' `quality="epsilon-l1"`) instead of the three
 measures; the peers compute qhull's epsilon either way. `--peer-sample K` times the
 peers on the first K grasps only and scales their time to all of them (the friction-bin
-comparison then covers those K): for runs of many rows.
+comparison then covers those K): for runs of many rows. `--no-one-thread` skips the three
+one-thread `check` runs (an hour on a million rows); the pipelines are then compared with
+the all-cores run.
 """
 import argparse
 import csv
@@ -83,6 +86,7 @@ def main():
     ap.add_argument("--verdict-only", action="store_true")
     ap.add_argument("--quality", choices=["all", "epsilon-l1"], default="all")
     ap.add_argument("--peer-sample", type=int, default=0, help="peers on the first K grasps only, time scaled")
+    ap.add_argument("--no-one-thread", action="store_true", help="skip the one-thread check runs")
     ap.add_argument("--bin", default=os.path.join(HERE, "..", "..", "target", "release", "forceclosure"))
     a = ap.parse_args()
     try:
@@ -112,11 +116,13 @@ def main():
     quality = a.quality if extras else False
     flags = ["--min-mu", quality_flag] if extras else []
     what = "the three labels" if extras else "force closure"
-    ours = check("check --threads 1: force closure", "--threads", "1")
-    if extras:
-        check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
-        ours = check(f"check --threads 1: + --min-mu {quality_flag}", "--threads", "1", *flags)
-    check(f"check, all cores: {what}", *flags)
+    if not a.no_one_thread:
+        ours = check("check --threads 1: force closure", "--threads", "1")
+        if extras:
+            check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
+            ours = check(f"check --threads 1: + --min-mu {quality_flag}", "--threads", "1", *flags)
+    everyone = check(f"check, all cores: {what}", *flags)
+    ours = everyone if a.no_one_thread else ours
     names = dask_pipeline.label_columns(extras, quality)
     mismatches = {}
     for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=extras, quality=quality)),
