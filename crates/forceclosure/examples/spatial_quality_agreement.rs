@@ -13,7 +13,10 @@
 //! epsilon alone ([`epsilon_l1`], the hull grown towards the origin only) is held to
 //! the whole hull's within `1e-14` relative (or `1e-14` absolute near zero) on every grasp,
 //! and the L-infinity epsilon to its bounds by the L1 one: `eps_1 <= eps_inf <= d eps_1`
-//! for `d` contacts (up to `1e-13` relative).
+//! for `d` contacts (up to `1e-13` relative), and to the reference's own brute force
+//! ([`reference::epsilon_linf`], the least support of the Minkowski sum over its candidate
+//! facet normals) within the same tolerances on the grasps where that tries at most
+//! 6,000 directions.
 
 use forceclosure::sampling::random_spatial_grasp;
 use forceclosure::sampling::spatial_families::{spatial_family_grasp, SPATIAL_FAMILIES};
@@ -28,6 +31,8 @@ use rayon::prelude::*;
 /// grasps that are force closure more often (numbered after them).
 const SMALL: [usize; 10] = [1, 2, 3, 4, 5, 6, 7, 8, 10, 11];
 const MAX_WRENCHES: usize = 16;
+/// The most directions the L-infinity brute force may try on a grasp.
+const MAX_LINF_DIRECTIONS: u64 = 6_000;
 const EXTRA: [&str; 2] = ["random 3x4", "random 4x3"];
 
 fn grasp(f: usize, i: u64) -> Vec<SpatialContact> {
@@ -50,9 +55,32 @@ fn name(f: usize) -> &'static str {
         .unwrap_or_else(|| EXTRA[f - SPATIAL_FAMILIES.len()])
 }
 
-/// `Some((force closure, relative difference))` when compared, `None` when too large,
-/// `Err` on a disagreement.
-fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
+/// A grasp compared with the brute force: whether force closure, the L1 epsilon's
+/// relative difference, the L-infinity one's when compared.
+#[derive(Clone)]
+struct Compared {
+    force_closure: bool,
+    l1: f64,
+    linf: Option<f64>,
+}
+
+/// The relative difference of `ours` and `theirs` beyond the absolute tolerance `1e-14 *
+/// unit`, or `Err` naming `what` when beyond both tolerances.
+fn difference(ours: f64, theirs: f64, unit: f64, what: &str) -> Result<f64, String> {
+    let diff = (ours - theirs).abs();
+    let larger = ours.max(theirs);
+    if diff > 1e-12 * larger && diff > 1e-14 * unit {
+        return Err(format!("{what}: {ours:e} here, {theirs:e} by brute force"));
+    }
+    Ok(if diff > 1e-14 * unit {
+        diff / larger
+    } else {
+        0.0
+    })
+}
+
+/// `Some` when compared, `None` when too large, `Err` on a disagreement.
+fn agree(f: usize, i: u64) -> Result<Option<Compared>, String> {
     let g = grasp(f, i);
     let frame = SpatialQualityFrame::default();
     let (w, s) = quality_wrenches(&g, &frame);
@@ -83,22 +111,29 @@ fn agree(f: usize, i: u64) -> Result<Option<(bool, f64)>, String> {
             "family {f} grasp {i}: L-infinity epsilon {linf:e} outside [{ours:e}, {d} x {ours:e}]"
         ));
     }
-    let diff = (ours - theirs).abs();
-    let relative = if ours.max(theirs) > 0.0 {
-        diff / ours.max(theirs)
+    let l1 = difference(
+        ours,
+        theirs,
+        unit,
+        &format!("family {f} grasp {i}, epsilon"),
+    )?;
+    let groups = reference::quality_wrench_groups(&g, None, None);
+    let linf = if reference::linf_directions(&groups) <= MAX_LINF_DIRECTIONS {
+        let what = format!("family {f} grasp {i}, L-infinity epsilon");
+        Some(difference(
+            linf,
+            reference::epsilon_linf(&groups),
+            unit,
+            &what,
+        )?)
     } else {
-        0.0
+        None
     };
-    if diff > 1e-12 * ours.max(theirs) && diff > 1e-14 * unit {
-        return Err(format!(
-            "family {f} grasp {i}: epsilon {ours:e} here, {theirs:e} by brute force"
-        ));
-    }
-    // The relative difference where the absolute tolerance does not already cover it.
-    Ok(Some((
-        ours > 0.0,
-        if diff > 1e-14 * unit { relative } else { 0.0 },
-    )))
+    Ok(Some(Compared {
+        force_closure: ours > 0.0,
+        l1,
+        linf,
+    }))
 }
 
 fn main() {
@@ -117,25 +152,28 @@ fn main() {
     let start = std::time::Instant::now();
     let mut failed = false;
     let mut total = 0;
-    println!("family                              grasps  compared  epsilon > 0  largest relative diff*  seconds");
+    println!("family                              grasps  compared  epsilon > 0  largest relative diff*  L-inf compared  its largest diff*  seconds");
     for f in families {
         let t = std::time::Instant::now();
         let results: Vec<_> = (0..per).into_par_iter().map(|i| agree(f, i)).collect();
-        let compared: Vec<(bool, f64)> = results
+        let compared: Vec<Compared> = results
             .iter()
             .filter_map(|r| r.clone().ok().flatten())
             .collect();
-        let positive = compared.iter().filter(|c| c.0).count();
-        let worst = compared.iter().map(|c| c.1).fold(0.0f64, f64::max);
+        let positive = compared.iter().filter(|c| c.force_closure).count();
+        let worst = compared.iter().map(|c| c.l1).fold(0.0f64, f64::max);
+        let linf: Vec<f64> = compared.iter().filter_map(|c| c.linf).collect();
+        let linf_worst = linf.iter().copied().fold(0.0f64, f64::max);
         for e in results.iter().filter_map(|r| r.as_ref().err()).take(5) {
             eprintln!("{e}");
             failed = true;
         }
         total += compared.len();
         println!(
-            "{:34} {per:>8} {:>9} {positive:>12} {worst:>22.2e} {:>8.1}",
+            "{:34} {per:>8} {:>9} {positive:>12} {worst:>22.2e} {:>15} {linf_worst:>18.2e} {:>8.1}",
             name(f),
             compared.len(),
+            linf.len(),
             t.elapsed().as_secs_f64()
         );
     }

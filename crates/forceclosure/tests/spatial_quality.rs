@@ -222,6 +222,60 @@ fn the_product_of_diamonds_by_hand() {
     );
 }
 
+/// The reference crate's brute force for the L-infinity epsilon (the least support of the
+/// Minkowski sum over the directions normal to five differences of one contact's points
+/// each; its own wrenches, its own big numbers) on random grasps of three and four contacts
+/// of three rays, two soft fingers, and the families' grasps small enough for it: within
+/// `1e-12` relative or `1e-14` absolute.
+#[test]
+fn the_linf_epsilon_agrees_with_the_brute_force() {
+    let frame = SpatialQualityFrame::default();
+    let mut grasps: Vec<(String, Vec<SpatialContact>)> = Vec::new();
+    for (contacts, n, seed) in [(3, 12, 1), (4, 6, 2)] {
+        for (i, g) in forceclosure::sampling::random_spatial_grasps(n, contacts, 3, seed)
+            .into_iter()
+            .enumerate()
+        {
+            grasps.push((format!("random {contacts} x 3 (seed {seed}), grasp {i}"), g));
+        }
+    }
+    // Two soft fingers of three rays, squeezing along a line tilted from their normals.
+    for (i, tilt) in [0.1, 0.3].into_iter().enumerate() {
+        let finger = |z: f64| {
+            SpatialContact::with_sides([tilt * z, 0.0, z], [0.0, 0.0, -z], 0.5, 3)
+                .and_then(|c| c.with_torsion(0.2))
+                .unwrap()
+        };
+        grasps.push((format!("soft pair {i}"), vec![finger(-1.0), finger(1.0)]));
+    }
+    for f in 1..=8usize {
+        for i in 0..6u64 {
+            let g = spatial_family_grasp(f, i);
+            if reference::linf_directions(&reference::quality_wrench_groups(&g, None, None))
+                <= 10_000
+            {
+                grasps.push((format!("family {f} grasp {i}"), g));
+            }
+        }
+    }
+    let mut positive = 0;
+    for (what, g) in &grasps {
+        let ours = epsilon_linf(g, &frame);
+        let theirs = reference::epsilon_linf(&reference::quality_wrench_groups(g, None, None));
+        let s = quality_wrenches(g, &frame).1;
+        let diff = (ours - theirs).abs();
+        assert!(
+            diff <= 1e-12 * ours.max(theirs) || diff <= 1e-14 * 2f64.powi(-s),
+            "{what}: {ours:e} against {theirs:e}"
+        );
+        if !is_force_closure(g) {
+            assert_eq!(ours, 0.0, "{what}");
+        }
+        positive += usize::from(ours > 0.0);
+    }
+    assert!(positive > 8, "{positive} force-closure grasps compared");
+}
+
 /// On random grasps and the families: zero exactly when not force closure; otherwise
 /// between the L1 epsilon (the L1 hull lies in the sum) and `d` times it (the sum lies
 /// in `d` times the L1 hull), and at most the support function of the sum over the
