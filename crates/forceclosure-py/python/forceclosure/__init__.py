@@ -18,7 +18,7 @@ False
 from __future__ import annotations
 
 import json
-from typing import Any, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, TypeVar, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -170,6 +170,28 @@ def _raise_from(e: Exception, batch: Tuple[int, ...]) -> None:
     raise InvalidGraspError(where + message, index, contact, field) from None
 
 
+_R = TypeVar("_R")
+
+
+def _native_call(batch: Tuple[int, ...], function: Callable[..., _R], *args: Any) -> _R:
+    """``function(*args)``, a native batch function, with its invalid-grasp error raised as
+    :class:`InvalidGraspError` naming the grasp's index in ``batch``: the one home of
+    that translation for every front of the package."""
+    try:
+        return function(*args)
+    except _native.NativeInvalidGrasp as e:
+        _raise_from(e, batch)
+        raise
+
+
+def _shaped(batch: Tuple[int, ...], *arrays: Any) -> Tuple[Any, ...]:
+    """Each flat array of a batch's results in the batch's shape, or, for one grasp (no
+    batch axes), its one element as a Python scalar (``bool``, ``float``, ``str``)."""
+    if not batch:
+        return tuple(a[0].item() for a in arrays)
+    return tuple(a.reshape(batch) for a in arrays)
+
+
 def is_force_closure(
     contacts: ArrayLike, mu: ArrayLike, *, threads: Optional[int] = None
 ) -> Union[bool, NDArray[np.bool_]]:
@@ -184,14 +206,9 @@ def is_force_closure(
     """
     p = _prepare(contacts, mu)
     assert p.mu is not None
-    try:
-        out = _native.is_force_closure(p.contacts, p.mu, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, p.batch)
-        raise
-    if not p.batch:
-        return bool(out[0])
-    return out.reshape(p.batch)
+    out = _native_call(p.batch, _native.is_force_closure, p.contacts, p.mu, threads)
+    verdicts: Union[bool, NDArray[np.bool_]] = _shaped(p.batch, out)[0]
+    return verdicts
 
 
 class MinFriction(NamedTuple):
@@ -242,18 +259,8 @@ def min_friction(
     else:
         p = _prepare(contacts, mu)
         native_mu = p.mu
-    try:
-        lower, upper, code, scale = _native.min_friction_batch(p.contacts, native_mu, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, p.batch)
-        raise
-    outcome = _OUTCOMES[code]
-    question = _QUESTIONS[scale.astype(np.intp)]
-    if not p.batch:
-        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]), str(question[0]))
-    return MinFriction(
-        lower.reshape(p.batch), upper.reshape(p.batch), outcome.reshape(p.batch), question.reshape(p.batch)
-    )
+    lower, upper, code, scale = _native_call(p.batch, _native.min_friction_batch, p.contacts, native_mu, threads)
+    return MinFriction(*_shaped(p.batch, lower, upper, _OUTCOMES[code], _QUESTIONS[scale.astype(np.intp)]))
 
 
 class Quality(NamedTuple):
@@ -269,14 +276,7 @@ def quality(contacts: ArrayLike, mu: ArrayLike, *, threads: Optional[int] = None
     """Quality measures of each grasp: arrays of the batch's shape (floats for one grasp)."""
     p = _prepare(contacts, mu)
     assert p.mu is not None
-    try:
-        l1, linf, vol = _native.quality_batch(p.contacts, p.mu, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, p.batch)
-        raise
-    if not p.batch:
-        return Quality(float(l1[0]), float(linf[0]), float(vol[0]))
-    return Quality(l1.reshape(p.batch), linf.reshape(p.batch), vol.reshape(p.batch))
+    return Quality(*_shaped(p.batch, *_native_call(p.batch, _native.quality_batch, p.contacts, p.mu, threads)))
 
 
 class Analysis:
@@ -323,11 +323,7 @@ def analyze(contacts: ArrayLike, mu: ArrayLike) -> Analysis:
             field="contacts",
         )
     assert p.mu is not None
-    try:
-        data, svg = _native.analyze(p.contacts[0], np.ascontiguousarray(p.mu[0]))
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, p.batch)
-        raise
+    data, svg = _native_call(p.batch, _native.analyze, p.contacts[0], np.ascontiguousarray(p.mu[0]))
     return Analysis(json.loads(data), svg)
 
 

@@ -34,8 +34,9 @@ from . import (
     _contacts,
     _float64,
     _native,
+    _native_call,
     _per_contact,
-    _raise_from,
+    _shaped,
 )
 
 __all__ = [
@@ -112,14 +113,9 @@ def is_force_closure(
     ``"mu"``, ``"tangents"``, ``"sides"``, ``"torsion"``).
     """
     flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
-    try:
-        out = _native.spatial_is_force_closure(flat, m, g, int(sides), t, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
-    if not batch:
-        return bool(out[0])
-    return out.reshape(batch)
+    out = _native_call(batch, _native.spatial_is_force_closure, flat, m, g, int(sides), t, threads)
+    verdicts: Union[bool, NDArray[np.bool_]] = _shaped(batch, out)[0]
+    return verdicts
 
 
 def is_force_closure_circular(
@@ -146,11 +142,7 @@ def is_force_closure_circular(
     flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
     m = _per_contact(mu, batch, n, d, "mu")
     g = _per_contact(torsion, batch, n, d, "torsion")
-    try:
-        out = _native.spatial_circular_force_closure(flat, m, g, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
+    out = _native_call(batch, _native.spatial_circular_force_closure, flat, m, g, threads)
     if not batch:
         return None if out[0] < 0 else bool(out[0])
     return out.reshape(batch)
@@ -187,16 +179,9 @@ def min_friction_circular(
     flat, batch, n, d = _contacts(contacts, ("x", "y", "z", "nx", "ny", "nz"))
     m = _per_contact(1.0, batch, n, d, "mu")
     g = _per_contact(torsion, batch, n, d, "torsion")
-    try:
-        lower, upper, code = _native.spatial_circular_min_friction(flat, m, g, bits, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
+    lower, upper, code = _native_call(batch, _native.spatial_circular_min_friction, flat, m, g, bits, threads)
     outcome = _CIRCULAR_OUTCOMES[code]
-    question = np.full(outcome.shape, "shared_mu")
-    if not batch:
-        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]), str(question[0]))
-    return MinFriction(lower.reshape(batch), upper.reshape(batch), outcome.reshape(batch), question.reshape(batch))
+    return MinFriction(*_shaped(batch, lower, upper, outcome, np.full(outcome.shape, "shared_mu")))
 
 
 class SpatialQuality(NamedTuple):
@@ -226,14 +211,8 @@ def quality(
     Arguments and errors as :func:`is_force_closure`.
     """
     flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
-    try:
-        l1, linf, volume = _native.spatial_quality_batch(flat, m, g, int(sides), t, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
-    if not batch:
-        return SpatialQuality(float(l1[0]), float(linf[0]), float(volume[0]))
-    return SpatialQuality(l1.reshape(batch), linf.reshape(batch), volume.reshape(batch))
+    measures = _native_call(batch, _native.spatial_quality_batch, flat, m, g, int(sides), t, threads)
+    return SpatialQuality(*_shaped(batch, *measures))
 
 
 def epsilon_l1(
@@ -257,14 +236,9 @@ def epsilon_l1(
     True
     """
     flat, batch, m, g, t = _pyramids(contacts, mu, sides, tangents, torsion)
-    try:
-        l1 = _native.spatial_epsilon_l1_batch(flat, m, g, int(sides), t, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
-    if not batch:
-        return float(l1[0])
-    return l1.reshape(batch)
+    l1 = _native_call(batch, _native.spatial_epsilon_l1_batch, flat, m, g, int(sides), t, threads)
+    epsilons: Union[float, NDArray[np.float64]] = _shaped(batch, l1)[0]
+    return epsilons
 
 
 def min_friction(
@@ -289,13 +263,5 @@ def min_friction(
     (every normal through one point, ``mu*`` at the rounding level) take longer.
     """
     flat, batch, m, g, t = _pyramids(contacts, 1.0 if mu is None else mu, sides, tangents, torsion)
-    try:
-        lower, upper, code, scale = _native.spatial_min_friction_batch(flat, m, g, int(sides), t, threads)
-    except _native.NativeInvalidGrasp as e:
-        _raise_from(e, batch)
-        raise
-    outcome = _OUTCOMES[code]
-    question = _QUESTIONS[scale.astype(np.intp)]
-    if not batch:
-        return MinFriction(float(lower[0]), float(upper[0]), str(outcome[0]), str(question[0]))
-    return MinFriction(lower.reshape(batch), upper.reshape(batch), outcome.reshape(batch), question.reshape(batch))
+    lower, upper, code, scale = _native_call(batch, _native.spatial_min_friction_batch, flat, m, g, int(sides), t, threads)
+    return MinFriction(*_shaped(batch, lower, upper, _OUTCOMES[code], _QUESTIONS[scale.astype(np.intp)]))
