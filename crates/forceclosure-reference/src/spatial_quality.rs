@@ -222,6 +222,9 @@ pub fn linf_directions(groups: &[Vec<[f64; 6]>]) -> u64 {
 
 /// The L-infinity epsilon of the contacts' wrench sets `groups` (each contact's wrenches)
 /// by brute force (see the module docs), in the units of the wrenches.
+///
+/// # Panics
+/// For a contact of more than 23 wrenches (its subsets are enumerated).
 pub fn epsilon_linf(groups: &[Vec<[f64; 6]>]) -> f64 {
     let (w, low) = integers(&groups.concat());
     let zero = || std::array::from_fn::<BigInt, 6, _>(|_| BigInt::zero());
@@ -297,6 +300,11 @@ fn each_choice<'a>(
         return;
     };
     each_choice(sets, from + 1, rows, each); // nothing of this contact
+    assert!(
+        set.len() <= 24,
+        "the brute force is for contacts of a few wrenches, not {}",
+        set.len() - 1
+    );
     let left = 5 - rows.len();
     // Subsets by their bit masks: at least two points, at most `left + 1`.
     for mask in 1u32..(1 << set.len()) {
