@@ -121,8 +121,9 @@ def main():
         if extras:
             check("check --threads 1: + --min-mu", "--threads", "1", "--min-mu")
             ours = check(f"check --threads 1: + --min-mu {quality_flag}", "--threads", "1", *flags)
-    everyone = check(f"check, all cores: {what}", *flags)
-    ours = everyone if a.no_one_thread else ours
+    all_cores = check(f"check, all cores: {what}", *flags)
+    if a.no_one_thread:
+        ours = all_cores
     names = dask_pipeline.label_columns(extras, quality)
     mismatches = {}
     for name, run in (("Dask, 2 worker processes", lambda out: dask_pipeline.run(source, out, workers=2, min_mu=extras, quality=quality)),

@@ -258,6 +258,9 @@ pub fn epsilon_linf(groups: &[Vec<[f64; 6]>]) -> f64 {
     let (mut least, mut least_top) = (f64::INFINITY, f64::INFINITY);
     let mut on_boundary = false;
     each_choice(&sets, 0, &mut Vec::new(), &mut |rows| {
+        if on_boundary {
+            return; // the answer is 0 already
+        }
         let n = cross5(&[rows[0], rows[1], rows[2], rows[3], rows[4]]);
         if n.iter().all(Zero::is_zero) || filter.beyond(&n, least_top) {
             return;

@@ -89,7 +89,8 @@ fn agree(f: usize, i: u64) -> Result<Option<Compared>, String> {
     }
     let both = quality(&g, &frame);
     let ours = both.epsilon_l1;
-    let theirs = reference::epsilon_l1(&reference::quality_wrenches(&g, None, None));
+    let groups = reference::quality_wrench_groups(&g, None, None);
+    let theirs = reference::epsilon_l1(&groups.concat());
     // The largest wrench component, for the absolute tolerance near zero.
     let unit = 2f64.powi(-s);
     // The epsilon alone, from the hull grown towards the origin only: the same value,
@@ -117,7 +118,6 @@ fn agree(f: usize, i: u64) -> Result<Option<Compared>, String> {
         unit,
         &format!("family {f} grasp {i}, epsilon"),
     )?;
-    let groups = reference::quality_wrench_groups(&g, None, None);
     let linf = if reference::linf_directions(&groups) <= MAX_LINF_DIRECTIONS {
         let what = format!("family {f} grasp {i}, L-infinity epsilon");
         Some(difference(
